@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.18)
+# C is required: idlc (Cyclone DDS) emits .c files for the wire types.
+project(mcsp VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Every executable lands in build/bin and is named mcsp-*.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(MCSP_BUILD_TESTS "Build the unit and integration tests" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(Protobuf REQUIRED)  # CMake's FindProtobuf: CONFIG mode fails on Debian 12
+find_package(PkgConfig REQUIRED)
+
+set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
+
+include(cmake/mcsp_test.cmake)
+
+add_subdirectory(idl)
+add_subdirectory(core)
+add_subdirectory(io)
+
+if(MCSP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

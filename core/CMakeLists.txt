@@ -1,0 +1,18 @@
+# mcsp::core — robot models and kinematics, surfaces, contacts, stances, adjacency, scenario data.
+# Depends on Eigen only.
+add_library(mcsp_core STATIC
+  adjacency.cc
+  configuration.cc
+  contact.cc
+  contact_equations.cc
+  kinematics.cc
+  robot_kind.cc
+  robot_model.cc
+  robot_system.cc
+  stance.cc
+  surface.cc
+)
+add_library(mcsp::core ALIAS mcsp_core)
+target_include_directories(mcsp_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mcsp_core PUBLIC Eigen3::Eigen)
+target_compile_options(mcsp_core PRIVATE ${MCSP_WARNINGS})

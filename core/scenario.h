@@ -1,0 +1,63 @@
+// Scenario: everything a planning problem needs, as plain data. Built by the scenario loader
+// (io/) from a scenario file; consumed by the solver and the planner.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/robot_system.h"
+#include "core/stance.h"
+
+namespace mcsp {
+
+// A point on a body that the goal asks to bring to a world position, optionally with the
+// body's orientation.
+struct FrameTarget {
+  int robot = -1;
+  int body = -1;
+  Vector3 p_BQ = Vector3::Zero();
+  Vector3 p_WQ_target = Vector3::Zero();
+  std::optional<Matrix3> R_WB_target;
+  double position_tolerance = 0.05;    // m
+  double orientation_tolerance = 0.1;  // rad
+};
+
+struct Goal {
+  enum class Kind { kStance, kConfiguration, kFrames };
+  Kind kind = Kind::kConfiguration;
+  Stance stance;                      // kStance
+  SystemConfiguration configuration;  // kConfiguration (Remark 3: sigma_goal = p_Sigma(q_goal))
+  std::vector<FrameTarget> frames;    // kFrames
+};
+
+// Weights of the paper's objective obj(q) = (q - q_goal)^T A (q - q_goal) + surface terms, and
+// of the queue cost.
+struct CostWeights {
+  double joint = 1.0;              // A on joint angles, rad^-2
+  double base_position = 0.0;      // A on free-flyer position, m^-2
+  double base_orientation = 0.0;   // A on free-flyer orientation, rad^-2
+  double surface_position = 10.0;  // B1 = B2, m^-2
+};
+
+struct PlannerOptions {
+  double epsilon = 0.03;        // reject a stance closer than this to the tree (DISTANCE units)
+  double delta = 0.05;          // goal reached when DISTANCE(sigma_goal, V) < delta
+  double rotation_scale = 0.1;  // m per rad in DISTANCE
+  double time_limit_s = 600.0;
+  int max_expansions = 100000;
+  CostWeights weights;
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_file;  // the scenario file it came from
+  RobotSystem system{{}, {}};
+  Stance start_stance;
+  SystemConfiguration start_configuration;  // a guess for the type 1 query
+  std::vector<SurfacePair> persistent;      // contacts that must never be removed
+  Goal goal;
+  PlannerOptions options;
+};
+
+}  // namespace mcsp

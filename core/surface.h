@@ -1,0 +1,51 @@
+// Surface (r, s) = (b, T): a convex planar polygon patch rigidly attached to body b of robot r,
+// with frame T = (o, x, y, z), z the inward normal (pointing into the body), x and y tangent.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/spatial.h"
+
+namespace mcsp {
+
+// Unilateral contacts push (Coulomb friction, coefficient mu); bilateral contacts are fixed
+// grasps that can pull as well (hands on handles or bars). A contact is bilateral when either
+// of its surfaces is.
+enum class ContactType { kUnilateral, kBilateral };
+
+struct Surface {
+  std::string name;  // unique within its robot
+  int robot = -1;    // index into RobotSystem::robots()
+  int body = -1;     // body index within that robot
+  Isometry3 X_BS = Isometry3::Identity();
+  std::vector<Eigen::Vector2d> polygon;  // counter-clockwise vertices in the (x, y) plane of S
+  ContactType type = ContactType::kUnilateral;
+  double friction = 1.0;  // Coulomb mu
+  // Which surfaces this one may touch, as "robot/surface" glob patterns ('*' and '?'); empty
+  // means any. A pair is a candidate only if both surfaces accept each other.
+  std::vector<std::string> contact_with;
+};
+
+// The surface frame expressed in world, for a given pose of its body.
+struct SurfaceFrame {
+  Vector3 o, x, y, z;
+};
+SurfaceFrame ComputeSurfaceFrame(const Isometry3& X_WB, const Surface& surface);
+
+// Empty if the polygon has at least 3 distinct vertices, is strictly convex and
+// counter-clockwise; otherwise the reason, for an error message.
+std::string CheckConvexPolygon(const std::vector<Eigen::Vector2d>& polygon);
+
+// Polygon from 3-D points given in the body frame. The points must be coplanar within tol and
+// counter-clockwise when seen from outside the body: the outward normal follows the right-hand
+// rule, so the frame z (inward) is its opposite. The frame origin is the vertex centroid and x
+// points from it along the first edge direction. Returns the reason on failure, else empty.
+std::string SurfaceFromPoints(const std::vector<Vector3>& points_B, double tol, Isometry3* X_BS,
+                              std::vector<Eigen::Vector2d>* polygon);
+
+// True if name matches the glob pattern (only '*' and '?' are special).
+bool GlobMatch(const std::string& pattern, const std::string& name);
+
+}  // namespace mcsp

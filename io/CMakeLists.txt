@@ -1,0 +1,12 @@
+# mcsp::io — URDF -> RobotModel (urdfdom) and scenario / plan files (protobuf text format).
+add_library(mcsp_io STATIC
+  scenario_loader.cc
+  urdf_loader.cc
+)
+add_library(mcsp::io ALIAS mcsp_io)
+target_link_libraries(mcsp_io PUBLIC mcsp::core PRIVATE mcsp::proto urdfdom::urdfdom_model)
+target_compile_options(mcsp_io PRIVATE ${MCSP_WARNINGS})
+
+add_executable(mcsp-check mcsp_check.cc)
+target_link_libraries(mcsp-check PRIVATE mcsp::io)
+target_compile_options(mcsp-check PRIVATE ${MCSP_WARNINGS})

@@ -1,0 +1,110 @@
+// mcsp-check SCENARIO: loads a scenario file with every check of meaning and prints a summary.
+// Exit status: 0 when the scenario is sound, 2 on bad input (the message names file:line:col).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "core/contact_equations.h"
+#include "core/error.h"
+#include "io/scenario_loader.h"
+
+namespace {
+
+void PrintUsage(std::ostream& os) {
+  os << "usage: mcsp-check SCENARIO.pbtxt [--pairs]\n"
+        "  Loads a scenario (robots, surfaces, start, goal, options), checks it and prints a\n"
+        "  summary. --pairs lists every candidate surface pair. Exit 0 if sound, 2 on bad input.\n";
+}
+
+const char* GoalKindName(mcsp::Goal::Kind k) {
+  switch (k) {
+    case mcsp::Goal::Kind::kStance:
+      return "stance";
+    case mcsp::Goal::Kind::kConfiguration:
+      return "configuration";
+    case mcsp::Goal::Kind::kFrames:
+      return "target frames";
+  }
+  return "?";
+}
+
+void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
+  const mcsp::Scenario& sc = loaded.scenario;
+  const mcsp::RobotSystem& sys = sc.system;
+  std::printf("scenario %s (%s)\n", sc.name.c_str(), sc.source_file.c_str());
+  std::printf("robots: %d, dim C = %d (nq %d)\n", sys.num_robots(), sys.total_nv(), sys.total_nq());
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    const mcsp::RobotModel& m = sys.robot(r);
+    std::printf("  [%d] %-14s %-12s dof %2d (nq %2d)  bodies %2d  joints %2d  mass %.3f kg\n", r,
+                m.name().c_str(), std::string(mcsp::ToString(m.kind())).c_str(), m.nv(), m.nq(),
+                m.num_bodies(), m.num_joint_dofs(), m.total_mass());
+  }
+  std::printf("surfaces: %d\n", sys.num_surfaces());
+  for (int s = 0; s < sys.num_surfaces(); ++s) {
+    const mcsp::Surface& surf = sys.surface(s);
+    std::printf("  [%d] %-24s body %-14s %s mu %.2f, %zu vertices\n", s, sys.SurfaceName(s).c_str(),
+                sys.robot(surf.robot).body(surf.body).name.c_str(),
+                surf.type == mcsp::ContactType::kBilateral ? "bilateral " : "unilateral",
+                surf.friction, surf.polygon.size());
+  }
+  const auto pairs = sys.CandidatePairs();
+  std::printf("candidate surface pairs: %zu\n", pairs.size());
+  if (list_pairs) {
+    for (const auto& p : pairs) std::printf("  %s\n", sys.PairName(p).c_str());
+  }
+  std::printf("start stance: %zu contacts\n", sc.start_stance.size());
+  for (const mcsp::Contact& c : sc.start_stance.contacts()) {
+    const auto rec =
+        mcsp::RecoverPlacement(sys.ComputeSurfaceFrameAt(c.pair.s1, sc.start_configuration),
+                               sys.ComputeSurfaceFrameAt(c.pair.s2, sc.start_configuration));
+    const mcsp::ContactResidual res = mcsp::ContactEquations(
+        sys.ComputeSurfaceFrameAt(c.pair.s1, sc.start_configuration),
+        sys.ComputeSurfaceFrameAt(c.pair.s2, sc.start_configuration), c.placement);
+    std::printf("  %-44s x %+.4f y %+.4f theta %+.4f  residual at start guess %.2e (gap %+.4f)\n",
+                sys.PairName(c.pair).c_str(), c.placement.x, c.placement.y, c.placement.theta,
+                res.norm(), rec.gap);
+  }
+  std::printf("persistent contacts: %zu\n", sc.persistent.size());
+  std::printf("goal: %s\n", GoalKindName(sc.goal.kind));
+  std::printf("planner: epsilon %.3f delta %.3f time limit %.0f s, max expansions %d\n",
+              sc.options.epsilon, sc.options.delta, sc.options.time_limit_s,
+              sc.options.max_expansions);
+  for (const std::string& n : loaded.notes) std::printf("note: %s\n", n.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string path;
+  bool list_pairs = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      PrintUsage(std::cout);
+      return 0;
+    } else if (a == "--pairs") {
+      list_pairs = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "mcsp-check: unknown option " << a << "\n";
+      PrintUsage(std::cerr);
+      return 2;
+    } else if (path.empty()) {
+      path = a;
+    } else {
+      std::cerr << "mcsp-check: one scenario at a time\n";
+      return 2;
+    }
+  }
+  if (path.empty()) {
+    PrintUsage(std::cerr);
+    return 2;
+  }
+  try {
+    PrintSummary(mcsp::LoadScenarioFile(path), list_pairs);
+  } catch (const mcsp::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

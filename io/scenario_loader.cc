@@ -1,0 +1,527 @@
+#include "io/scenario_loader.h"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/configuration.h"
+#include "core/contact_equations.h"
+#include "core/error.h"
+#include "io/urdf_loader.h"
+#include "scenario.pb.h"
+
+namespace mcsp {
+namespace {
+
+namespace pb = google::protobuf;
+using Tree = pb::TextFormat::ParseInfoTree;
+
+class CollectErrors : public pb::io::ErrorCollector {
+ public:
+  explicit CollectErrors(std::string source) : source_(std::move(source)) {}
+  void AddError(int line, pb::io::ColumnNumber column, const std::string& message) override {
+    if (first_.empty()) {
+      // Protobuf reports 0-based positions.
+      first_ = source_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " +
+               message;
+    }
+  }
+  void AddWarning(int, pb::io::ColumnNumber, const std::string&) override {}
+  const std::string& first() const { return first_; }
+
+ private:
+  std::string source_;
+  std::string first_;
+};
+
+// A message inside the parsed file: where it is, and how to name its fields in errors, e.g.
+// "biped.pbtxt:12:5: surface[2].body: unknown body 'LLEG_LNK5' of robot 'hrp2'".
+class Site {
+ public:
+  Site(const std::string* file, const Tree* tree, const pb::Descriptor* type, std::string path,
+       pb::TextFormat::ParseLocation loc)
+      : file_(file), tree_(tree), type_(type), path_(std::move(path)), loc_(loc) {}
+
+  Site Nested(const std::string& field, int index = -1) const {
+    const pb::FieldDescriptor* f = Field(field);
+    const Tree* sub = tree_ ? tree_->GetTreeForNested(f, index) : nullptr;
+    return Site(file_, sub, f->message_type(), Name(field, index), Location(f, index));
+  }
+
+  // Error about one field (or about this message if field is empty).
+  InputError Error(const std::string& field, int index, const std::string& msg) const {
+    pb::TextFormat::ParseLocation loc = loc_;
+    std::string name = path_;
+    if (!field.empty()) {
+      const pb::TextFormat::ParseLocation l = Location(Field(field), index);
+      if (l.line >= 0) loc = l;
+      name = Name(field, index);
+    }
+    std::ostringstream s;
+    s << *file_;
+    if (loc.line >= 0) s << ":" << loc.line + 1 << ":" << loc.column + 1;
+    s << ": " << (name.empty() ? "" : name + ": ") << msg;
+    return InputError(s.str());
+  }
+  InputError Error(const std::string& msg) const { return Error("", -1, msg); }
+
+ private:
+  const pb::FieldDescriptor* Field(const std::string& name) const {
+    const pb::FieldDescriptor* f = type_->FindFieldByName(name);
+    if (f == nullptr) throw std::logic_error("no field " + name + " in " + type_->name());
+    return f;
+  }
+  pb::TextFormat::ParseLocation Location(const pb::FieldDescriptor* f, int index) const {
+    if (tree_ == nullptr) return loc_;
+    const pb::TextFormat::ParseLocation l = tree_->GetLocation(f, f->is_repeated() ? index : -1);
+    return l.line >= 0 ? l : loc_;
+  }
+  std::string Name(const std::string& field, int index) const {
+    std::string n = path_.empty() ? field : path_ + "." + field;
+    if (index >= 0) n += "[" + std::to_string(index) + "]";
+    return n;
+  }
+
+  const std::string* file_;
+  const Tree* tree_;
+  const pb::Descriptor* type_;
+  std::string path_;
+  pb::TextFormat::ParseLocation loc_;
+};
+
+Vector3 ToVector(const proto::Vec3& v) { return Vector3(v.x(), v.y(), v.z()); }
+
+Matrix3 ToRotation(const proto::Quaternion& q, const Site& site, const std::string& field) {
+  const Eigen::Quaterniond e(q.w(), q.x(), q.y(), q.z());
+  if (e.norm() < 1e-9) throw site.Error(field, -1, "quaternion is zero");
+  return e.normalized().toRotationMatrix();
+}
+
+Isometry3 ToPose(const proto::Pose& p, const Site& site) {
+  Matrix3 R = Matrix3::Identity();
+  if (p.has_rpy()) R = RotationFromRpy(ToVector(p.rpy()));
+  if (p.has_quaternion()) R = ToRotation(p.quaternion(), site, "quaternion");
+  return MakeIsometry(R, ToVector(p.position()));
+}
+
+std::string Dirname(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+RobotKind ToKind(proto::RobotKind k) {
+  switch (k) {
+    case proto::FREE_BASE:
+      return RobotKind::kFreeBase;
+    case proto::FIXED_BASE:
+      return RobotKind::kFixedBase;
+    case proto::RIGID_OBJECT:
+      return RobotKind::kRigidObject;
+    case proto::ENVIRONMENT:
+      return RobotKind::kEnvironment;
+  }
+  return RobotKind::kFreeBase;
+}
+
+class Builder {
+ public:
+  Builder(const proto::Scenario& msg, const Site& root, const UrdfReader& read_urdf)
+      : msg_(msg), root_(root), read_urdf_(read_urdf) {}
+
+  LoadedScenario Build(const std::string& source) {
+    LoadedScenario out;
+    out.scenario.name = msg_.name();
+    out.scenario.source_file = source;
+    BuildRobots();
+    BuildSurfaces();
+    out.scenario.system = RobotSystem(std::move(robots_), std::move(surfaces_));
+    for (size_t i = 0; i < self_contact_.size(); ++i) {
+      if (self_contact_[i])
+        out.scenario.system.SetSelfContact(static_cast<int>(i), SelfContact::kAllowed);
+    }
+    system_ = &out.scenario.system;
+    out.scenario.start_configuration =
+        Configurations(msg_.start_configuration(), root_, "start_configuration");
+    out.scenario.start_stance =
+        Contacts(msg_.start_stance(), "start_stance", out.scenario.start_configuration);
+    for (int i = 0; i < msg_.persistent_contact_size(); ++i) {
+      const Site site = root_.Nested("persistent_contact", i);
+      out.scenario.persistent.push_back(Pair(msg_.persistent_contact(i), site, nullptr));
+    }
+    CheckNoDuplicatePairs(out.scenario.persistent, "persistent_contact");
+    out.scenario.goal = BuildGoal();
+    out.scenario.options = Options();
+    out.notes = std::move(notes_);
+    return out;
+  }
+
+ private:
+  // Environment robots are numbered first (Definition 1 with several environment pieces).
+  void BuildRobots() {
+    std::set<std::string> names;
+    for (bool env_pass : {true, false}) {
+      for (int i = 0; i < msg_.robot_size(); ++i) {
+        const proto::Robot& r = msg_.robot(i);
+        const Site site = root_.Nested("robot", i);
+        if (!r.has_kind())
+          throw site.Error("kind is missing (FREE_BASE, FIXED_BASE, RIGID_OBJECT or ENVIRONMENT)");
+        if ((r.kind() == proto::ENVIRONMENT) != env_pass) continue;
+        if (r.name().empty()) throw site.Error("name", -1, "robot needs a name");
+        if (r.name().find('/') != std::string::npos)
+          throw site.Error("name", -1, "robot names may not contain '/'");
+        if (!names.insert(r.name()).second)
+          throw site.Error("name", -1, "robot '" + r.name() + "' is defined twice");
+        if (r.urdf().empty())
+          throw site.Error("urdf", -1, "robot '" + r.name() + "' needs a urdf file");
+        UrdfBodies parsed;
+        try {
+          parsed = ParseUrdf(read_urdf_(r.urdf()), r.urdf());
+        } catch (const InputError& e) {
+          throw site.Error("urdf", -1, e.what());
+        }
+        for (const std::string& n : parsed.notes) notes_.push_back(r.urdf() + ": " + n);
+        ApplyTorqueOptions(r, site, &parsed.bodies);
+        const RobotKind kind = ToKind(r.kind());
+        if (r.has_base_placement() && HasFreeFlyer(kind)) {
+          throw site.Error(
+              "base_placement", -1,
+              "a free-flying robot is placed by its configuration, not base_placement");
+        }
+        const Isometry3 X_WB = r.has_base_placement()
+                                   ? ToPose(r.base_placement(), site.Nested("base_placement"))
+                                   : Isometry3::Identity();
+        try {
+          robots_.emplace_back(r.name(), kind, std::move(parsed.bodies), X_WB);
+        } catch (const InputError& e) {
+          throw site.Error("urdf", -1, e.what());
+        }
+        self_contact_.push_back(r.self_contact());
+      }
+    }
+  }
+
+  void ApplyTorqueOptions(const proto::Robot& r, const Site& site, std::vector<Body>* bodies) {
+    const double inf = std::numeric_limits<double>::infinity();
+    if (r.torque_limits() == proto::UNLIMITED) {
+      for (Body& b : *bodies) b.joint.limits.effort = inf;
+    }
+    for (int k = 0; k < r.torque_free_joints_size(); ++k) {
+      bool found = false;
+      for (Body& b : *bodies) {
+        if (b.parent >= 0 && b.joint.name == r.torque_free_joints(k)) {
+          b.joint.limits.effort = inf;
+          found = true;
+        }
+      }
+      if (!found)
+        throw site.Error("torque_free_joints", k,
+                         "no joint '" + r.torque_free_joints(k) + "' in " + r.urdf());
+    }
+  }
+
+  int RobotIndex(const std::string& name) const {
+    for (size_t i = 0; i < robots_.size(); ++i) {
+      if (robots_[i].name() == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  void BuildSurfaces() {
+    for (int i = 0; i < msg_.surface_size(); ++i) {
+      const proto::Surface& s = msg_.surface(i);
+      const Site site = root_.Nested("surface", i);
+      Surface out;
+      out.name = s.name();
+      if (out.name.empty()) throw site.Error("name", -1, "surface needs a name");
+      out.robot = RobotIndex(s.robot());
+      if (out.robot < 0) throw site.Error("robot", -1, "unknown robot '" + s.robot() + "'");
+      const RobotModel& model = robots_[static_cast<size_t>(out.robot)];
+      const auto body = model.FindBody(s.body());
+      if (!body)
+        throw site.Error("body", -1,
+                         "unknown body '" + s.body() + "' of robot '" + s.robot() + "'");
+      out.body = *body;
+      for (const auto& other : surfaces_) {
+        if (other.robot == out.robot && other.name == out.name) {
+          throw site.Error("name", -1,
+                           "surface '" + s.robot() + "/" + s.name() + "' is defined twice");
+        }
+      }
+      if (s.point_size() > 0) {
+        if (s.vertex_size() > 0 || s.has_frame())
+          throw site.Error("point", 0,
+                           "give either point (3-D) or frame with vertex (2-D), not both");
+        std::vector<Vector3> pts;
+        for (const auto& p : s.point()) pts.push_back(ToVector(p));
+        const std::string why = SurfaceFromPoints(pts, 1e-6, &out.X_BS, &out.polygon);
+        if (!why.empty()) throw site.Error("point", -1, why);
+      } else {
+        if (s.has_frame()) out.X_BS = ToPose(s.frame(), site.Nested("frame"));
+        for (const auto& v : s.vertex()) out.polygon.emplace_back(v.x(), v.y());
+        const std::string why = CheckConvexPolygon(out.polygon);
+        if (!why.empty()) throw site.Error("vertex", -1, why);
+      }
+      out.type = s.type() == proto::BILATERAL ? ContactType::kBilateral : ContactType::kUnilateral;
+      if (!(s.friction() >= 0.0))
+        throw site.Error("friction", -1,
+                         "friction coefficient mu must be >= 0, got " + Num(s.friction()));
+      out.friction = s.friction();
+      for (const auto& pattern : s.contact_with()) out.contact_with.push_back(pattern);
+      surfaces_.push_back(std::move(out));
+    }
+  }
+
+  static std::string Num(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+
+  SystemConfiguration Configurations(const pb::RepeatedPtrField<proto::RobotConfiguration>& list,
+                                     const Site& parent, const std::string& field) {
+    SystemConfiguration q;
+    for (const RobotModel& m : system_->robots()) q.push_back(m.NeutralConfiguration());
+    std::set<int> seen;
+    for (int i = 0; i < list.size(); ++i) {
+      const proto::RobotConfiguration& c = list.Get(i);
+      const Site site = parent.Nested(field, i);
+      const auto r = system_->FindRobot(c.robot());
+      if (!r) throw site.Error("robot", -1, "unknown robot '" + c.robot() + "'");
+      if (!seen.insert(*r).second)
+        throw site.Error("robot", -1, "robot '" + c.robot() + "' is configured twice");
+      const RobotModel& model = system_->robot(*r);
+      Eigen::VectorXd& qr = q[static_cast<size_t>(*r)];
+      if (c.has_base()) {
+        if (!HasFreeFlyer(model.kind()))
+          throw site.Error("base", -1, "robot '" + c.robot() + "' has no free-flying base");
+        const Isometry3 X = ToPose(c.base(), site.Nested("base"));
+        const Eigen::Quaterniond quat(X.linear());
+        qr.head<3>() = X.translation();
+        qr.segment<4>(3) << quat.x(), quat.y(), quat.z(), quat.w();
+      }
+      for (int k = 0; k < c.joint_size(); ++k) {
+        const auto b = model.FindJoint(c.joint(k).name());
+        if (!b || model.body(*b).joint.type == JointType::kFixed) {
+          throw site.Nested("joint", k)
+              .Error("name", -1,
+                     "robot '" + c.robot() + "' has no moving joint '" + c.joint(k).name() + "'");
+        }
+        qr[model.body(*b).joint.q_index] = c.joint(k).value();
+      }
+    }
+    return q;
+  }
+
+  SurfacePair Pair(const proto::Contact& c, const Site& site, bool* swapped) const {
+    const auto a = system_->FindSurface(c.surface1());
+    if (!a)
+      throw site.Error("surface1", -1,
+                       "unknown surface '" + c.surface1() + "' (write robot/surface)");
+    const auto b = system_->FindSurface(c.surface2());
+    if (!b)
+      throw site.Error("surface2", -1,
+                       "unknown surface '" + c.surface2() + "' (write robot/surface)");
+    const std::string why = system_->WhyNotAContact(*a, *b);
+    if (!why.empty())
+      throw site.Error("surface2", -1,
+                       c.surface1() + " and " + c.surface2() + " cannot form a contact: " + why);
+    // MakePair numbers the surfaces canonically; *swapped says surface1 became s2.
+    return system_->MakePair(*a, *b, swapped);
+  }
+
+  Stance Contacts(const pb::RepeatedPtrField<proto::Contact>& list, const std::string& field,
+                  const SystemConfiguration& q) {
+    std::vector<Contact> contacts;
+    std::vector<SurfacePair> pairs;
+    for (int i = 0; i < list.size(); ++i) {
+      const proto::Contact& c = list.Get(i);
+      const Site site = root_.Nested(field, i);
+      bool swapped = false;
+      Contact contact;
+      contact.pair = Pair(c, site, &swapped);
+      const int given = int(c.has_x()) + int(c.has_y()) + int(c.has_theta());
+      if (given == 3) {
+        const Placement p{c.x(), c.y(), c.theta()};
+        contact.placement = swapped ? SwappedPlacement(p) : p;
+      } else if (given == 0) {
+        contact.placement = RecoverPlacement(system_->ComputeSurfaceFrameAt(contact.pair.s1, q),
+                                             system_->ComputeSurfaceFrameAt(contact.pair.s2, q))
+                                .placement;
+      } else {
+        throw site.Error(
+            "give all of x, y and theta, or none (then they come from the start configuration)");
+      }
+      contacts.push_back(contact);
+      pairs.push_back(contact.pair);
+    }
+    CheckNoDuplicatePairs(pairs, field);
+    return Stance(std::move(contacts));
+  }
+
+  void CheckNoDuplicatePairs(const std::vector<SurfacePair>& pairs,
+                             const std::string& field) const {
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      for (size_t j = 0; j < i; ++j) {
+        if (pairs[i] == pairs[j]) {
+          throw root_.Error(field, static_cast<int>(i),
+                            "duplicate surface pair " + system_->PairName(pairs[i]) + " (also " +
+                                field + "[" + std::to_string(j) + "])");
+        }
+      }
+    }
+  }
+
+  Goal BuildGoal() {
+    Goal goal;
+    const proto::Goal& g = msg_.goal();
+    if (!msg_.has_goal() || g.target_case() == proto::Goal::TARGET_NOT_SET) {
+      throw root_.Error("goal", -1, "the scenario needs a goal: stance, configuration or frames");
+    }
+    const Site site = root_.Nested("goal");
+    switch (g.target_case()) {
+      case proto::Goal::kStance: {
+        goal.kind = Goal::Kind::kStance;
+        const Site s = site.Nested("stance");
+        std::vector<Contact> contacts;
+        for (int i = 0; i < g.stance().contact_size(); ++i) {
+          const proto::Contact& c = g.stance().contact(i);
+          const Site cs = s.Nested("contact", i);
+          bool swapped = false;
+          Contact contact;
+          contact.pair = Pair(c, cs, &swapped);
+          if (!(c.has_x() && c.has_y() && c.has_theta()))
+            throw cs.Error("a goal contact needs x, y and theta");
+          const Placement p{c.x(), c.y(), c.theta()};
+          contact.placement = swapped ? SwappedPlacement(p) : p;
+          for (const Contact& other : contacts) {
+            if (other.pair == contact.pair)
+              throw cs.Error("duplicate surface pair " + system_->PairName(contact.pair));
+          }
+          contacts.push_back(contact);
+        }
+        goal.stance = Stance(std::move(contacts));
+        break;
+      }
+      case proto::Goal::kConfiguration: {
+        goal.kind = Goal::Kind::kConfiguration;
+        goal.configuration =
+            Configurations(g.configuration().robot(), site.Nested("configuration"), "robot");
+        break;
+      }
+      case proto::Goal::kFrames: {
+        goal.kind = Goal::Kind::kFrames;
+        const Site fs = site.Nested("frames");
+        if (g.frames().target_size() == 0) throw fs.Error("frames goal lists no target");
+        for (int i = 0; i < g.frames().target_size(); ++i) {
+          const proto::FrameTarget& t = g.frames().target(i);
+          const Site ts = fs.Nested("target", i);
+          FrameTarget out;
+          const auto r = system_->FindRobot(t.robot());
+          if (!r) throw ts.Error("robot", -1, "unknown robot '" + t.robot() + "'");
+          out.robot = *r;
+          const auto b = system_->robot(*r).FindBody(t.body());
+          if (!b)
+            throw ts.Error("body", -1,
+                           "unknown body '" + t.body() + "' of robot '" + t.robot() + "'");
+          out.body = *b;
+          out.p_BQ = ToVector(t.point());
+          if (!t.has_position()) throw ts.Error("position", -1, "target position is missing");
+          out.p_WQ_target = ToVector(t.position());
+          if (t.has_rpy()) out.R_WB_target = RotationFromRpy(ToVector(t.rpy()));
+          if (t.has_quaternion()) out.R_WB_target = ToRotation(t.quaternion(), ts, "quaternion");
+          if (!(t.position_tolerance() > 0.0))
+            throw ts.Error("position_tolerance", -1, "must be > 0");
+          if (!(t.orientation_tolerance() > 0.0))
+            throw ts.Error("orientation_tolerance", -1, "must be > 0");
+          out.position_tolerance = t.position_tolerance();
+          out.orientation_tolerance = t.orientation_tolerance();
+          goal.frames.push_back(out);
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    return goal;
+  }
+
+  PlannerOptions Options() const {
+    const proto::PlannerOptions& p = msg_.planner();
+    const Site site = root_.Nested("planner");
+    auto positive = [&](const char* field, double v) {
+      if (!(v > 0.0) || !std::isfinite(v))
+        throw site.Error(field, -1, "must be a positive number, got " + Num(v));
+      return v;
+    };
+    PlannerOptions o;
+    o.epsilon = positive("epsilon", p.epsilon());
+    o.delta = positive("delta", p.delta());
+    o.rotation_scale = positive("rotation_scale", p.rotation_scale());
+    o.time_limit_s = positive("time_limit_s", p.time_limit_s());
+    if (p.max_expansions() <= 0) throw site.Error("max_expansions", -1, "must be > 0");
+    o.max_expansions = p.max_expansions();
+    const proto::CostWeights& w = p.weights();
+    const Site ws = site.Nested("weights");
+    auto non_negative = [&](const char* field, double v) {
+      if (!(v >= 0.0) || !std::isfinite(v))
+        throw ws.Error(field, -1, "must be >= 0, got " + Num(v));
+      return v;
+    };
+    o.weights.joint = non_negative("joint", w.joint());
+    o.weights.base_position = non_negative("base_position", w.base_position());
+    o.weights.base_orientation = non_negative("base_orientation", w.base_orientation());
+    o.weights.surface_position = non_negative("surface_position", w.surface_position());
+    return o;
+  }
+
+  const proto::Scenario& msg_;
+  Site root_;
+  const UrdfReader& read_urdf_;
+  std::vector<RobotModel> robots_;
+  std::vector<bool> self_contact_;
+  std::vector<Surface> surfaces_;
+  const RobotSystem* system_ = nullptr;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace
+
+void ParseScenarioProto(const std::string& text, const std::string& source, proto::Scenario* out) {
+  CollectErrors errors(source);
+  pb::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(text, out)) {
+    throw InputError(errors.first().empty() ? source + ": cannot parse scenario" : errors.first());
+  }
+}
+
+LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
+                                const UrdfReader& read_urdf) {
+  proto::Scenario msg;
+  CollectErrors errors(source);
+  Tree tree;
+  pb::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  parser.WriteLocationsTo(&tree);
+  if (!parser.ParseFromString(text, &msg)) {
+    throw InputError(errors.first().empty() ? source + ": cannot parse scenario" : errors.first());
+  }
+  const Site root(&source, &tree, proto::Scenario::descriptor(), "",
+                  pb::TextFormat::ParseLocation(0, 0));
+  if (msg.robot_size() == 0) throw root.Error("robot", -1, "the scenario lists no robot");
+  Builder builder(msg, root, read_urdf);
+  return builder.Build(source);
+}
+
+LoadedScenario LoadScenarioFile(const std::string& path) {
+  const std::string text = ReadTextFile(path);
+  const std::string dir = Dirname(path);
+  return LoadScenarioText(text, path, [&dir](const std::string& urdf) {
+    return ReadTextFile(!urdf.empty() && urdf[0] == '/' ? urdf : dir + "/" + urdf);
+  });
+}
+
+}  // namespace mcsp

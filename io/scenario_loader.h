@@ -1,0 +1,38 @@
+// Scenario files: protobuf text format (schema idl/scenario.proto) -> core Scenario. Syntax
+// errors read "file:line:col: message"; errors of meaning (unknown robot or body, non-convex or
+// non-planar polygon, negative friction, duplicate surface pair...) name the offending field
+// with its position as well. A scenario is returned whole or not at all.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/scenario.h"
+
+namespace mcsp {
+
+namespace proto {
+class Scenario;
+}
+
+struct LoadedScenario {
+  Scenario scenario;
+  std::vector<std::string> notes;  // harmless things worth telling (skipped meshes...)
+};
+
+// Reads a URDF given the path written in the scenario (relative to the scenario's folder).
+using UrdfReader = std::function<std::string(const std::string& urdf_path)>;
+
+// Loads a scenario file; URDF paths are resolved relative to its folder.
+LoadedScenario LoadScenarioFile(const std::string& path);
+
+// Loads scenario text. source names it in messages; URDFs come from read_urdf (for instance
+// from text carried inside a DDS message, so remote hosts need no files).
+LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
+                                const UrdfReader& read_urdf);
+
+// Parses the text only (syntax errors as file:line:col); no meaning checks.
+void ParseScenarioProto(const std::string& text, const std::string& source, proto::Scenario* out);
+
+}  // namespace mcsp

@@ -1,0 +1,217 @@
+#include "io/urdf_loader.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace mcsp {
+namespace {
+
+// Collects what urdfdom reports through console_bridge instead of letting it reach stderr.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+  }
+  std::vector<std::string> messages;
+};
+
+// console_bridge's handler is process-global.
+std::mutex& ParserMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// 1-based line of the first element carrying name="...", or 0.
+int LineOfNamedElement(const std::string& xml, const std::string& name) {
+  for (const char q : {'"', '\''}) {
+    const std::string needle = std::string("name=") + q + name + q;
+    const size_t pos = xml.find(needle);
+    if (pos != std::string::npos) {
+      return 1 +
+             static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(pos), '\n'));
+    }
+  }
+  return 0;
+}
+
+// "file:line: message" when the message names an element ("[name]") found in the text.
+std::string Locate(const std::string& xml, const std::string& source, const std::string& msg) {
+  static const std::regex bracket(R"(\[([^\]]+)\])");
+  std::smatch m;
+  if (std::regex_search(msg, m, bracket)) {
+    const int line = LineOfNamedElement(xml, m[1]);
+    if (line > 0) return source + ":" + std::to_string(line) + ": " + msg;
+  }
+  return source + ": " + msg;
+}
+
+Isometry3 ToIsometry(const urdf::Pose& p) {
+  const Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  return MakeIsometry(q.normalized().toRotationMatrix(),
+                      Vector3(p.position.x, p.position.y, p.position.z));
+}
+
+void FillInertial(const urdf::Link& link, Body* body) {
+  if (!link.inertial) return;
+  const urdf::Inertial& in = *link.inertial;
+  body->mass = in.mass;
+  const Isometry3 X = ToIsometry(in.origin);
+  body->com = X.translation();
+  Matrix3 I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  body->inertia = X.linear() * I * X.linear().transpose();
+}
+
+void FillGeometry(const urdf::Link& link, Body* body, std::vector<std::string>* notes) {
+  for (const urdf::CollisionSharedPtr& c : link.collision_array) {
+    if (!c || !c->geometry) continue;
+    CollisionGeometry g;
+    g.X_BG = ToIsometry(c->origin);
+    switch (c->geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+        g.shape = CollisionGeometry::Shape::kBox;
+        g.size = Vector3(b.dim.x, b.dim.y, b.dim.z);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+        g.shape = CollisionGeometry::Shape::kCylinder;
+        g.size = Vector3(cy.radius, cy.length, 0.0);
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        const auto& s = static_cast<const urdf::Sphere&>(*c->geometry);
+        g.shape = CollisionGeometry::Shape::kSphere;
+        g.size = Vector3(s.radius, 0.0, 0.0);
+        break;
+      }
+      default:
+        notes->push_back("link '" + link.name + "': mesh collision geometry skipped");
+        continue;
+    }
+    body->geometries.push_back(g);
+  }
+}
+
+}  // namespace
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  MCSP_THROW_UNLESS(in.good(), path + ": cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+UrdfBodies ParseUrdf(const std::string& xml, const std::string& source) {
+  urdf::ModelInterfaceSharedPtr model;
+  CapturingHandler handler;
+  {
+    std::lock_guard<std::mutex> lock(ParserMutex());
+    console_bridge::useOutputHandler(&handler);
+    model = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+  }
+  if (!model) {
+    std::string msg = "malformed URDF";
+    if (!handler.messages.empty()) msg = handler.messages.front();
+    for (size_t i = 1; i < handler.messages.size(); ++i) msg += "; " + handler.messages[i];
+    throw InputError(Locate(xml, source, msg));
+  }
+  urdf::LinkConstSharedPtr root = model->getRoot();
+  MCSP_THROW_UNLESS(root != nullptr, source + ": URDF has no root link");
+
+  UrdfBodies out;
+  out.robot_name = model->getName();
+  // A massless "world" root holding the base through a floating joint: the free flyer is the
+  // robot kind's business, so start at the base.
+  if (root->child_joints.size() == 1 && root->child_joints[0]->type == urdf::Joint::FLOATING &&
+      (!root->inertial || root->inertial->mass == 0.0) && root->collision_array.empty()) {
+    out.notes.push_back("root link '" + root->name + "' and floating joint '" +
+                        root->child_joints[0]->name + "' dropped; the base is '" +
+                        root->child_links[0]->name + "'");
+    root = root->child_links[0];
+  }
+
+  // Depth-first, children in URDF order: parents always precede children.
+  struct Item {
+    urdf::LinkConstSharedPtr link;
+    int parent;
+  };
+  std::vector<Item> stack{{root, -1}};
+  while (!stack.empty()) {
+    const Item item = stack.back();
+    stack.pop_back();
+    const urdf::Link& link = *item.link;
+    Body body;
+    body.name = link.name;
+    body.parent = item.parent;
+    FillInertial(link, &body);
+    FillGeometry(link, &body, &out.notes);
+    if (item.parent >= 0) {
+      const urdf::Joint& j = *link.parent_joint;
+      const std::string where = Locate(xml, source, "joint [" + j.name + "]");
+      body.joint.name = j.name;
+      body.joint.X_PJ = ToIsometry(j.parent_to_joint_origin_transform);
+      body.joint.axis = Vector3(j.axis.x, j.axis.y, j.axis.z);
+      switch (j.type) {
+        case urdf::Joint::FIXED:
+          body.joint.type = JointType::kFixed;
+          break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS:
+        case urdf::Joint::PRISMATIC: {
+          body.joint.type =
+              j.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+          MCSP_THROW_UNLESS(j.limits != nullptr || j.type == urdf::Joint::CONTINUOUS,
+                            where + " has no <limit>");
+          if (j.limits) {
+            if (j.type != urdf::Joint::CONTINUOUS) {
+              body.joint.limits.lower = j.limits->lower;
+              body.joint.limits.upper = j.limits->upper;
+              MCSP_THROW_UNLESS(j.limits->lower <= j.limits->upper,
+                                where + ": <limit> lower > upper");
+            }
+            body.joint.limits.velocity = j.limits->velocity;
+            body.joint.limits.effort = j.limits->effort;
+            MCSP_THROW_UNLESS(j.limits->effort > 0.0,
+                              where + ": <limit effort> must be > 0 (the torque bound)");
+          }
+          break;
+        }
+        default:
+          throw InputError(where +
+                           ": floating and planar joints are not supported inside the "
+                           "tree; the free flyer comes from the robot kind");
+      }
+    }
+    const int index = static_cast<int>(out.bodies.size());
+    out.bodies.push_back(std::move(body));
+    for (auto it = link.child_links.rbegin(); it != link.child_links.rend(); ++it) {
+      stack.push_back({*it, index});
+    }
+  }
+  return out;
+}
+
+UrdfBodies ParseUrdfFile(const std::string& path) { return ParseUrdf(ReadTextFile(path), path); }
+
+RobotModel LoadUrdfModel(const std::string& path, const std::string& name, RobotKind kind,
+                         const Isometry3& X_WB) {
+  UrdfBodies parsed = ParseUrdfFile(path);
+  try {
+    return RobotModel(name, kind, std::move(parsed.bodies), X_WB);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+}  // namespace mcsp
