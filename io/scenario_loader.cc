@@ -47,7 +47,7 @@ class Site {
 
   Site Nested(const std::string& field, int index = -1) const {
     const pb::FieldDescriptor* f = Field(field);
-    const Tree* sub = tree_ ? tree_->GetTreeForNested(f, index) : nullptr;
+    const Tree* sub = tree_ ? tree_->GetTreeForNested(f, TreeIndex(f, index)) : nullptr;
     return Site(file_, sub, f->message_type(), Name(field, index), Location(f, index));
   }
 
@@ -76,8 +76,13 @@ class Site {
   }
   pb::TextFormat::ParseLocation Location(const pb::FieldDescriptor* f, int index) const {
     if (tree_ == nullptr) return loc_;
-    const pb::TextFormat::ParseLocation l = tree_->GetLocation(f, f->is_repeated() ? index : -1);
+    const pb::TextFormat::ParseLocation l = tree_->GetLocation(f, TreeIndex(f, index));
     return l.line >= 0 ? l : loc_;
+  }
+  // The parse tree wants -1 for singular fields and a valid index for repeated ones; an error
+  // about a repeated field as a whole points at its first element.
+  static int TreeIndex(const pb::FieldDescriptor* f, int index) {
+    return f->is_repeated() ? std::max(index, 0) : -1;
   }
   std::string Name(const std::string& field, int index) const {
     std::string n = path_.empty() ? field : path_ + "." + field;

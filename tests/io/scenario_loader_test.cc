@@ -1,0 +1,177 @@
+// Scenario loading: a sound file, then one defect at a time, each reported with file:line:col
+// and the offending field.
+#include "io/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "core/contact_equations.h"
+#include "core/error.h"
+#include "io/urdf_loader.h"
+
+namespace mcsp {
+namespace {
+
+const std::string kDataDir = std::string(MCSP_SOURCE_DIR) + "/tests/data";
+
+std::string SmallText() { return ReadTextFile(kDataDir + "/small.pbtxt"); }
+
+LoadedScenario LoadText(const std::string& text) {
+  return LoadScenarioText(text, "small.pbtxt", [](const std::string& urdf) {
+    return ReadTextFile(kDataDir + "/" + urdf);
+  });
+}
+
+// The text with the first occurrence of from replaced by to.
+std::string Edit(const std::string& from, const std::string& to) {
+  std::string t = SmallText();
+  const size_t pos = t.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return t.replace(pos, from.size(), to);
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadText(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// "small.pbtxt:L:C: " with L the 1-based line of the first occurrence of needle.
+int LineOf(const std::string& text, const std::string& needle) {
+  const size_t pos = text.find(needle);
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+void ExpectLocated(const std::string& error, int line, const std::string& fragment) {
+  const std::regex located("^small\\.pbtxt:([0-9]+):([0-9]+): ");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(error, m, located)) << error;
+  EXPECT_EQ(std::stoi(m[1]), line) << error;
+  EXPECT_NE(error.find(fragment), std::string::npos) << error;
+}
+
+TEST(ScenarioLoader, LoadsTheSmallScenario) {
+  const LoadedScenario loaded = LoadScenarioFile(kDataDir + "/small.pbtxt");
+  const Scenario& sc = loaded.scenario;
+  const RobotSystem& sys = sc.system;
+  ASSERT_EQ(sys.num_robots(), 3);
+  EXPECT_EQ(sys.robot(0).kind(), RobotKind::kEnvironment);  // environment numbered first
+  EXPECT_EQ(sys.robot(2).name(), "arm");
+  EXPECT_NEAR(sys.robot(2).base_placement().translation().x(), 0.5, 0);
+  EXPECT_EQ(sys.num_surfaces(), 3);
+  EXPECT_NEAR(sys.surface(*sys.FindSurface("block/bottom")).friction, 0.8, 0);
+  // pad only touches the block: bottom-top and pad-bottom.
+  EXPECT_EQ(sys.CandidatePairs().size(), 2u);
+  ASSERT_EQ(sc.start_stance.size(), 1u);
+  const Contact& c = sc.start_stance.contacts()[0];
+  EXPECT_EQ(sys.SurfaceName(c.pair.s1), "block/bottom");
+  // Placement recovered from the start configuration: the block rests at the origin.
+  const auto res =
+      ContactEquations(sys.ComputeSurfaceFrameAt(c.pair.s1, sc.start_configuration),
+                       sys.ComputeSurfaceFrameAt(c.pair.s2, sc.start_configuration), c.placement);
+  EXPECT_LT(res.norm(), 1e-9);
+  EXPECT_NEAR(sc.start_configuration[2][0], 0.3, 0);
+  EXPECT_EQ(sc.goal.kind, Goal::Kind::kFrames);
+  EXPECT_NEAR(sc.options.epsilon, 0.02, 0);
+  EXPECT_NEAR(sc.options.time_limit_s, 600.0, 0);  // default
+  EXPECT_EQ(loaded.notes.size(), 1u);              // the skipped mesh
+}
+
+TEST(ScenarioLoader, GivenPlacementInOtherOrderIsSwapped) {
+  const std::string text =
+      Edit("start_stance { surface1: \"block/bottom\" surface2: \"floor/top\" }",
+           "start_stance { surface1: \"floor/top\" surface2: \"block/bottom\" x: 0.2 y: 0.1 "
+           "theta: 0.5 }");
+  const Scenario sc = LoadText(text).scenario;
+  const Placement p = sc.start_stance.contacts()[0].placement;
+  const Placement expected = SwappedPlacement({0.2, 0.1, 0.5});
+  EXPECT_NEAR(p.x, expected.x, 1e-12);
+  EXPECT_NEAR(p.y, expected.y, 1e-12);
+  EXPECT_NEAR(p.theta, 0.5, 1e-12);
+}
+
+TEST(ScenarioLoader, SyntaxTypoGivesFileLineColumn) {
+  const std::string text = Edit("friction: 0.8", "frction: 0.8");
+  const std::string e = ErrorOf(text);
+  ExpectLocated(e, LineOf(text, "frction"), "no field named \"frction\"");
+}
+
+TEST(ScenarioLoader, UnknownRobotNamesField) {
+  const std::string text = Edit("robot: \"block\"\n  body", "robot: \"blok\"\n  body");
+  ExpectLocated(ErrorOf(text), LineOf(text, "\"blok\""), "surface[1].robot: unknown robot 'blok'");
+}
+
+TEST(ScenarioLoader, UnknownBodyNamesField) {
+  const std::string text = Edit("body: \"tool\"", "body: \"tol\"");
+  ExpectLocated(ErrorOf(text), LineOf(text, "\"tol\""), "surface[2].body: unknown body 'tol'");
+}
+
+TEST(ScenarioLoader, NonConvexPolygon) {
+  const std::string text = Edit("vertex { x: 2 y: 2 }", "vertex { x: 0 y: 0 }");
+  ExpectLocated(ErrorOf(text), LineOf(text, "vertex"), "not strictly convex");
+}
+
+TEST(ScenarioLoader, NonPlanarPolygon) {
+  const std::string text =
+      Edit("point { x: 0.1 y: 0.1 z: -0.1 }", "point { x: 0.1 y: 0.1 z: -0.05 }");
+  ExpectLocated(ErrorOf(text), LineOf(text, "point"), "not planar");
+}
+
+TEST(ScenarioLoader, NegativeFriction) {
+  const std::string text = Edit("friction: 0.8", "friction: -0.8");
+  ExpectLocated(ErrorOf(text), LineOf(text, "friction"),
+                "surface[1].friction: friction coefficient mu must be >= 0");
+}
+
+TEST(ScenarioLoader, DuplicateSurfacePair) {
+  const std::string dup =
+      "start_stance { surface1: \"block/bottom\" surface2: \"floor/top\" }\n"
+      "start_stance { surface1: \"floor/top\" surface2: \"block/bottom\" }";
+  const std::string text =
+      Edit("start_stance { surface1: \"block/bottom\" surface2: \"floor/top\" }", dup);
+  ExpectLocated(ErrorOf(text), LineOf(text, "start_stance") + 1,
+                "start_stance[1]: duplicate surface pair");
+}
+
+TEST(ScenarioLoader, UnknownSurfaceInContact) {
+  const std::string text = Edit("surface2: \"floor/top\"", "surface2: \"floor/tpo\"");
+  ExpectLocated(ErrorOf(text), LineOf(text, "floor/tpo"), "unknown surface 'floor/tpo'");
+}
+
+TEST(ScenarioLoader, UnknownJointInConfiguration) {
+  const std::string text = Edit("name: \"shoulder\"", "name: \"shoulda\"");
+  ExpectLocated(ErrorOf(text), LineOf(text, "shoulda"), "no moving joint 'shoulda'");
+}
+
+TEST(ScenarioLoader, MissingGoal) {
+  std::string text = SmallText();
+  text = text.substr(0, text.find("goal {"));
+  EXPECT_NE(ErrorOf(text).find("needs a goal"), std::string::npos);
+}
+
+TEST(ScenarioLoader, BadUrdfNamesScenarioFieldAndUrdf) {
+  const std::string text = Edit("urdf: \"two_link.urdf\"", "urdf: \"no_limit.urdf\"");
+  const std::string e = ErrorOf(text);
+  ExpectLocated(e, LineOf(text, "no_limit.urdf"), "robot[2].urdf");
+  EXPECT_NE(e.find("no_limit.urdf:"), std::string::npos) << e;
+  EXPECT_NE(e.find("shoulder"), std::string::npos) << e;
+}
+
+TEST(ScenarioLoader, EnvironmentEnvironmentContactRejected) {
+  const std::string text = Edit("surface1: \"block/bottom\"", "surface1: \"floor/top\"");
+  EXPECT_NE(ErrorOf(text).find("cannot form a contact"), std::string::npos);
+}
+
+TEST(ScenarioLoader, BadPlannerOption) {
+  const std::string text = Edit("epsilon: 0.02", "epsilon: -1");
+  ExpectLocated(ErrorOf(text), LineOf(text, "epsilon"),
+                "planner.epsilon: must be a positive number");
+}
+
+}  // namespace
+}  // namespace mcsp
