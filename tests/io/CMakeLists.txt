@@ -1,3 +1,7 @@
 mcsp_add_test(io_test
   SOURCES urdf_loader_test.cc scenario_loader_test.cc
   DEPS mcsp::io)
+
+add_test(NAME mcsp_check_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.sh $<TARGET_FILE:mcsp-check>
+                 ${PROJECT_SOURCE_DIR}/scenarios/biped_flat.pbtxt)
