@@ -1,5 +1,7 @@
 #include "core/kinematics.h"
 
+#include <algorithm>
+
 #include "core/configuration.h"
 #include "core/error.h"
 
@@ -136,6 +138,80 @@ void AddWrenchGeneralizedForces(const RobotModel& model, const RobotData& data, 
                             (*tau)[v] += a.dot(f);
                           }
                         });
+}
+
+void AddWrenchGeneralizedForcesDerivative(const RobotModel& model, const RobotData& data, int body,
+                                          const Vector3& p_BQ, const Wrench& w,
+                                          Eigen::MatrixXd* D) {
+  CheckData(model, data);
+  MCSP_THROW_UNLESS(D->rows() == model.nv() && D->cols() == model.nv(),
+                    "generalized force derivative has the wrong size");
+  const Vector3 p = data.X_WB[static_cast<size_t>(body)] * p_BQ;
+  const Vector3 f = w.head<3>();
+  const Vector3 m = w.tail<3>();
+  // The moving joints between the root and the body, root first: a chain, so an earlier entry
+  // is an ancestor of a later one.
+  struct PathJoint {
+    int v;
+    Vector3 a, o;
+    JointType type;
+  };
+  PathJoint path[64];
+  int n = 0;
+  ForEachMovingAncestor(model, data, body,
+                        [&](int v, const Vector3& a, const Vector3& o, JointType type) {
+                          MCSP_THROW_UNLESS(n < 64, "kinematic chain deeper than 64 joints");
+                          path[n++] = PathJoint{v, a, o, type};
+                        });
+  std::reverse(path, path + n);
+  // Motion of the point Q caused by a unit step of path joint i.
+  auto point_motion = [&](const PathJoint& i) {
+    return i.type == JointType::kRevolute ? Vector3(i.a.cross(p - i.o)) : i.a;
+  };
+  // Joint rows.
+  for (int jj = 0; jj < n; ++jj) {
+    const PathJoint& j = path[jj];
+    const Vector3 lever = p - j.o;
+    const Vector3 load = m + lever.cross(f);  // moment about o_j
+    // A rotation e about any point turns a_j and the lever together (free-flyer angular and
+    // revolute ancestors, j itself included).
+    auto turned = [&](const Vector3& e) {
+      if (j.type == JointType::kRevolute)
+        return e.cross(j.a).dot(load) + j.a.dot(e.cross(lever).cross(f));
+      return e.cross(j.a).dot(f);
+    };
+    if (HasFreeFlyer(model.kind())) {
+      for (int k = 0; k < 3; ++k) (*D)(j.v, 3 + k) += turned(Vector3::Unit(k));
+    }
+    for (int ii = 0; ii < n; ++ii) {
+      const PathJoint& i = path[ii];
+      if (ii <= jj) {
+        if (i.type == JointType::kRevolute) (*D)(j.v, i.v) += turned(i.a);
+      } else if (j.type == JointType::kRevolute) {
+        // A descendant joint moves only the point.
+        (*D)(j.v, i.v) += j.a.dot(point_motion(i).cross(f));
+      }
+    }
+  }
+  // Free-flyer rows: force f (constant) and moment m + (p - p0) x f about the root origin.
+  if (HasFreeFlyer(model.kind())) {
+    const Vector3 r = p - data.X_WB[0].translation();
+    for (int k = 0; k < 3; ++k) D->block<3, 1>(3, 3 + k) += Vector3::Unit(k).cross(r).cross(f);
+    for (int ii = 0; ii < n; ++ii) D->block<3, 1>(3, path[ii].v) += point_motion(path[ii]).cross(f);
+  }
+}
+
+Eigen::MatrixXd GravityGeneralizedForcesDerivative(const RobotModel& model, const RobotData& data,
+                                                   const Vector3& gravity) {
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(model.nv(), model.nv());
+  for (int i = 0; i < model.num_bodies(); ++i) {
+    const Body& b = model.body(i);
+    if (b.mass == 0.0) continue;
+    Wrench w;
+    w << -b.mass * gravity, Vector3::Zero();
+    AddWrenchGeneralizedForcesDerivative(model, data, i, b.com, w, &D);
+  }
+  return D;
 }
 
 }  // namespace mcsp

@@ -42,4 +42,14 @@ Eigen::VectorXd GravityGeneralizedForces(const RobotModel& model, const RobotDat
 void AddWrenchGeneralizedForces(const RobotModel& model, const RobotData& data, int body,
                                 const Vector3& p_BQ, const Wrench& w, Eigen::VectorXd* tau);
 
+// D += d(J(q)^T w)/dv for a wrench w fixed in world axes, applied at the point Q (p_BQ on body
+// b): the second-order term the torque and equilibrium constraints need. D must be nv x nv;
+// row i is generalized force i, column k the tangent direction k.
+void AddWrenchGeneralizedForcesDerivative(const RobotModel& model, const RobotData& data, int body,
+                                          const Vector3& p_BQ, const Wrench& w, Eigen::MatrixXd* D);
+
+// dg(q)/dv, nv x nv.
+Eigen::MatrixXd GravityGeneralizedForcesDerivative(const RobotModel& model, const RobotData& data,
+                                                   const Vector3& gravity = kStandardGravity);
+
 }  // namespace mcsp

@@ -226,6 +226,52 @@ TEST_P(JacobianTest, TangentMapGivesCoordinateJacobian) {
   }
 }
 
+TEST_P(JacobianTest, WrenchGeneralizedForceDerivativeMatchesFiniteDifferences) {
+  const RobotModel m = Model();
+  std::mt19937 rng(13 + GetParam());
+  RobotData d = m.MakeData(), dp = m.MakeData(), dm = m.MakeData();
+  const Vector3 p_BQ(0.04, -0.06, 0.09);
+  Wrench w;
+  w << 2.0, -4.0, 9.0, 0.7, 0.3, -0.5;
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(m, &rng);
+    ForwardKinematics(m, q, &d);
+    for (int b = 0; b < m.num_bodies(); ++b) {
+      Eigen::MatrixXd D = Eigen::MatrixXd::Zero(m.nv(), m.nv());
+      AddWrenchGeneralizedForcesDerivative(m, d, b, p_BQ, w, &D);
+      Eigen::MatrixXd Dfd(m.nv(), m.nv());
+      for (int i = 0; i < m.nv(); ++i) {
+        ForwardKinematics(m, Step(m, q, i, kStep), &dp);
+        ForwardKinematics(m, Step(m, q, i, -kStep), &dm);
+        Eigen::VectorXd tp = Eigen::VectorXd::Zero(m.nv()), tm = tp;
+        AddWrenchGeneralizedForces(m, dp, b, p_BQ, w, &tp);
+        AddWrenchGeneralizedForces(m, dm, b, p_BQ, w, &tm);
+        Dfd.col(i) = (tp - tm) / (2 * kStep);
+      }
+      EXPECT_LT(RelError(D, Dfd), kRelTol) << "body " << m.body(b).name << " trial " << trial;
+    }
+  }
+}
+
+TEST_P(JacobianTest, GravityDerivativeMatchesFiniteDifferences) {
+  const RobotModel m = Model();
+  std::mt19937 rng(17 + GetParam());
+  RobotData d = m.MakeData(), dp = m.MakeData(), dm = m.MakeData();
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(m, &rng);
+    ForwardKinematics(m, q, &d);
+    const Eigen::MatrixXd D = GravityGeneralizedForcesDerivative(m, d);
+    Eigen::MatrixXd Dfd(m.nv(), m.nv());
+    for (int i = 0; i < m.nv(); ++i) {
+      ForwardKinematics(m, Step(m, q, i, kStep), &dp);
+      ForwardKinematics(m, Step(m, q, i, -kStep), &dm);
+      Dfd.col(i) =
+          (GravityGeneralizedForces(m, dp) - GravityGeneralizedForces(m, dm)) / (2 * kStep);
+    }
+    EXPECT_LT(RelError(D, Dfd), kRelTol) << "trial " << trial;
+  }
+}
+
 std::string KindName(const ::testing::TestParamInfo<int>& info) {
   static const char* const kNames[] = {"FreeBase", "FixedBase", "RigidObject"};
   return kNames[info.param];
