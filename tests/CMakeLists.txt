@@ -1,2 +1,4 @@
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(scenarios)
+add_subdirectory(solver)

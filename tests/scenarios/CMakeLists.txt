@@ -1,0 +1,4 @@
+mcsp_add_test(models_test SOURCES models_test.cc DEPS mcsp::io)
+
+add_test(NAME models_reproducible_and_check_urdf
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/models_reproducible_test.sh ${PROJECT_SOURCE_DIR})
