@@ -19,6 +19,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(Protobuf REQUIRED)  # CMake's FindProtobuf: CONFIG mode fails on Debian 12
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(fcl 0.7 REQUIRED)
 
 set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -27,6 +29,8 @@ include(cmake/mcsp_test.cmake)
 add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(solver)
+add_subdirectory(bench)
 
 if(MCSP_BUILD_TESTS)
   enable_testing()

@@ -4,13 +4,16 @@ add_library(mcsp_core STATIC
   adjacency.cc
   configuration.cc
   contact.cc
+  contact_component.cc
   contact_equations.cc
+  contact_patch.cc
   kinematics.cc
   robot_kind.cc
   robot_model.cc
   robot_system.cc
   stance.cc
   surface.cc
+  validator.cc
 )
 add_library(mcsp::core ALIAS mcsp_core)
 target_include_directories(mcsp_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,6 @@
+# Benchmarks: Google Benchmark micro-benchmarks of posture solves.
+find_package(benchmark REQUIRED)
+add_executable(mcsp-bench-solver solver_bench.cc)
+target_link_libraries(mcsp-bench-solver PRIVATE mcsp::solver mcsp::io benchmark::benchmark)
+target_compile_definitions(mcsp-bench-solver PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(mcsp-bench-solver PRIVATE ${MCSP_WARNINGS})

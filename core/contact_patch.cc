@@ -1,0 +1,92 @@
+#include "core/contact_patch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mcsp {
+namespace {
+
+double PolygonArea(const std::vector<Eigen::Vector2d>& p) {
+  double a = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector2d& u = p[i];
+    const Eigen::Vector2d& v = p[(i + 1) % p.size()];
+    a += u.x() * v.y() - u.y() * v.x();
+  }
+  return 0.5 * a;
+}
+
+// Smaller polygon bears; s1 on a tie, so the choice is deterministic.
+bool BearerIsS1(const RobotSystem& system, const SurfacePair& pair) {
+  return PolygonArea(system.surface(pair.s1).polygon) <=
+         PolygonArea(system.surface(pair.s2).polygon);
+}
+
+}  // namespace
+
+BearerVerticesOnOther ComputeBearerVerticesOnOther(const RobotSystem& system,
+                                                   const SurfacePair& pair, const Placement& p) {
+  const bool s1_bears = BearerIsS1(system, pair);
+  const Surface& bearer = system.surface(s1_bears ? pair.s1 : pair.s2);
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  // Placement of the bearer on the other surface, and its derivative by (x, y, theta).
+  Eigen::Vector3d q(p.x, p.y, p.theta);
+  Eigen::Matrix3d dq = Eigen::Matrix3d::Identity();
+  if (!s1_bears) {
+    const Placement sw = SwappedPlacement(p);
+    q << sw.x, sw.y, sw.theta;
+    dq << -c, -s, -(-p.x * s + p.y * c),  //
+        -s, c, -(p.x * c + p.y * s),      //
+        0, 0, 1;
+  }
+  BearerVerticesOnOther out;
+  for (const Eigen::Vector2d& v : bearer.polygon) {
+    // o_b = o_o + x x_o + y y_o, x_b = c x_o + s y_o, y_b = s x_o - c y_o (equations (2)-(4)).
+    out.points.emplace_back(q[0] + c * v.x() + s * v.y(), q[1] + s * v.x() - c * v.y());
+    Eigen::Matrix<double, 2, 3> d_q;
+    d_q << 1, 0, -s * v.x() + c * v.y(),  //
+        0, 1, c * v.x() + s * v.y();
+    out.d_placement.push_back(d_q * dq);
+  }
+  return out;
+}
+
+ContactPatch MakeContactPatch(const RobotSystem& system, const Contact& contact) {
+  const SurfacePair& pair = contact.pair;
+  const bool s1_bears = BearerIsS1(system, pair);
+  ContactPatch patch;
+  patch.bearer = s1_bears ? pair.s1 : pair.s2;
+  patch.other = s1_bears ? pair.s2 : pair.s1;
+  const Surface& b = system.surface(patch.bearer);
+  const Surface& o = system.surface(patch.other);
+  patch.type = (b.type == ContactType::kBilateral || o.type == ContactType::kBilateral)
+                   ? ContactType::kBilateral
+                   : ContactType::kUnilateral;
+  patch.friction = std::min(b.friction, o.friction);
+  const BearerVerticesOnOther on_other =
+      ComputeBearerVerticesOnOther(system, pair, contact.placement);
+  for (size_t i = 0; i < b.polygon.size(); ++i) {
+    patch.p_bearer.push_back(b.X_BS * Vector3(b.polygon[i].x(), b.polygon[i].y(), 0.0));
+    patch.p_other.push_back(o.X_BS * Vector3(on_other.points[i].x(), on_other.points[i].y(), 0.0));
+  }
+  patch.origin_bearer = b.X_BS.translation();
+  const Placement bp = s1_bears ? contact.placement : SwappedPlacement(contact.placement);
+  patch.origin_other = o.X_BS * Vector3(bp.x, bp.y, 0.0);
+  return patch;
+}
+
+std::vector<double> PolygonInclusionMargins(const std::vector<Eigen::Vector2d>& polygon,
+                                            const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> out;
+  for (const Eigen::Vector2d& p : points) {
+    for (size_t i = 0; i < polygon.size(); ++i) {
+      const Eigen::Vector2d a = polygon[i];
+      const Eigen::Vector2d e = polygon[(i + 1) % polygon.size()] - a;
+      const Eigen::Vector2d d = p - a;
+      out.push_back((e.x() * d.y() - e.y() * d.x()) / e.norm());
+    }
+  }
+  return out;
+}
+
+}  // namespace mcsp

@@ -1,0 +1,153 @@
+#include "core/validator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/contact_equations.h"
+#include "core/error.h"
+
+namespace mcsp {
+namespace {
+
+void Fail(ValidationReport* r, const std::string& what, double value, double tol) {
+  std::ostringstream s;
+  s << what << ": " << value << " (tolerance " << tol << ")";
+  r->failures.push_back(s.str());
+  r->ok = false;
+}
+
+bool Checked(const ValidationInput& in, int robot) {
+  return in.robots.empty() ||
+         std::find(in.robots.begin(), in.robots.end(), robot) != in.robots.end();
+}
+
+}  // namespace
+
+ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
+                          const ValidationTolerances& tol) {
+  MCSP_THROW_UNLESS(in.geometry && in.forces && in.contact_forces && in.q,
+                    "validator input is incomplete");
+  MCSP_THROW_UNLESS(in.contact_forces->size() == in.forces->size(),
+                    "one ContactForce per force-bearing contact is needed");
+  const SystemConfiguration& q = *in.q;
+  MCSP_THROW_UNLESS(static_cast<int>(q.size()) == system.num_robots(),
+                    "configuration has the wrong number of robots");
+  ValidationReport rep;
+  std::vector<RobotData> data;
+  for (int r = 0; r < system.num_robots(); ++r) {
+    data.push_back(system.robot(r).MakeData());
+    ForwardKinematics(system.robot(r), q[static_cast<size_t>(r)], &data.back());
+  }
+  auto frame = [&](int s) {
+    const Surface& surf = system.surface(s);
+    return ComputeSurfaceFrame(
+        data[static_cast<size_t>(surf.robot)].X_WB[static_cast<size_t>(surf.body)], surf);
+  };
+
+  // Geometry: contact equations (1)-(4) and polygon inclusion.
+  for (const Contact& c : in.geometry->contacts()) {
+    if (!Checked(in, c.pair.r1) && !Checked(in, c.pair.r2)) continue;
+    const double res = ContactEquations(frame(c.pair.s1), frame(c.pair.s2), c.placement).norm();
+    rep.max_contact_residual = std::max(rep.max_contact_residual, res);
+    if (res > tol.contact)
+      Fail(&rep, "contact " + system.PairName(c.pair) + " residual", res, tol.contact);
+    const ContactPatch patch = MakeContactPatch(system, c);
+    const auto on_other = ComputeBearerVerticesOnOther(system, c.pair, c.placement);
+    for (double m : PolygonInclusionMargins(system.surface(patch.other).polygon, on_other.points)) {
+      rep.max_inclusion_violation = std::max(rep.max_inclusion_violation, -m);
+      if (-m > tol.inclusion) {
+        Fail(&rep, "contact " + system.PairName(c.pair) + " polygon outside by", -m, tol.inclusion);
+        break;
+      }
+    }
+  }
+
+  // Generalized forces of every robot: tau = g(q) - sum J^T w.
+  std::vector<Eigen::VectorXd> tau;
+  for (int r = 0; r < system.num_robots(); ++r) {
+    const RobotModel& m = system.robot(r);
+    tau.push_back(m.nv() > 0 && m.total_mass() > 0
+                      ? GravityGeneralizedForces(m, data[static_cast<size_t>(r)])
+                      : Eigen::VectorXd::Zero(m.nv()));
+  }
+  auto apply = [&](int s, const Vector3& p_B, const Wrench& w) {
+    const Surface& surf = system.surface(s);
+    const RobotModel& m = system.robot(surf.robot);
+    if (m.nv() == 0) return;
+    Eigen::VectorXd jtw = Eigen::VectorXd::Zero(m.nv());
+    AddWrenchGeneralizedForces(m, data[static_cast<size_t>(surf.robot)], surf.body, p_B, w, &jtw);
+    tau[static_cast<size_t>(surf.robot)] -= jtw;
+  };
+  for (size_t k = 0; k < in.forces->size(); ++k) {
+    const Contact& c = in.forces->contacts()[k];
+    const ContactForce& f = (*in.contact_forces)[k];
+    const ContactPatch patch = MakeContactPatch(system, c);
+    if (patch.type == ContactType::kBilateral) {
+      apply(patch.bearer, patch.origin_bearer, f.wrench);
+      apply(patch.other, patch.origin_other, -f.wrench);
+      continue;
+    }
+    MCSP_THROW_UNLESS(
+        f.vertex_forces.size() == patch.p_bearer.size(),
+        "contact " + system.PairName(c.pair) + ": one force per polygon vertex needed");
+    const SurfaceFrame fb = frame(patch.bearer);
+    for (size_t v = 0; v < f.vertex_forces.size(); ++v) {
+      const Vector3& fv = f.vertex_forces[v];
+      Wrench w;
+      w << fv, Vector3::Zero();
+      apply(patch.bearer, patch.p_bearer[v], w);
+      apply(patch.other, patch.p_other[v], -w);
+      // Coulomb: the force pushes into the bearer (along its inward z) within the cone.
+      const double fn = fv.dot(fb.z);
+      const double ft = (fv - fn * fb.z).norm();
+      const double viol = std::max(-fn, ft - patch.friction * fn);
+      rep.max_friction_violation = std::max(rep.max_friction_violation, viol);
+      if (viol > tol.friction)
+        Fail(&rep,
+             "contact " + system.PairName(c.pair) + " vertex " + std::to_string(v) +
+                 " outside the friction cone by",
+             viol, tol.friction);
+    }
+  }
+
+  for (int r = 0; r < system.num_robots(); ++r) {
+    if (!Checked(in, r)) continue;
+    const RobotModel& m = system.robot(r);
+    const Eigen::VectorXd& t = tau[static_cast<size_t>(r)];
+    if (HasFreeFlyer(m.kind())) {
+      const double res = t.head<6>().lpNorm<Eigen::Infinity>();
+      rep.max_equilibrium_residual = std::max(rep.max_equilibrium_residual, res);
+      if (res > tol.equilibrium)
+        Fail(&rep, "robot " + m.name() + " equilibrium residual", res, tol.equilibrium);
+    }
+    for (int b : m.moving_joint_bodies()) {
+      const Joint& j = m.body(b).joint;
+      const double qj = q[static_cast<size_t>(r)][j.q_index];
+      const double lim = std::max(j.limits.lower - qj, qj - j.limits.upper);
+      rep.max_joint_limit_violation = std::max(rep.max_joint_limit_violation, lim);
+      if (lim > tol.joint_limit)
+        Fail(&rep, "joint " + m.name() + "/" + j.name + " beyond its limit by", lim,
+             tol.joint_limit);
+      const double over = std::abs(t[j.v_index]) - j.limits.effort;
+      rep.max_torque_violation = std::max(rep.max_torque_violation, over);
+      if (over > tol.torque)
+        Fail(&rep, "joint " + m.name() + "/" + j.name + " torque over its limit by", over,
+             tol.torque);
+    }
+  }
+
+  rep.min_distance = std::numeric_limits<double>::infinity();
+  if (in.collisions) {
+    std::string pair;
+    rep.min_distance = in.collisions->MinimumDistance(q, *in.geometry, &pair);
+    if (rep.min_distance < in.collision_margin - tol.collision) {
+      Fail(&rep, "collision " + pair + ": distance", rep.min_distance,
+           in.collision_margin - tol.collision);
+    }
+  }
+  return rep;
+}
+
+}  // namespace mcsp

@@ -1,0 +1,18 @@
+# mcsp::solver — inverse stance problems (Ipopt), collision distances (FCL). Never sees DDS.
+add_library(mcsp_solver STATIC
+  collision_model.cc
+  constraint_term.cc
+  contact_constraint.cc
+  friction_constraint.cc
+  internal/ipopt_adapter.cc
+  inverse_stance_problem.cc
+  inverse_stance_solver.cc
+  nlp_point.cc
+  polygon_inclusion_constraint.cc
+  posture_cost.cc
+  static_equilibrium_constraint.cc
+  unit_quaternion_constraint.cc
+)
+add_library(mcsp::solver ALIAS mcsp_solver)
+target_link_libraries(mcsp_solver PUBLIC mcsp::core PRIVATE fcl PkgConfig::IPOPT)
+target_compile_options(mcsp_solver PRIVATE ${MCSP_WARNINGS})

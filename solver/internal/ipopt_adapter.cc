@@ -1,0 +1,159 @@
+#include "solver/internal/ipopt_adapter.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include "core/error.h"
+
+namespace mcsp::internal {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class StanceTnlp : public Ipopt::TNLP {
+ public:
+  explicit StanceTnlp(InverseStanceProblem* p) : p_(p) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = p_->num_variables();
+    m = p_->num_constraints();
+    p_->JacobianStructure(&rows_, &cols_);
+    nnz_jac_g = static_cast<Index>(rows_.size());
+    nnz_h_lag = 0;  // limited-memory Hessian
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    Eigen::VectorXd lo, hi;
+    p_->VariableBounds(&lo, &hi);
+    Eigen::Map<Eigen::VectorXd>(x_l, n) = lo;
+    Eigen::Map<Eigen::VectorXd>(x_u, n) = hi;
+    p_->ConstraintBounds(&lo, &hi);
+    Eigen::Map<Eigen::VectorXd>(g_l, m) = lo;
+    Eigen::Map<Eigen::VectorXd>(g_u, m) = hi;
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    Eigen::Map<Eigen::VectorXd>(x, n) = p_->InitialPoint();
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& obj) override {
+    obj = p_->Cost(Eigen::Map<const Eigen::VectorXd>(x, n));
+    return std::isfinite(obj);
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    Eigen::Map<Eigen::VectorXd> g(grad, n);
+    p_->CostGradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
+    return g.allFinite();
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    Eigen::Map<Eigen::VectorXd> gm(g, m);
+    p_->Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), gm);
+    return gm.allFinite();
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
+                  Number* values) override {
+    if (values == nullptr) {
+      for (Index k = 0; k < nele; ++k) {
+        iRow[k] = rows_[static_cast<size_t>(k)];
+        jCol[k] = cols_[static_cast<size_t>(k)];
+      }
+      return true;
+    }
+    p_->JacobianValues(Eigen::Map<const Eigen::VectorXd>(x, n), values);
+    return Eigen::Map<Eigen::VectorXd>(values, nele).allFinite();
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number obj,
+                         const Ipopt::IpoptData* data, Ipopt::IpoptCalculatedQuantities*) override {
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    cost_ = obj;
+    iterations_ = data ? data->iter_count() : 0;
+  }
+
+  Eigen::VectorXd x_;
+  double cost_ = 0.0;
+  int iterations_ = 0;
+
+ private:
+  InverseStanceProblem* p_;
+  std::vector<int> rows_, cols_;
+};
+
+InverseStanceStatus Map(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level:
+      return InverseStanceStatus::kSolved;
+    case Ipopt::Infeasible_Problem_Detected:
+      return InverseStanceStatus::kInfeasible;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return InverseStanceStatus::kIterationLimit;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return InverseStanceStatus::kTimeLimit;
+    default:
+      return InverseStanceStatus::kNumericalTrouble;
+  }
+}
+
+}  // namespace
+
+struct IpoptRunner::Impl {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+};
+
+IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->app = IpoptApplicationFactory();
+  Ipopt::IpoptApplication& app = *impl_->app;
+  app.Options()->SetIntegerValue("print_level", 0);
+  app.Options()->SetStringValue("sb", "yes");
+  // First derivatives are analytic; second derivatives are approximated (L-BFGS).
+  app.Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app.Options()->SetIntegerValue("limited_memory_max_history", 10);
+  app.Options()->SetStringValue("linear_solver", "mumps");
+  app.Options()->SetStringValue("mu_strategy", "adaptive");
+  app.Options()->SetNumericValue("tol", options.tolerance);
+  app.Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+  app.Options()->SetNumericValue("acceptable_tol", 1e-4);
+  app.Options()->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
+  app.Options()->SetIntegerValue("acceptable_iter", 10);
+  app.Options()->SetIntegerValue("max_iter", options.max_iterations);
+  app.Options()->SetNumericValue("max_cpu_time", options.max_cpu_time_s);
+  // The warm start is usually close to the answer: do not push it far from the bounds.
+  app.Options()->SetNumericValue("bound_push", 1e-6);
+  app.Options()->SetNumericValue("bound_frac", 1e-6);
+  const Ipopt::ApplicationReturnStatus init = app.Initialize();
+  MCSP_THROW_UNLESS(init == Ipopt::Solve_Succeeded, "Ipopt failed to initialise");
+}
+
+IpoptRunner::~IpoptRunner() = default;
+
+IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
+  Ipopt::SmartPtr<StanceTnlp> tnlp = new StanceTnlp(problem);
+  const Ipopt::ApplicationReturnStatus s = impl_->app->OptimizeTNLP(tnlp);
+  IpoptOutcome out;
+  out.status = static_cast<int>(s);
+  out.mapped = Map(s);
+  out.x = tnlp->x_.size() ? tnlp->x_ : problem->InitialPoint();
+  out.cost = tnlp->cost_;
+  out.iterations = tnlp->iterations_;
+  if (Ipopt::IsValid(impl_->app->Statistics())) {
+    out.iterations = impl_->app->Statistics()->IterationCount();
+  }
+  return out;
+}
+
+}  // namespace mcsp::internal

@@ -1,0 +1,60 @@
+// The paper's FindBestConfig queries (section III-B) as data: what to solve, and what came out.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/contact_patch.h"
+#include "core/robot_system.h"
+#include "core/scenario.h"
+#include "core/stance.h"
+
+namespace mcsp {
+
+enum class QueryType {
+  kType1,  // F_sigma: a configuration realising sigma (the start)
+  kType2,  // Q_sigma ∩ F_sigma': sigma's geometry, equilibrium without the removed contact
+  kType3,  // F_sigma ∩ Q_{sigma ∪ {c}}: the new contact closed (placement free), no force on it
+};
+
+struct InverseStanceQuery {
+  QueryType type = QueryType::kType1;
+  Stance stance;        // sigma
+  SurfacePair removed;  // type 2: the contact of sigma that stops carrying force
+  SurfacePair added;    // type 3: the surface pair of the new contact
+  // Robots whose configuration the solver may change (a contact component, see
+  // core/contact_component.h); every other robot stays at warm_start and is an obstacle.
+  std::vector<int> component;
+  SystemConfiguration warm_start;  // the parent configuration, every robot
+  SystemConfiguration goal;        // q_goal: a goal configuration or a guide milestone
+  CostWeights weights;
+};
+
+enum class InverseStanceStatus {
+  kSolved,
+  kInfeasible,  // Ipopt found the constraints locally infeasible
+  kIterationLimit,
+  kTimeLimit,
+  kNumericalTrouble,  // restoration failure, NaN, or any other Ipopt failure
+  kInvalid,           // converged, but the validator rejected the result
+};
+const char* ToString(InverseStanceStatus s);
+
+struct InverseStanceResult {
+  InverseStanceStatus status = InverseStanceStatus::kNumericalTrouble;
+  bool solved() const { return status == InverseStanceStatus::kSolved; }
+  SystemConfiguration q;
+  // The geometric stance realised by q (type 3: sigma with the new contact and its placement)
+  // and the force-bearing stance with its forces, aligned.
+  Stance geometry;
+  Stance force_stance;
+  std::vector<ContactForce> forces;
+  Placement added_placement;  // type 3
+  double cost = 0.0;
+  int iterations = 0;
+  int ipopt_status = 0;  // raw Ipopt ApplicationReturnStatus
+  double solve_time_s = 0.0;
+  std::string message;
+};
+
+}  // namespace mcsp

@@ -1,0 +1,34 @@
+// The paper's objective (section III-B):
+//   obj(q) = (q - q_goal)^T A (q - q_goal) + |o_s1(q) - o_s1(q_goal)|^2 B1 + (same for s2)
+// with A diagonal (joint, base position and base orientation weights from the scenario), the
+// surface terms for the contact a type 3 query adds, plus a small force regularisation that
+// picks one force distribution among the many that balance the system.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/scenario.h"
+#include "solver/nlp_point.h"
+
+namespace mcsp {
+
+class PostureCost {
+ public:
+  // goal: q_goal of every robot. added: the pair of a type 3 query, or s1 = -1.
+  PostureCost(const RobotSystem& system, const NlpLayout& layout, const SystemConfiguration& goal,
+              const CostWeights& weights, const SurfacePair& added, double force_regularization);
+  double Value(const NlpPoint& at) const;
+  void Gradient(const NlpPoint& at, Eigen::Ref<Eigen::VectorXd> grad) const;
+
+ private:
+  const RobotSystem& system_;
+  const NlpLayout& layout_;
+  Eigen::VectorXd target_;  // per variable, where the quadratic term pulls
+  Eigen::VectorXd weight_;  // per variable
+  // Surface terms: surface, its origin at q_goal.
+  std::vector<std::pair<int, Vector3>> surfaces_;
+  double surface_weight_;
+};
+
+}  // namespace mcsp

@@ -1,0 +1,34 @@
+// Options of the inverse stance solver. Every field has a default that works on the paper's
+// scenarios; Ipopt's own options are set in one place, internal/ipopt_adapter.cc, from these.
+#pragma once
+
+namespace mcsp {
+
+// Coulomb friction at each polygon vertex.
+enum class FrictionCone {
+  // The 4-sided pyramid |f.x| <= mu' f.z, |f.y| <= mu' f.z inscribed in the cone, mu' = mu / sqrt
+  // 2:
+  // linear in the force for a given frame, and conservative.
+  kInscribedPyramid4,
+  // The exact cone mu^2 (f.z)^2 >= (f.x)^2 + (f.y)^2, f.z >= 0.
+  kQuadratic,
+};
+
+enum class CollisionAvoidance { kEnforced, kIgnored };
+
+struct SolverOptions {
+  FrictionCone friction_cone = FrictionCone::kInscribedPyramid4;
+  CollisionAvoidance collisions = CollisionAvoidance::kEnforced;
+  double collision_margin = 0.005;     // m, required distance between bodies
+  double collision_activation = 0.10;  // m: pairs closer than this at the warm start are
+                                       // constrained; the rest are re-checked after the solve
+  int collision_rounds = 3;            // re-solves that add pairs found too close
+  double force_regularization = 1e-6;  // N^-2: picks one force distribution among many
+  double bilateral_bound = 2000.0;     // N and N m per wrench component of a grasp
+  int max_iterations = 300;
+  double tolerance = 1e-6;
+  double constraint_tolerance = 1e-7;
+  double max_cpu_time_s = 10.0;
+};
+
+}  // namespace mcsp

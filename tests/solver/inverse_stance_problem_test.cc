@@ -1,0 +1,120 @@
+// The assembled inverse stance NLP: every constraint row and the cost gradient against central
+// finite differences, for the three query types, at points off the constraint manifold.
+#include "solver/inverse_stance_problem.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/contact_component.h"
+#include "core/error.h"
+#include "io/scenario_loader.h"
+
+namespace mcsp {
+namespace {
+
+Scenario LoadBiped() {
+  return LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt").scenario;
+}
+
+InverseStanceQuery BaseQuery(const Scenario& sc) {
+  InverseStanceQuery q;
+  q.stance = sc.start_stance;
+  q.warm_start = sc.start_configuration;
+  q.goal = sc.goal.configuration;
+  q.weights = sc.options.weights;
+  q.weights.surface_position = 10.0;
+  q.weights.base_orientation = 0.5;
+  q.component = {1};
+  return q;
+}
+
+// Perturbed point with non-zero forces, so that every term has non-trivial derivatives.
+Eigen::VectorXd RandomPoint(const InverseStanceProblem& p, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x = p.InitialPoint();
+  for (int i = 0; i < x.size(); ++i) x[i] += 0.05 * u(*rng);
+  for (const ForceBlock& b : p.layout().forces) {
+    for (int i = 0; i < b.size; ++i) x[b.offset + i] = 50.0 * u(*rng);
+  }
+  return x;
+}
+
+void CheckDerivatives(InverseStanceProblem* p, const Eigen::VectorXd& x) {
+  const double h = 1e-6;
+  const Eigen::MatrixXd J = p->DenseJacobian(x);
+  Eigen::VectorXd grad(p->num_variables());
+  p->CostGradient(x, grad);
+  Eigen::MatrixXd Jfd(p->num_constraints(), p->num_variables());
+  Eigen::VectorXd gfd(p->num_variables());
+  Eigen::VectorXd gp(p->num_constraints()), gm(p->num_constraints());
+  for (int i = 0; i < p->num_variables(); ++i) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    p->Constraints(xp, gp);
+    p->Constraints(xm, gm);
+    Jfd.col(i) = (gp - gm) / (2 * h);
+    gfd[i] = (p->Cost(xp) - p->Cost(xm)) / (2 * h);
+  }
+  for (int r = 0; r < p->num_constraints(); ++r) {
+    const double err = (J.row(r) - Jfd.row(r)).norm() / std::max(1.0, Jfd.row(r).norm());
+    EXPECT_LT(err, 1e-6) << "row " << r << " (" << p->RowName(r) << ")";
+  }
+  EXPECT_LT((grad - gfd).norm() / std::max(1.0, gfd.norm()), 1e-6);
+}
+
+TEST(InverseStanceProblem, Type1DerivativesMatchFiniteDifferences) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = BaseQuery(sc);
+  q.type = QueryType::kType1;
+  InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
+  std::mt19937 rng(1);
+  for (int trial = 0; trial < 3; ++trial) CheckDerivatives(&p, RandomPoint(p, &rng));
+}
+
+TEST(InverseStanceProblem, Type2DerivativesMatchFiniteDifferences) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = BaseQuery(sc);
+  q.type = QueryType::kType2;
+  q.removed = sc.start_stance.contacts()[0].pair;
+  InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
+  EXPECT_EQ(p.force_stance().size(), 1u);
+  std::mt19937 rng(2);
+  CheckDerivatives(&p, RandomPoint(p, &rng));
+}
+
+TEST(InverseStanceProblem, Type3DerivativesMatchFiniteDifferencesQuadraticCone) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = BaseQuery(sc);
+  q.type = QueryType::kType3;
+  q.added = sc.start_stance.contacts()[0].pair;
+  q.stance = sc.start_stance.Without(q.added);
+  SolverOptions o;
+  o.friction_cone = FrictionCone::kQuadratic;
+  InverseStanceProblem p(sc.system, q, o, nullptr, {});
+  EXPECT_EQ(p.geometry().size(), 2u);
+  EXPECT_GE(p.layout().placement_offset, 0);
+  std::mt19937 rng(3);
+  CheckDerivatives(&p, RandomPoint(p, &rng));
+}
+
+TEST(InverseStanceProblem, RejectsMalformedQueries) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = BaseQuery(sc);
+  q.warm_start[1][10] = std::nan("");
+  EXPECT_THROW(InverseStanceProblem(sc.system, q, SolverOptions(), nullptr, {}), InputError);
+  q = BaseQuery(sc);
+  q.warm_start[1].resize(5);
+  EXPECT_THROW(InverseStanceProblem(sc.system, q, SolverOptions(), nullptr, {}), InputError);
+  q = BaseQuery(sc);
+  q.component = {0};  // the environment
+  EXPECT_THROW(InverseStanceProblem(sc.system, q, SolverOptions(), nullptr, {}), InputError);
+  q = BaseQuery(sc);
+  q.type = QueryType::kType2;
+  q.removed = SurfacePair{1, 2, 1, 1};
+  EXPECT_THROW(InverseStanceProblem(sc.system, q, SolverOptions(), nullptr, {}), InputError);
+}
+
+}  // namespace
+}  // namespace mcsp
