@@ -1,1 +1,498 @@
-// placeholder until the collision module lands
+#include "solver/collision_model.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "core/error.h"
+
+namespace mcsp {
+namespace {
+
+using Shape = CollisionGeometry::Shape;
+
+// libccd's GJK stops when an iteration improves the distance by less than this. Polytopes
+// converge exactly anyway; for cylinders the default 1e-6 leaves witness points millimetres
+// off, which would spoil the gradient, while 1e-12 costs about twice the time (still ~3 us).
+constexpr double kGjkTolerance = 1e-12;
+// Below this separation FCL's witness points may coincide and give no direction.
+constexpr double kDegenerateDistance = 1e-9;
+// |u . axis| below this counts as perpendicular when naming the supporting feature.
+constexpr double kTie = 1e-9;
+
+struct Geometry {
+  Shape shape = Shape::kBox;
+  Vector3 size = Vector3::Zero();
+  Isometry3 X_BG = Isometry3::Identity();
+  std::shared_ptr<const fcl::CollisionGeometryd> fcl_shape;
+  double bounding_radius = 0.0;  // about the geometry origin
+};
+
+// A geometry at its world pose.
+struct Placed {
+  const Geometry* g;
+  Isometry3 X_WG;
+};
+
+// h(u) = max over the shape of u . p, for a unit u in world axes.
+double SupportValue(const Placed& s, const Vector3& u) {
+  const Vector3 v = s.X_WG.linear().transpose() * u;
+  const double centre = u.dot(s.X_WG.translation());
+  const Vector3& size = s.g->size;
+  switch (s.g->shape) {
+    case Shape::kBox:
+      return centre + 0.5 * (size.x() * std::abs(v.x()) + size.y() * std::abs(v.y()) +
+                             size.z() * std::abs(v.z()));
+    case Shape::kCylinder:
+      return centre + 0.5 * size.y() * std::abs(v.z()) + size.x() * std::hypot(v.x(), v.y());
+    case Shape::kSphere:
+      return centre + size.x();
+  }
+  return centre;
+}
+
+// The set of points where the support is reached: a point (dim 0), a segment [a, b] (dim 1) or
+// a face with centre a (dim 2), in world.
+struct Feature {
+  int dim = 0;
+  Vector3 a = Vector3::Zero();
+  Vector3 b = Vector3::Zero();
+  Vector3 Centre() const { return dim == 1 ? Vector3(0.5 * (a + b)) : a; }
+};
+
+double SignOrZero(double x) { return std::abs(x) <= kTie ? 0.0 : (x > 0.0 ? 1.0 : -1.0); }
+
+Feature SupportFeature(const Placed& s, const Vector3& u) {
+  const Vector3 v = s.X_WG.linear().transpose() * u;
+  const Vector3& size = s.g->size;
+  Feature f;
+  switch (s.g->shape) {
+    case Shape::kBox: {
+      const Vector3 half = 0.5 * size;
+      Vector3 p(SignOrZero(v.x()) * half.x(), SignOrZero(v.y()) * half.y(),
+                SignOrZero(v.z()) * half.z());
+      int free_axis = -1;
+      for (int i = 0; i < 3; ++i) {
+        if (std::abs(v[i]) <= kTie) {
+          ++f.dim;
+          free_axis = i;
+        }
+      }
+      if (f.dim == 1) {
+        Vector3 q = p;
+        p[free_axis] = -half[free_axis];
+        q[free_axis] = half[free_axis];
+        f.b = s.X_WG * q;
+      }
+      f.dim = std::min(f.dim, 2);
+      f.a = s.X_WG * p;
+      return f;
+    }
+    case Shape::kCylinder: {
+      const double radius = size.x();
+      const double half_length = 0.5 * size.y();
+      const double rho = std::hypot(v.x(), v.y());
+      const double z = SignOrZero(v.z()) * half_length;
+      if (rho <= kTie) {
+        f.dim = 2;
+        f.a = s.X_WG * Vector3(0.0, 0.0, z);
+        return f;
+      }
+      const double x = radius * v.x() / rho;
+      const double y = radius * v.y() / rho;
+      if (std::abs(v.z()) > kTie) {
+        f.a = s.X_WG * Vector3(x, y, z);
+        return f;
+      }
+      f.dim = 1;
+      f.a = s.X_WG * Vector3(x, y, -half_length);
+      f.b = s.X_WG * Vector3(x, y, half_length);
+      return f;
+    }
+    case Shape::kSphere:
+      f.a = s.X_WG.translation() + size.x() * u;
+      return f;
+  }
+  return f;
+}
+
+// Closest points between segments [p0, p1] and [q0, q1].
+std::pair<Vector3, Vector3> ClosestPointsOfSegments(const Vector3& p0, const Vector3& p1,
+                                                    const Vector3& q0, const Vector3& q1) {
+  const Vector3 d1 = p1 - p0;
+  const Vector3 d2 = q1 - q0;
+  const Vector3 r = p0 - q0;
+  const double a = d1.squaredNorm();
+  const double e = d2.squaredNorm();
+  const double f = d2.dot(r);
+  double s = 0.0;
+  double t = 0.0;
+  if (a <= 1e-300 && e <= 1e-300) return {p0, q0};
+  if (a <= 1e-300) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-300) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;
+      // Parallel segments: any s works; the middle keeps the witness away from the ends.
+      s = denom > 1e-12 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.5;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return {p0 + s * d1, q0 + t * d2};
+}
+
+// Signed distance along the axis u (pointing from A towards B): minus the overlap of the
+// projections, h_A(u) + h_B(-u). Translating B by that overlap along u separates the shapes,
+// so the overlap bounds the penetration depth from above for every u.
+double Overlap(const Placed& A, const Placed& B, const Vector3& u) {
+  return SupportValue(A, u) + SupportValue(B, -u);
+}
+
+// Witness points for the axis u: on A's supporting plane and B's, on one line along u, taken
+// through the supporting feature that is a point when there is one, since that is where the
+// contact is and where the rotation lever arms must be measured.
+CollisionDistance FromAxis(const Placed& A, const Placed& B, const Vector3& u) {
+  const double h_A = SupportValue(A, u);
+  const double h_B = SupportValue(B, -u);
+  CollisionDistance r;
+  r.distance = -(h_A + h_B);
+  r.normal_W = u;
+  const Feature fa = SupportFeature(A, u);
+  const Feature fb = SupportFeature(B, -u);
+  if (fa.dim == 0) {
+    r.p_WA = fa.a;
+    r.p_WB = r.p_WA + r.distance * u;
+  } else if (fb.dim == 0) {
+    r.p_WB = fb.a;
+    r.p_WA = r.p_WB - r.distance * u;
+  } else {
+    Vector3 x;
+    if (fa.dim == 1 && fb.dim == 1) {
+      const auto [pa, pb] = ClosestPointsOfSegments(fa.a, fa.b, fb.a, fb.b);
+      x = 0.5 * (pa + pb);
+    } else {
+      x = 0.5 * (fa.Centre() + fb.Centre());
+    }
+    const Vector3 lateral = x - u.dot(x) * u;
+    r.p_WA = lateral + h_A * u;
+    r.p_WB = lateral - h_B * u;
+  }
+  return r;
+}
+
+// Directions whose overlap is likely minimal: the SAT axes (face normals and edge-edge
+// directions, complete for two boxes), the radial directions of cylinders and the centre line.
+void AddShapeAxes(const Placed& s, std::vector<Vector3>* faces, std::vector<Vector3>* edges) {
+  const Matrix3 R = s.X_WG.linear();
+  switch (s.g->shape) {
+    case Shape::kBox:
+      for (int i = 0; i < 3; ++i) {
+        faces->push_back(R.col(i));
+        edges->push_back(R.col(i));
+      }
+      break;
+    case Shape::kCylinder:
+      faces->push_back(R.col(2));
+      edges->push_back(R.col(2));
+      break;
+    case Shape::kSphere:
+      break;
+  }
+}
+
+void AddIfDirection(const Vector3& v, std::vector<Vector3>* out) {
+  const double n = v.norm();
+  if (n > 1e-9) out->push_back(v / n);
+}
+
+// Local search on the sphere of directions from u: each accepted step lowers the overlap, so
+// the result stays an upper bound of the depth and only gets tighter.
+void RefineAxis(const Placed& A, const Placed& B, Vector3* u, double* overlap) {
+  double step = 0.05;
+  double phase = 0.0;
+  int evaluations = 0;
+  while (step > 1e-9 && evaluations < 800) {
+    const Vector3 t1 = u->unitOrthogonal();
+    const Vector3 t2 = u->cross(t1);
+    bool moved = false;
+    for (int k = 0; k < 8 && !moved; ++k) {
+      const double angle = phase + k * (M_PI / 4.0);
+      const Vector3 c = (*u + step * (std::cos(angle) * t1 + std::sin(angle) * t2)).normalized();
+      const double o = Overlap(A, B, c);
+      ++evaluations;
+      if (o < *overlap) {
+        *u = c;
+        *overlap = o;
+        moved = true;
+      }
+    }
+    if (moved) {
+      step = std::min(2.0 * step, 0.2);
+    } else {
+      step *= 0.5;
+      phase += 0.4;  // a turning pattern finds valleys that lie between the eight directions
+    }
+  }
+}
+
+// Signed distance of penetrating, touching or nearly touching geometries (see the header).
+CollisionDistance PenetrationDistance(const Placed& A, const Placed& B) {
+  std::vector<Vector3> seeds;
+  seeds.reserve(32);
+  bool analytic_fcl = false;
+  {
+    fcl::CollisionRequestd request(4, true);
+    request.gjk_solver_type = fcl::GST_LIBCCD;
+    fcl::CollisionResultd result;
+    try {
+      fcl::collide(A.g->fcl_shape.get(), A.X_WG, B.g->fcl_shape.get(), B.X_WG, request, result);
+    } catch (const std::exception&) {
+      result.clear();  // the geometric seeds below still give a conservative answer
+    }
+    for (size_t i = 0; i < result.numContacts(); ++i) {
+      AddIfDirection(result.getContact(i).normal, &seeds);
+    }
+    // FCL's sphere routines are exact, so their normal is already the optimum.
+    analytic_fcl = !seeds.empty() && (A.g->shape == Shape::kSphere || B.g->shape == Shape::kSphere);
+  }
+  AddIfDirection(B.X_WG.translation() - A.X_WG.translation(), &seeds);
+  std::vector<Vector3> faces_a, edges_a, faces_b, edges_b;
+  AddShapeAxes(A, &faces_a, &edges_a);
+  AddShapeAxes(B, &faces_b, &edges_b);
+  seeds.insert(seeds.end(), faces_a.begin(), faces_a.end());
+  seeds.insert(seeds.end(), faces_b.begin(), faces_b.end());
+  for (const Vector3& ea : edges_a) {
+    for (const Vector3& eb : edges_b) AddIfDirection(ea.cross(eb), &seeds);
+  }
+  for (const auto& [cyl, other] : {std::pair(&A, &B), std::pair(&B, &A)}) {
+    if (cyl->g->shape != Shape::kCylinder) continue;
+    const Vector3 axis = cyl->X_WG.linear().col(2);
+    const Vector3 w = other->X_WG.translation() - cyl->X_WG.translation();
+    AddIfDirection(w - w.dot(axis) * axis, &seeds);
+  }
+
+  Vector3 best = Vector3::UnitZ();
+  double best_overlap = std::numeric_limits<double>::infinity();
+  for (const Vector3& s : seeds) {
+    for (const Vector3& u : {Vector3(s), Vector3(-s)}) {
+      const double o = Overlap(A, B, u);
+      if (o < best_overlap) {
+        best_overlap = o;
+        best = u;
+      }
+    }
+  }
+  const bool complete_sat = A.g->shape == Shape::kBox && B.g->shape == Shape::kBox;
+  const bool two_spheres = A.g->shape == Shape::kSphere && B.g->shape == Shape::kSphere;
+  if (!complete_sat && !two_spheres && !analytic_fcl) RefineAxis(A, B, &best, &best_overlap);
+  return FromAxis(A, B, best);
+}
+
+CollisionDistance GeometryDistance(const Placed& A, const Placed& B) {
+  // Unsigned query on purpose: with enable_signed_distance FCL would run libccd's EPA, and
+  // would also lose its exact sphere routines.
+  fcl::DistanceRequestd request(true, false, 0.0, 0.0, kGjkTolerance, fcl::GST_LIBCCD);
+  fcl::DistanceResultd result;
+  double d = -1.0;
+  try {
+    fcl::distance(A.g->fcl_shape.get(), A.X_WG, B.g->fcl_shape.get(), B.X_WG, request, result);
+    d = result.min_distance;
+  } catch (const std::exception&) {
+    d = -1.0;
+  }
+  if (d > kDegenerateDistance) {
+    const Vector3 p_WA = result.nearest_points[0];
+    const Vector3 p_WB = result.nearest_points[1];
+    const Vector3 w = p_WB - p_WA;
+    const double n = w.norm();
+    if (std::abs(n - d) <= 1e-6 * (1.0 + d)) {
+      CollisionDistance r;
+      r.distance = d;
+      r.p_WA = p_WA;
+      r.p_WB = p_WB;
+      r.normal_W = w / n;
+      return r;
+    }
+  }
+  return PenetrationDistance(A, B);
+}
+
+Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {
+  Geometry g;
+  g.shape = cg.shape;
+  g.size = cg.size;
+  g.X_BG = cg.X_BG;
+  switch (cg.shape) {
+    case Shape::kBox:
+      MCSP_THROW_UNLESS(cg.size.minCoeff() > 0.0, where + ": box sides must be positive");
+      g.fcl_shape = std::make_shared<fcl::Boxd>(cg.size.x(), cg.size.y(), cg.size.z());
+      g.bounding_radius = 0.5 * cg.size.norm();
+      break;
+    case Shape::kCylinder:
+      MCSP_THROW_UNLESS(cg.size.x() > 0.0 && cg.size.y() > 0.0,
+                        where + ": cylinder radius and length must be positive");
+      g.fcl_shape = std::make_shared<fcl::Cylinderd>(cg.size.x(), cg.size.y());
+      g.bounding_radius = std::hypot(cg.size.x(), 0.5 * cg.size.y());
+      break;
+    case Shape::kSphere:
+      MCSP_THROW_UNLESS(cg.size.x() > 0.0, where + ": sphere radius must be positive");
+      g.fcl_shape = std::make_shared<fcl::Sphered>(cg.size.x());
+      g.bounding_radius = cg.size.x();
+      break;
+  }
+  return g;
+}
+
+CollisionPair Ordered(const CollisionPair& p) {
+  return p.b < p.a ? CollisionPair{p.b, p.a} : p;
+}
+
+}  // namespace
+
+struct CollisionModel::Impl {
+  // geometries[robot][body]
+  std::vector<std::vector<std::vector<Geometry>>> geometries;
+  std::vector<CollisionPair> all_pairs;  // sorted, before exclusions
+
+  const std::vector<Geometry>* Find(const BodyRef& b) const {
+    if (b.robot < 0 || b.robot >= static_cast<int>(geometries.size())) return nullptr;
+    const auto& bodies = geometries[static_cast<size_t>(b.robot)];
+    if (b.body < 0 || b.body >= static_cast<int>(bodies.size())) return nullptr;
+    return &bodies[static_cast<size_t>(b.body)];
+  }
+
+  const std::vector<Geometry>& Require(const BodyRef& b) const {
+    const std::vector<Geometry>* g = Find(b);
+    MCSP_THROW_UNLESS(g != nullptr, "collision model: no body " + std::to_string(b.body) +
+                                        " in robot " + std::to_string(b.robot));
+    MCSP_THROW_UNLESS(!g->empty(), "collision model: body " + std::to_string(b.body) +
+                                       " of robot " + std::to_string(b.robot) +
+                                       " has no collision geometry");
+    return *g;
+  }
+};
+
+CollisionModel::CollisionModel(const RobotSystem& system) {
+  auto impl = std::make_shared<Impl>();
+  const int num_robots = system.num_robots();
+  impl->geometries.resize(static_cast<size_t>(num_robots));
+  for (int r = 0; r < num_robots; ++r) {
+    const RobotModel& model = system.robot(r);
+    auto& bodies = impl->geometries[static_cast<size_t>(r)];
+    bodies.resize(static_cast<size_t>(model.num_bodies()));
+    for (int b = 0; b < model.num_bodies(); ++b) {
+      const Body& body = model.body(b);
+      for (const CollisionGeometry& cg : body.geometries) {
+        bodies[static_cast<size_t>(b)].push_back(
+            MakeGeometry(cg, "robot '" + model.name() + "', body '" + body.name + "'"));
+      }
+    }
+  }
+  auto has = [&](int r, int b) {
+    return !impl->geometries[static_cast<size_t>(r)][static_cast<size_t>(b)].empty();
+  };
+  // Loop order produces pairs already sorted by (a, b).
+  for (int r = 0; r < num_robots; ++r) {
+    const RobotModel& model = system.robot(r);
+    const bool env_r = model.kind() == RobotKind::kEnvironment;
+    for (int i = 0; i < model.num_bodies(); ++i) {
+      if (!has(r, i)) continue;
+      if (!env_r) {
+        for (int j = i + 1; j < model.num_bodies(); ++j) {
+          if (has(r, j) && !model.AreAdjacent(i, j)) impl->all_pairs.push_back({{r, i}, {r, j}});
+        }
+      }
+      for (int r2 = r + 1; r2 < num_robots; ++r2) {
+        const RobotModel& other = system.robot(r2);
+        if (env_r && other.kind() == RobotKind::kEnvironment) continue;
+        for (int j = 0; j < other.num_bodies(); ++j) {
+          if (has(r2, j)) impl->all_pairs.push_back({{r, i}, {r2, j}});
+        }
+      }
+    }
+  }
+  impl_ = std::move(impl);
+}
+
+std::vector<CollisionPair> CollisionModel::Pairs(const CollisionPairOptions& options) const {
+  std::vector<CollisionPair> excluded;
+  excluded.reserve(options.excluded.size());
+  for (const CollisionPair& p : options.excluded) excluded.push_back(Ordered(p));
+  std::vector<CollisionPair> pairs;
+  pairs.reserve(impl_->all_pairs.size());
+  for (const CollisionPair& p : impl_->all_pairs) {
+    const bool skip = std::any_of(excluded.begin(), excluded.end(), [&](const CollisionPair& e) {
+      return e.a == p.a && e.b == p.b;
+    });
+    if (!skip) pairs.push_back(p);
+  }
+  return pairs;
+}
+
+CollisionDistance CollisionModel::Distance(const CollisionPair& pair, const Isometry3& X_WA,
+                                           const Isometry3& X_WB) const {
+  const std::vector<Geometry>& ga = impl_->Require(pair.a);
+  const std::vector<Geometry>& gb = impl_->Require(pair.b);
+  auto placed_a = [&](size_t i) { return Placed{&ga[i], X_WA * ga[i].X_BG}; };
+  auto placed_b = [&](size_t j) { return Placed{&gb[j], X_WB * gb[j].X_BG}; };
+  if (ga.size() == 1 && gb.size() == 1) return GeometryDistance(placed_a(0), placed_b(0));
+
+  // Bounding spheres give a lower bound per geometry pair: start with the most promising pair,
+  // then skip every pair whose bound cannot beat the best distance so far.
+  auto lower_bound = [&](size_t i, size_t j) {
+    const Vector3 c_a = X_WA * ga[i].X_BG.translation();
+    const Vector3 c_b = X_WB * gb[j].X_BG.translation();
+    return (c_b - c_a).norm() - ga[i].bounding_radius - gb[j].bounding_radius;
+  };
+  size_t first_i = 0;
+  size_t first_j = 0;
+  double first_bound = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < ga.size(); ++i) {
+    for (size_t j = 0; j < gb.size(); ++j) {
+      const double lb = lower_bound(i, j);
+      if (lb < first_bound) {
+        first_bound = lb;
+        first_i = i;
+        first_j = j;
+      }
+    }
+  }
+  CollisionDistance best = GeometryDistance(placed_a(first_i), placed_b(first_j));
+  for (size_t i = 0; i < ga.size(); ++i) {
+    for (size_t j = 0; j < gb.size(); ++j) {
+      if ((i == first_i && j == first_j) || lower_bound(i, j) >= best.distance) continue;
+      const CollisionDistance d = GeometryDistance(placed_a(i), placed_b(j));
+      if (d.distance < best.distance) best = d;
+    }
+  }
+  return best;
+}
+
+bool CollisionModel::HasGeometry(const BodyRef& b) const { return NumGeometries(b) > 0; }
+
+int CollisionModel::NumGeometries(const BodyRef& b) const {
+  const std::vector<Geometry>* g = impl_->Find(b);
+  return g == nullptr ? 0 : static_cast<int>(g->size());
+}
+
+}  // namespace mcsp

@@ -4,6 +4,7 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <sstream>
 
 #include "core/error.h"
 
@@ -135,7 +136,10 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   // The warm start is usually close to the answer: do not push it far from the bounds.
   app.Options()->SetNumericValue("bound_push", 1e-6);
   app.Options()->SetNumericValue("bound_frac", 1e-6);
-  const Ipopt::ApplicationReturnStatus init = app.Initialize();
+  // Options come from here only, never from a stray ipopt.opt in the working directory: the
+  // same query must give the same result wherever it runs.
+  std::istringstream no_options_file;
+  const Ipopt::ApplicationReturnStatus init = app.Initialize(no_options_file);
   MCSP_THROW_UNLESS(init == Ipopt::Solve_Succeeded, "Ipopt failed to initialise");
 }
 

@@ -7,6 +7,7 @@
 #include "core/contact_patch.h"
 #include "core/kinematics.h"
 #include "io/scenario_loader.h"
+#include "io/urdf_loader.h"
 
 namespace mcsp {
 namespace {
@@ -71,6 +72,94 @@ TEST_F(HumanoidSolve, Type2RemovingAFootMovesTheCoMOverTheOther) {
   ASSERT_EQ(r.force_stance.size(), 1u);
   std::printf("type 2: %d iterations, %.2f ms, CoM (%.4f, %.4f)\n", r.iterations,
               1e3 * r.solve_time_s, com.x(), com.y());
+}
+
+Scenario LoadData(const std::string& name, const std::string& from = "",
+                  const std::string& to = "") {
+  const std::string dir = std::string(MCSP_SOURCE_DIR) + "/tests/data/";
+  std::string text = ReadTextFile(dir + name);
+  if (!from.empty()) text.replace(text.find(from), from.size(), to);
+  return LoadScenarioText(text, name, [&](const std::string& u) { return ReadTextFile(dir + u); })
+      .scenario;
+}
+
+InverseStanceQuery StartQuery(const Scenario& sc, QueryType type) {
+  InverseStanceQuery q;
+  q.type = type;
+  q.stance = sc.start_stance;
+  q.warm_start = sc.start_configuration;
+  q.goal = sc.start_configuration;
+  q.weights = sc.options.weights;
+  q.component = {*sc.system.FindRobot("hrp2")};
+  return q;
+}
+
+// From single support on the left foot (a type 2 answer), a type 3 query puts the right foot
+// on the step, pulled there by the goal.
+InverseStanceQuery StepQuery(const Scenario& sc, InverseStanceSolver* solver) {
+  const int hrp2 = *sc.system.FindRobot("hrp2");
+  const SurfacePair right = sc.system.MakePair(*sc.system.FindSurface("hrp2/r_sole"),
+                                               *sc.system.FindSurface("ground/top"));
+  InverseStanceQuery lift = StartQuery(sc, QueryType::kType2);
+  lift.removed = right;
+  const InverseStanceResult lifted = solver->Solve(lift);
+  EXPECT_TRUE(lifted.solved()) << ToString(lifted.status);
+  InverseStanceQuery q = StartQuery(sc, QueryType::kType3);
+  q.stance = sc.start_stance.Without(right);
+  q.warm_start = lifted.q;
+  q.added =
+      sc.system.MakePair(*sc.system.FindSurface("hrp2/r_sole"), *sc.system.FindSurface("step/top"));
+  q.goal = sc.start_configuration;
+  q.goal[static_cast<size_t>(hrp2)][0] += 0.35;  // waist forward: the right foot goes up
+  q.weights.surface_position = 10.0;
+  return q;
+}
+
+TEST(HumanoidStep, Type3PlacesTheRightFootOnTheStep) {
+  const Scenario sc = LoadData("biped_step.pbtxt");
+  InverseStanceSolver solver(sc.system);
+  const InverseStanceResult r = solver.Solve(StepQuery(sc, &solver));
+  ASSERT_TRUE(r.solved()) << ToString(r.status) << " ipopt " << r.ipopt_status << " " << r.message;
+  // The right sole lies on the step top: z = 0.05 and inside x in [0.2, 0.6].
+  const int s = *sc.system.FindSurface("hrp2/r_sole");
+  const SurfaceFrame f = sc.system.ComputeSurfaceFrameAt(s, r.q);
+  EXPECT_NEAR(f.o.z(), 0.05, 1e-5);
+  EXPECT_GT(f.o.x(), 0.2 + 0.1 - 1e-6);
+  EXPECT_LT(f.o.x(), 0.6 - 0.13 + 1e-6);
+  EXPECT_NEAR(f.z.z(), 1.0, 1e-5);
+  // The new contact carries no force yet: forces only on the left foot.
+  EXPECT_EQ(r.force_stance.size(), 1u);
+  EXPECT_EQ(r.geometry.size(), 2u);
+  std::printf("type 3: %d iterations, %.2f ms, foot at (%.3f, %.3f, %.3f)\n", r.iterations,
+              1e3 * r.solve_time_s, f.o.x(), f.o.y(), f.o.z());
+}
+
+TEST(HumanoidStep, StepOutOfReachIsNotSolved) {
+  // The same step surface moved 3 m ahead.
+  const Scenario sc =
+      LoadData("biped_step.pbtxt", "position { x: 0.4 z: 0.05 }", "position { x: 3.4 z: 0.05 }");
+  InverseStanceSolver solver(sc.system);
+  const InverseStanceResult r = solver.Solve(StepQuery(sc, &solver));
+  EXPECT_FALSE(r.solved());
+  EXPECT_TRUE(r.status == InverseStanceStatus::kInfeasible ||
+              r.status == InverseStanceStatus::kNumericalTrouble ||
+              r.status == InverseStanceStatus::kIterationLimit)
+      << ToString(r.status);
+  std::printf("out of reach: %s after %d iterations\n", ToString(r.status), r.iterations);
+}
+
+TEST(HumanoidSlope, TooLittleFrictionOnThirtyDegreesIsInfeasible) {
+  // Standing on 30 degrees needs mu >= tan 30 = 0.58 (0.82 with the inscribed pyramid).
+  const Scenario slippery = LoadData("biped_slope.pbtxt");
+  InverseStanceSolver solver(slippery.system);
+  const InverseStanceResult r = solver.Solve(StartQuery(slippery, QueryType::kType1));
+  EXPECT_FALSE(r.solved());
+  std::printf("mu 0.1: %s after %d iterations\n", ToString(r.status), r.iterations);
+  // The same stance with mu = 1 is feasible: friction, not geometry, made it fail.
+  const Scenario grippy = LoadData("biped_slope.pbtxt", "friction: 0.1", "friction: 1.0");
+  InverseStanceSolver solver2(grippy.system);
+  const InverseStanceResult ok = solver2.Solve(StartQuery(grippy, QueryType::kType1));
+  EXPECT_TRUE(ok.solved()) << ToString(ok.status) << " " << ok.message;
 }
 
 }  // namespace
