@@ -7,6 +7,7 @@ add_library(mcsp_core STATIC
   contact_component.cc
   contact_equations.cc
   contact_patch.cc
+  curved_surface.cc
   kinematics.cc
   robot_kind.cc
   robot_model.cc

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/contact_equations.h"
+#include "core/curved_surface.h"
+#include "core/error.h"
+
 namespace mcsp {
 namespace {
 
@@ -51,6 +55,58 @@ BearerVerticesOnOther ComputeBearerVerticesOnOther(const RobotSystem& system,
   return out;
 }
 
+ContactSides ResolveContactSides(const RobotSystem& system, const SurfacePair& pair,
+                                 const Placement& p) {
+  const Surface& a = system.surface(pair.s1);
+  const Surface& b = system.surface(pair.s2);
+  MCSP_THROW_UNLESS(a.sphere_radius <= 0.0 || b.sphere_radius <= 0.0,
+                    system.PairName(pair) + ": two curved surfaces cannot touch");
+  ContactSides out;
+  auto planar = [](const Surface& s) {
+    ContactSide side;
+    side.frame_B = SurfaceFrame{s.X_BS.translation(), s.X_BS.linear().col(0),
+                                s.X_BS.linear().col(1), s.X_BS.linear().col(2)};
+    return side;
+  };
+  out.s1 = planar(a);
+  out.s2 = planar(b);
+  out.effective = p;
+  const bool s1_bears = BearerIsS1(system, pair);
+  const Surface& other = s1_bears ? b : a;
+  if (other.sphere_radius <= 0.0) return out;
+  // The bearer's origin in the other patch's coordinates, and its derivative by (x, y, theta).
+  Eigen::Vector2d uv(p.x, p.y);
+  Eigen::Matrix<double, 2, 3> duv;
+  duv << 1, 0, 0, 0, 1, 0;
+  if (!s1_bears) {
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    const Placement sw = SwappedPlacement(p);
+    uv << sw.x, sw.y;
+    duv << -c, -s, -(-p.x * s + p.y * c), -s, c, -(p.x * c + p.y * s);
+  }
+  const ProjectedFrame pf = ProjectOntoSphere(other, uv.x(), uv.y());
+  ContactSide& side = s1_bears ? out.s2 : out.s1;
+  side.frame_B = pf.frame;
+  side.d_o = pf.d_o * duv;
+  side.d_x = pf.d_x * duv;
+  side.d_y = pf.d_y * duv;
+  side.d_z = pf.d_z * duv;
+  out.effective = Placement{0.0, 0.0, p.theta};
+  out.curved = true;
+  return out;
+}
+
+Eigen::Matrix<double, 12, 1> ContactResidualOf(const RobotSystem& system, const Contact& contact,
+                                               const Isometry3& X_WB1, const Isometry3& X_WB2) {
+  const ContactSides sides = ResolveContactSides(system, contact.pair, contact.placement);
+  auto world = [](const Isometry3& X, const SurfaceFrame& f) {
+    const Matrix3& R = X.linear();
+    return SurfaceFrame{X * f.o, R * f.x, R * f.y, R * f.z};
+  };
+  return ContactEquations(world(X_WB1, sides.s1.frame_B), world(X_WB2, sides.s2.frame_B),
+                          sides.effective);
+}
+
 ContactPatch MakeContactPatch(const RobotSystem& system, const Contact& contact) {
   const SurfacePair& pair = contact.pair;
   const bool s1_bears = BearerIsS1(system, pair);
@@ -72,6 +128,18 @@ ContactPatch MakeContactPatch(const RobotSystem& system, const Contact& contact)
   patch.origin_bearer = b.X_BS.translation();
   const Placement bp = s1_bears ? contact.placement : SwappedPlacement(contact.placement);
   patch.origin_other = o.X_BS * Vector3(bp.x, bp.y, 0.0);
+  if (o.sphere_radius > 0.0) {
+    // On a curved surface the matching points sit in the tangent plane at the projected
+    // contact point, where the bearer's axes are x_b = c x' + s y', y_b = s x' - c y'.
+    const ContactSides sides = ResolveContactSides(system, pair, contact.placement);
+    const SurfaceFrame& f = s1_bears ? sides.s2.frame_B : sides.s1.frame_B;
+    const double c = std::cos(contact.placement.theta), s = std::sin(contact.placement.theta);
+    const Vector3 xb = c * f.x + s * f.y, yb = s * f.x - c * f.y;
+    patch.origin_other = f.o;
+    for (size_t i = 0; i < b.polygon.size(); ++i) {
+      patch.p_other[i] = f.o + b.polygon[i].x() * xb + b.polygon[i].y() * yb;
+    }
+  }
   return patch;
 }
 

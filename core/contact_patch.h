@@ -40,6 +40,28 @@ BearerVerticesOnOther ComputeBearerVerticesOnOther(const RobotSystem& system,
 std::vector<double> PolygonInclusionMargins(const std::vector<Eigen::Vector2d>& polygon,
                                             const std::vector<Eigen::Vector2d>& points);
 
+// The frames, in their body frames, between which the contact equations (1)-(4) hold, and
+// their derivatives by the placement (x, y, theta). For planar surfaces these are the surface
+// frames and the contact's own placement. When the larger surface of the pair (the non-bearer)
+// is curved, its frame is the projection onto the sphere at the point under the bearer's
+// origin, and the equations hold with the placement (0, 0, theta) between the two frames.
+struct ContactSide {
+  SurfaceFrame frame_B;
+  Eigen::Matrix3d d_o = Eigen::Matrix3d::Zero(), d_x = Eigen::Matrix3d::Zero(),
+                  d_y = Eigen::Matrix3d::Zero(), d_z = Eigen::Matrix3d::Zero();
+};
+struct ContactSides {
+  ContactSide s1, s2;
+  Placement effective;  // the placement to use in (1)-(4)
+  bool curved = false;  // effective is (0, 0, theta)
+};
+ContactSides ResolveContactSides(const RobotSystem& system, const SurfacePair& pair,
+                                 const Placement& p);
+
+// The residual of (1)-(4) for a contact, given the world poses of the two surfaces' bodies.
+Eigen::Matrix<double, 12, 1> ContactResidualOf(const RobotSystem& system, const Contact& contact,
+                                               const Isometry3& X_WB1, const Isometry3& X_WB2);
+
 // Forces carried by one contact: world-frame forces at the bearer's vertices (unilateral), or a
 // wrench about the bearer surface origin (bilateral); applied to the bearer's body.
 struct ContactForce {

@@ -26,6 +26,9 @@ struct Surface {
   // Which surfaces this one may touch, as "robot/surface" glob patterns ('*' and '?'); empty
   // means any. A pair is a candidate only if both surfaces accept each other.
   std::vector<std::string> contact_with;
+  // > 0: the patch is tangent at its origin to a sphere of this radius whose centre lies along
+  // +z; contact points on it are projected back onto the sphere (core/curved_surface.h).
+  double sphere_radius = 0.0;
 };
 
 // The surface frame expressed in world, for a given pose of its body.

@@ -49,7 +49,13 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
   // Geometry: contact equations (1)-(4) and polygon inclusion.
   for (const Contact& c : in.geometry->contacts()) {
     if (!Checked(in, c.pair.r1) && !Checked(in, c.pair.r2)) continue;
-    const double res = ContactEquations(frame(c.pair.s1), frame(c.pair.s2), c.placement).norm();
+    const double res =
+        ContactResidualOf(system, c,
+                          data[static_cast<size_t>(c.pair.r1)]
+                              .X_WB[static_cast<size_t>(system.surface(c.pair.s1).body)],
+                          data[static_cast<size_t>(c.pair.r2)]
+                              .X_WB[static_cast<size_t>(system.surface(c.pair.s2).body)])
+            .norm();
     rep.max_contact_residual = std::max(rep.max_contact_residual, res);
     if (res > tol.contact)
       Fail(&rep, "contact " + system.PairName(c.pair) + " residual", res, tol.contact);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/contact_equations.h"
+#include "core/contact_patch.h"
 #include "core/error.h"
 #include "io/scenario_loader.h"
 
@@ -58,9 +59,14 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
     const auto rec =
         mcsp::RecoverPlacement(sys.ComputeSurfaceFrameAt(c.pair.s1, sc.start_configuration),
                                sys.ComputeSurfaceFrameAt(c.pair.s2, sc.start_configuration));
-    const mcsp::ContactResidual res = mcsp::ContactEquations(
-        sys.ComputeSurfaceFrameAt(c.pair.s1, sc.start_configuration),
-        sys.ComputeSurfaceFrameAt(c.pair.s2, sc.start_configuration), c.placement);
+    const auto body_pose = [&](int surface) {
+      const mcsp::Surface& surf = sys.surface(surface);
+      const mcsp::RobotModel& m = sys.robot(surf.robot);
+      mcsp::RobotData d = m.MakeData();
+      mcsp::ForwardKinematics(m, sc.start_configuration[static_cast<size_t>(surf.robot)], &d);
+      return d.X_WB[static_cast<size_t>(surf.body)];
+    };
+    const auto res = mcsp::ContactResidualOf(sys, c, body_pose(c.pair.s1), body_pose(c.pair.s2));
     std::printf("  %-44s x %+.4f y %+.4f theta %+.4f  residual at start guess %.2e (gap %+.4f)\n",
                 sys.PairName(c.pair).c_str(), c.placement.x, c.placement.y, c.placement.theta,
                 res.norm(), rec.gap);

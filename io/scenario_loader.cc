@@ -275,6 +275,11 @@ class Builder {
                          "friction coefficient mu must be >= 0, got " + Num(s.friction()));
       out.friction = s.friction();
       for (const auto& pattern : s.contact_with()) out.contact_with.push_back(pattern);
+      if (s.has_sphere()) {
+        if (!(s.sphere().radius() > 0.0))
+          throw site.Nested("sphere").Error("radius", -1, "sphere radius must be > 0");
+        out.sphere_radius = s.sphere().radius();
+      }
       surfaces_.push_back(std::move(out));
     }
   }

@@ -363,9 +363,7 @@ Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {
   return g;
 }
 
-CollisionPair Ordered(const CollisionPair& p) {
-  return p.b < p.a ? CollisionPair{p.b, p.a} : p;
-}
+CollisionPair Ordered(const CollisionPair& p) { return p.b < p.a ? CollisionPair{p.b, p.a} : p; }
 
 }  // namespace
 
@@ -441,9 +439,8 @@ std::vector<CollisionPair> CollisionModel::Pairs(const CollisionPairOptions& opt
   std::vector<CollisionPair> pairs;
   pairs.reserve(impl_->all_pairs.size());
   for (const CollisionPair& p : impl_->all_pairs) {
-    const bool skip = std::any_of(excluded.begin(), excluded.end(), [&](const CollisionPair& e) {
-      return e.a == p.a && e.b == p.b;
-    });
+    const bool skip = std::any_of(excluded.begin(), excluded.end(),
+                                  [&](const CollisionPair& e) { return e.a == p.a && e.b == p.b; });
     if (!skip) pairs.push_back(p);
   }
   return pairs;

@@ -25,8 +25,7 @@ PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
     weight_.segment(o + m.joint_q_offset(), m.num_joint_dofs()).setConstant(weights.joint);
   }
   for (const ForceBlock& b : layout.forces) {
-    weight_.segment(b.offset, b.size)
-        .setConstant(force_regularization * layout.force_scale * layout.force_scale);
+    weight_.segment(b.offset, b.size).setConstant(force_regularization);
   }
   if (added.s1 >= 0 && surface_weight_ > 0) {
     for (int s : {added.s1, added.s2}) {

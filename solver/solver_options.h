@@ -23,10 +23,15 @@ struct SolverOptions {
   double collision_activation = 0.10;  // m: pairs closer than this at the warm start are
                                        // constrained; the rest are re-checked after the solve
   int collision_rounds = 3;            // re-solves that add pairs found too close
-  double force_regularization = 1e-6;  // N^-2: picks one force distribution among many
-  double bilateral_bound = 2000.0;     // N and N m per wrench component of a grasp
+  // Weight on |f / f_share|^2 (f_share: the component's weight divided among its contact
+  // points): picks one force distribution among the many that balance the system, and keeps
+  // the NLP strictly convex in the forces.
+  double force_regularization = 1e-3;
+  double bilateral_bound = 2000.0;  // N and N m per wrench component of a grasp
   int max_iterations = 300;
   double tolerance = 1e-6;
+  double acceptable_tolerance = 1e-2;             // see internal/ipopt_adapter.cc
+  double acceptable_constraint_tolerance = 1e-6;  // m, rad and N: well inside the validator's
   double constraint_tolerance = 1e-7;
   double max_cpu_time_s = 10.0;
 };

@@ -4,6 +4,7 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <cstdlib>
 #include <sstream>
 
 #include "core/error.h"
@@ -119,7 +120,10 @@ struct IpoptRunner::Impl {
 IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->app = IpoptApplicationFactory();
   Ipopt::IpoptApplication& app = *impl_->app;
-  app.Options()->SetIntegerValue("print_level", 0);
+  // MCSP_IPOPT_PRINT_LEVEL (0-12) shows Ipopt's iteration log, for diagnosing a query; it does
+  // not change results.
+  const char* level = std::getenv("MCSP_IPOPT_PRINT_LEVEL");
+  app.Options()->SetIntegerValue("print_level", level ? std::atoi(level) : 0);
   app.Options()->SetStringValue("sb", "yes");
   // First derivatives are analytic; second derivatives are approximated (L-BFGS).
   app.Options()->SetStringValue("hessian_approximation", "limited-memory");
@@ -128,9 +132,15 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   app.Options()->SetStringValue("mu_strategy", "adaptive");
   app.Options()->SetNumericValue("tol", options.tolerance);
   app.Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
-  app.Options()->SetNumericValue("acceptable_tol", 1e-4);
-  app.Options()->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
-  app.Options()->SetIntegerValue("acceptable_iter", 10);
+  // The planner needs a feasible posture near the optimum, not the optimum to 1e-6: stop once
+  // the constraints hold to the strict tolerance and the cost has settled.
+  app.Options()->SetNumericValue("acceptable_tol", options.acceptable_tolerance);
+  app.Options()->SetNumericValue("acceptable_dual_inf_tol", 1e10);
+  app.Options()->SetNumericValue("acceptable_compl_inf_tol", 1e-2);
+  app.Options()->SetNumericValue("acceptable_constr_viol_tol",
+                                 options.acceptable_constraint_tolerance);
+  app.Options()->SetNumericValue("acceptable_obj_change_tol", 1e-4);
+  app.Options()->SetIntegerValue("acceptable_iter", 2);
   app.Options()->SetIntegerValue("max_iter", options.max_iterations);
   app.Options()->SetNumericValue("max_cpu_time", options.max_cpu_time_s);
   // The warm start is usually close to the answer: do not push it far from the bounds.

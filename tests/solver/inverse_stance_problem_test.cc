@@ -118,3 +118,30 @@ TEST(InverseStanceProblem, RejectsMalformedQueries) {
 
 }  // namespace
 }  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+// A fingertip added on a curved ball patch: the placement moves the contact point over the
+// sphere, so the frame derivatives by (x, y) enter the contact rows.
+TEST(InverseStanceProblem, Type3OnCurvedPatchDerivativesMatchFiniteDifferences) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/dexterous_ball.pbtxt").scenario;
+  InverseStanceQuery q;
+  q.type = QueryType::kType3;
+  const Contact first = sc.start_stance.contacts()[0];
+  q.added = first.pair;
+  q.stance = sc.start_stance.Without(first.pair);
+  q.warm_start = sc.start_configuration;
+  q.goal = sc.start_configuration;
+  q.weights = sc.options.weights;
+  q.component = {0, 1, 2, 3, 4};
+  InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
+  std::mt19937 rng(4);
+  Eigen::VectorXd x = RandomPoint(p, &rng);
+  x.segment<3>(p.layout().placement_offset) << 0.012, -0.008, 0.4;
+  CheckDerivatives(&p, x);
+}
+
+}  // namespace
+}  // namespace mcsp
