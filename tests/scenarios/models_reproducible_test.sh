@@ -15,5 +15,10 @@ done
 for f in "$tmp"/*.urdf; do
   [ -f "$src/scenarios/models/$(basename "$f")" ] || { echo "FAIL: $(basename "$f") not committed"; status=1; }
 done
+# Scenario files written by the scenario generator.
+python3 "$src/scenarios/generate_scenarios.py" --out "$tmp/scen" >/dev/null || { echo "FAIL: scenario generator"; exit 1; }
+for f in "$tmp"/scen/*.pbtxt; do
+  cmp -s "$f" "$src/scenarios/$(basename "$f")" || { echo "FAIL: scenarios/$(basename "$f") differs from the generator's output"; status=1; }
+done
 [ "$status" -eq 0 ] && echo "ok: $(ls "$src"/scenarios/models/*.urdf | wc -l) models"
 exit "$status"
