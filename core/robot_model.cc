@@ -66,13 +66,43 @@ bool RobotModel::AreAdjacent(int i, int j) const {
     }
     return b;
   };
-  const int gi = group(i);
-  const int gj = group(j);
-  if (gi == gj) return true;
   auto parent_group = [&](int g) {
     return g > 0 ? group(bodies_[static_cast<size_t>(g)].parent) : -1;
   };
-  return parent_group(gi) == gj || parent_group(gj) == gi;
+  auto has_geometry = [&](int g) {
+    for (int b = 0; b < num_bodies(); ++b) {
+      if (group(b) == g && !bodies_[static_cast<size_t>(b)].geometries.empty()) return true;
+    }
+    return false;
+  };
+  int gi = group(i);
+  int gj = group(j);
+  // Walk both groups up to their common ancestor; every group strictly between them must be
+  // without geometry (a zero-length wrist or hip link between two joints).
+  auto depth = [&](int g) {
+    int d = 0;
+    for (; g > 0; g = parent_group(g)) ++d;
+    return d;
+  };
+  int di = depth(gi), dj = depth(gj);
+  bool between_has_geometry = false;
+  bool first_i = true, first_j = true;
+  while (gi != gj) {
+    if (di >= dj) {
+      if (!first_i && has_geometry(gi)) between_has_geometry = true;
+      first_i = false;
+      gi = parent_group(gi);
+      --di;
+    } else {
+      if (!first_j && has_geometry(gj)) between_has_geometry = true;
+      first_j = false;
+      gj = parent_group(gj);
+      --dj;
+    }
+  }
+  // The common ancestor lies between them unless it is one of the two.
+  if (!first_i && !first_j && has_geometry(gi)) between_has_geometry = true;
+  return !between_has_geometry;
 }
 
 Eigen::VectorXd RobotModel::NeutralConfiguration() const {

@@ -87,8 +87,9 @@ class RobotModel {
   // Body indices of the moving joints, in q order.
   const std::vector<int>& moving_joint_bodies() const { return moving_joint_bodies_; }
 
-  // True if i is an ancestor of j or j of i with no moving joint between them, or they are
-  // parent and child: such bodies are treated as adjacent (never collision-checked together).
+  // Adjacent bodies are never collision-checked together: bodies of one rigid group (linked by
+  // fixed joints), and groups linked by moving joints through groups without collision
+  // geometry only (parent and child, or across a zero-length wrist or hip link).
   bool AreAdjacent(int i, int j) const;
 
   // Neutral configuration: identity root at the origin, joints at 0 clamped into their limits.

@@ -147,7 +147,7 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
   rep.min_distance = std::numeric_limits<double>::infinity();
   if (in.collisions) {
     std::string pair;
-    rep.min_distance = in.collisions->MinimumDistance(q, *in.geometry, &pair);
+    rep.min_distance = in.collisions->MinimumDistance(q, *in.geometry, in.robots, &pair);
     if (rep.min_distance < in.collision_margin - tol.collision) {
       Fail(&rep, "collision " + pair + ": distance", rep.min_distance,
            in.collision_margin - tol.collision);

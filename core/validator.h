@@ -31,8 +31,9 @@ class CollisionChecker {
   virtual ~CollisionChecker() = default;
   // Smallest signed distance between any checked pair of bodies at q, bodies touching through a
   // contact of `geometry` exempt for that pair; names the pair in *pair.
+  // Only pairs involving one of `robots` count (empty: all).
   virtual double MinimumDistance(const SystemConfiguration& q, const Stance& geometry,
-                                 std::string* pair) const = 0;
+                                 const std::vector<int>& robots, std::string* pair) const = 0;
 };
 
 struct ValidationInput {

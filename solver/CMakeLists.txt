@@ -1,8 +1,10 @@
 # mcsp::solver — inverse stance problems (Ipopt), collision distances (FCL). Never sees DDS.
 add_library(mcsp_solver STATIC
+  collision_constraint.cc
   collision_model.cc
   constraint_term.cc
   contact_constraint.cc
+  fcl_collision_checker.cc
   friction_constraint.cc
   internal/ipopt_adapter.cc
   inverse_stance_problem.cc

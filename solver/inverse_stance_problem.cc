@@ -7,6 +7,7 @@
 #include "core/configuration.h"
 #include "core/contact_equations.h"
 #include "core/error.h"
+#include "solver/collision_constraint.h"
 #include "solver/contact_constraint.h"
 #include "solver/friction_constraint.h"
 #include "solver/polygon_inclusion_constraint.h"
@@ -66,8 +67,6 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
                                            const CollisionModel* collisions,
                                            const std::vector<CollisionPair>& collision_pairs)
     : system_(system), query_(query), options_(options) {
-  (void)collisions;
-  (void)collision_pairs;
   CheckConfigurationSet(system, query.warm_start, "warm start");
   CheckConfigurationSet(system, query.goal, "goal configuration");
   MCSP_THROW_UNLESS(!query.component.empty(), "the query names no robot to solve for");
@@ -175,6 +174,10 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
       terms_.push_back(
           std::make_unique<FrictionConstraint>(system, layout_, b, options.friction_cone));
     }
+  }
+  if (collisions != nullptr && !collision_pairs.empty()) {
+    terms_.push_back(std::make_unique<CollisionConstraint>(
+        system, layout_, *collisions, collision_pairs, options.collision_margin));
   }
   for (const auto& t : terms_) {
     row_offset_.push_back(num_rows_);

@@ -1,7 +1,10 @@
 #include "solver/inverse_stance_solver.h"
 
+#include <algorithm>
 #include <chrono>
 
+#include "solver/collision_model.h"
+#include "solver/fcl_collision_checker.h"
 #include "solver/internal/ipopt_adapter.h"
 #include "solver/inverse_stance_problem.h"
 
@@ -28,28 +31,70 @@ const char* ToString(InverseStanceStatus s) {
 InverseStanceSolver::InverseStanceSolver(const RobotSystem& system, const SolverOptions& options)
     : system_(system),
       options_(options),
-      runner_(std::make_unique<internal::IpoptRunner>(options)) {}
+      runner_(std::make_unique<internal::IpoptRunner>(options)) {
+  if (options.collisions == CollisionAvoidance::kEnforced) {
+    collision_model_ = std::make_unique<CollisionModel>(system);
+    checker_ = std::make_unique<FclCollisionChecker>(system, *collision_model_);
+  }
+}
 
 InverseStanceSolver::~InverseStanceSolver() = default;
 
 InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) {
   const auto start = std::chrono::steady_clock::now();
-  InverseStanceProblem problem(system_, query, options_, nullptr, {});
-  const internal::IpoptOutcome out = runner_->Run(&problem);
-
-  InverseStanceResult result;
-  result.status = out.mapped;
-  result.ipopt_status = out.status;
-  result.iterations = out.iterations;
-  result.cost = out.cost;
-  result.q = problem.ConfigurationAt(out.x);
-  result.force_stance = problem.force_stance();
-  result.forces = problem.ForcesAt(out.x);
-  result.geometry = query.stance;
-  if (query.type == QueryType::kType3) {
-    result.added_placement = problem.PlacementAt(out.x);
-    result.geometry = query.stance.With(Contact{query.added, result.added_placement});
+  // Collision pairs: those close at the warm start are constrained; after each solve
+  // every pair is checked, and pairs found too close join the constrained set for another
+  // round from the last answer.
+  Stance geometry = query.stance;
+  if (query.type == QueryType::kType3) geometry = query.stance.With(Contact{query.added, {}});
+  std::vector<CollisionPair> all_pairs, active;
+  if (checker_) {
+    all_pairs = checker_->PairsFor(geometry, query.component);
+    const std::vector<CollisionDistance> d = checker_->Distances(query.warm_start, all_pairs);
+    for (size_t i = 0; i < all_pairs.size(); ++i) {
+      // A pair already penetrating at the warm start would stall the first iterations on a
+      // non-smooth distance; it joins after the first round if it still collides.
+      if (d[i].distance > 0.0 && d[i].distance < options_.collision_activation) {
+        active.push_back(all_pairs[i]);
+      }
+    }
   }
+  InverseStanceQuery round_query = query;
+  InverseStanceResult result;
+  int iterations = 0;
+  for (int round = 0;; ++round) {
+    InverseStanceProblem problem(system_, round_query, options_, collision_model_.get(), active);
+    const internal::IpoptOutcome out = runner_->Run(&problem);
+    iterations += out.iterations;
+    result = InverseStanceResult();
+    result.status = out.mapped;
+    result.ipopt_status = out.status;
+    result.cost = out.cost;
+    result.q = problem.ConfigurationAt(out.x);
+    result.force_stance = problem.force_stance();
+    result.forces = problem.ForcesAt(out.x);
+    result.geometry = query.stance;
+    if (query.type == QueryType::kType3) {
+      result.added_placement = problem.PlacementAt(out.x);
+      result.geometry = query.stance.With(Contact{query.added, result.added_placement});
+    }
+    if (!result.solved() || !checker_ || round >= options_.collision_rounds) break;
+    const std::vector<CollisionDistance> d = checker_->Distances(result.q, all_pairs);
+    bool added = false;
+    for (size_t i = 0; i < all_pairs.size(); ++i) {
+      if (d[i].distance >= options_.collision_margin - tolerances_.collision) continue;
+      const bool known = std::any_of(active.begin(), active.end(), [&](const CollisionPair& p) {
+        return SameBodies(p, all_pairs[i]);
+      });
+      if (!known) {
+        active.push_back(all_pairs[i]);
+        added = true;
+      }
+    }
+    if (!added) break;
+    round_query.warm_start = result.q;
+  }
+  result.iterations = iterations;
   if (result.solved()) {
     ValidationInput in;
     in.geometry = &result.geometry;
@@ -57,6 +102,8 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
     in.contact_forces = &result.forces;
     in.q = &result.q;
     in.robots = query.component;
+    in.collisions = checker_.get();
+    in.collision_margin = options_.collision_margin;
     const ValidationReport rep = Validate(system_, in, tolerances_);
     if (!rep.ok) {
       result.status = InverseStanceStatus::kInvalid;

@@ -18,6 +18,8 @@ namespace mcsp {
 namespace internal {
 class IpoptRunner;
 }
+class CollisionModel;
+class FclCollisionChecker;
 
 class InverseStanceSolver {
  public:
@@ -34,6 +36,8 @@ class InverseStanceSolver {
   SolverOptions options_;
   ValidationTolerances tolerances_;
   std::unique_ptr<internal::IpoptRunner> runner_;
+  std::unique_ptr<CollisionModel> collision_model_;  // null when collisions are ignored
+  std::unique_ptr<FclCollisionChecker> checker_;
 };
 
 }  // namespace mcsp

@@ -289,13 +289,25 @@ TEST(RobotModel, RejectsMovingJointInRigidObject) {
   EXPECT_THROW(RobotModel("obj", RobotKind::kRigidObject, b), InputError);
 }
 
-TEST(RobotModel, AdjacencyFollowsFixedJoints) {
-  const RobotModel m = testing::MakeBranchyFreeBase();
-  // a_tip is fixed to a2, so it is adjacent to a1 (a2's parent) but not to root.
-  const int a1 = *m.FindBody("a1"), a_tip = *m.FindBody("a_tip"), b3 = *m.FindBody("b3");
+TEST(RobotModel, AdjacencyFollowsFixedJointsAndLinksWithoutGeometry) {
+  std::vector<Body> bodies = testing::MakeBranchyFreeBase().bodies();
+  CollisionGeometry g;
+  g.size = Vector3(0.01, 0.01, 0.01);
+  for (Body& b : bodies) b.geometries = {g};
+  const RobotModel m("branchy", RobotKind::kFreeBase, bodies);
+  const int a1 = *m.FindBody("a1"), a_tip = *m.FindBody("a_tip");
+  const int b1 = *m.FindBody("b1"), b2 = *m.FindBody("b2"), b3 = *m.FindBody("b3");
+  // a_tip is fixed to a2, so it is adjacent to a1 (a2's parent) but not to the root.
   EXPECT_TRUE(m.AreAdjacent(a1, a_tip));
   EXPECT_FALSE(m.AreAdjacent(0, a_tip));
   EXPECT_FALSE(m.AreAdjacent(a1, b3));
+  EXPECT_FALSE(m.AreAdjacent(b1, b3));
+  EXPECT_TRUE(m.AreAdjacent(b2, b3));
+  // Without geometry on b2 (a zero-length link between two joints), b1 and b3 touch across it.
+  bodies[static_cast<size_t>(b2)].geometries.clear();
+  const RobotModel m2("branchy", RobotKind::kFreeBase, bodies);
+  EXPECT_TRUE(m2.AreAdjacent(b1, b3));
+  EXPECT_FALSE(m2.AreAdjacent(0, b3));
   EXPECT_EQ(m.nq(), 12);
   EXPECT_EQ(m.nv(), 11);
 }
