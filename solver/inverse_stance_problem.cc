@@ -86,6 +86,10 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
     case QueryType::kType2:
       MCSP_THROW_UNLESS(query.stance.Contains(query.removed),
                         "type 2 query: the removed contact is not in the stance");
+      MCSP_THROW_UNLESS(std::find(query.persistent.begin(), query.persistent.end(),
+                                  query.removed) == query.persistent.end(),
+                        "type 2 query: contact " + system.PairName(query.removed) +
+                            " is persistent and is never removed");
       geometry_ = query.stance;
       force_stance_ = query.stance.Without(query.removed);
       break;

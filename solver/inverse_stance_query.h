@@ -22,6 +22,9 @@ struct InverseStanceQuery {
   Stance stance;        // sigma
   SurfacePair removed;  // type 2: the contact of sigma that stops carrying force
   SurfacePair added;    // type 3: the surface pair of the new contact
+  // Contacts that must never be removed (the scenario's persistent contacts): a type 2 query
+  // removing one is malformed.
+  std::vector<SurfacePair> persistent;
   // Robots whose configuration the solver may change (a contact component, see
   // core/contact_component.h); every other robot stays at warm_start and is an obstacle.
   std::vector<int> component;

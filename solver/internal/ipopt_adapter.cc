@@ -147,9 +147,12 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   app.Options()->SetNumericValue("bound_push", 1e-6);
   app.Options()->SetNumericValue("bound_frac", 1e-6);
   // Options come from here only, never from a stray ipopt.opt in the working directory: the
-  // same query must give the same result wherever it runs.
+  // same query must give the same result wherever it runs. For tuning experiments an Ipopt
+  // options file can be named explicitly in MCSP_IPOPT_OPTIONS_FILE.
+  const char* tuning = std::getenv("MCSP_IPOPT_OPTIONS_FILE");
   std::istringstream no_options_file;
-  const Ipopt::ApplicationReturnStatus init = app.Initialize(no_options_file);
+  const Ipopt::ApplicationReturnStatus init =
+      tuning ? app.Initialize(std::string(tuning)) : app.Initialize(no_options_file);
   MCSP_THROW_UNLESS(init == Ipopt::Solve_Succeeded, "Ipopt failed to initialise");
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/contact_component.h"
+#include "core/error.h"
 #include "io/scenario_loader.h"
 #include "solver/inverse_stance_solver.h"
 
@@ -81,6 +82,26 @@ TEST(DexterousBall, FourFingersHoldTheBallAgainstGravity) {
     EXPECT_NEAR((tip - centre).norm(), 0.10, 1e-5);
   }
   std::printf("ball: %d iterations, %.1f ms\n", r.iterations, 1e3 * r.solve_time_s);
+}
+
+}  // namespace
+}  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+TEST(TableCarry, PersistentGraspIsNeverRemoved) {
+  const Scenario sc = Load("table_carry.pbtxt");
+  InverseStanceQuery q;
+  q.type = QueryType::kType2;
+  q.stance = sc.start_stance;
+  q.warm_start = sc.start_configuration;
+  q.goal = sc.start_configuration;
+  q.component = ContactComponents(sc.system, sc.start_stance)[0];
+  q.persistent = sc.persistent;
+  q.removed = sc.persistent[0];
+  InverseStanceSolver solver(sc.system);
+  EXPECT_THROW(solver.Solve(q), InputError);
 }
 
 }  // namespace

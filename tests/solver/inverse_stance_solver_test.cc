@@ -164,3 +164,33 @@ TEST(HumanoidSlope, TooLittleFrictionOnThirtyDegreesIsInfeasible) {
 
 }  // namespace
 }  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+// A solve is a pure function of its query: twice in one solver, and in a fresh solver, the
+// answer is the same bit for bit (the planner's determinism rests on it).
+TEST(Determinism, SameQuerySameAnswerBitForBit) {
+  const Scenario sc = LoadData("biped_step.pbtxt");
+  InverseStanceSolver a(sc.system);
+  const InverseStanceQuery q = StepQuery(sc, &a);
+  const InverseStanceResult r1 = a.Solve(q);
+  const InverseStanceResult r2 = a.Solve(q);
+  InverseStanceSolver b(sc.system);
+  const InverseStanceResult r3 = b.Solve(q);
+  ASSERT_TRUE(r1.solved());
+  for (const InverseStanceResult* r : {&r2, &r3}) {
+    EXPECT_EQ(r->iterations, r1.iterations);
+    for (size_t i = 0; i < r1.q.size(); ++i) EXPECT_TRUE(r->q[i] == r1.q[i]) << "robot " << i;
+    EXPECT_EQ(r->added_placement.x, r1.added_placement.x);
+    EXPECT_EQ(r->added_placement.theta, r1.added_placement.theta);
+    for (size_t k = 0; k < r1.forces.size(); ++k) {
+      for (size_t v = 0; v < r1.forces[k].vertex_forces.size(); ++v) {
+        EXPECT_TRUE(r->forces[k].vertex_forces[v] == r1.forces[k].vertex_forces[v]);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mcsp

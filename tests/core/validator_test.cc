@@ -1,0 +1,107 @@
+// The independent validator on a case with a known answer: a 2 kg cube resting on the ground,
+// its weight shared by the four bottom vertices. Each defect is caught by its own check.
+#include "core/validator.h"
+
+#include <gtest/gtest.h>
+
+#include "core/robot_system.h"
+#include "tests/core/test_robots.h"
+
+namespace mcsp {
+namespace {
+
+class CubeOnGround : public ::testing::Test {
+ protected:
+  CubeOnGround() : system_(MakeRobots(), MakeSurfaces()) {
+    const int bottom = *system_.FindSurface("cube/bottom");
+    const int top = *system_.FindSurface("ground/top");
+    const SurfacePair pair = system_.MakePair(bottom, top);
+    stance_ = Stance({Contact{pair, Placement{0.0, 0.0, 0.0}}});
+    q_ = {Eigen::VectorXd(), system_.robot(1).NeutralConfiguration()};
+    q_[1][2] = 0.1;  // resting: the bottom face at z = 0
+    ContactForce f;
+    f.vertex_forces.assign(4, Vector3(0, 0, 2.0 * 9.81 / 4));
+    forces_ = {f};
+  }
+  static std::vector<RobotModel> MakeRobots() {
+    Body ground;
+    ground.name = "ground";
+    return {RobotModel("ground", RobotKind::kEnvironment, {ground}), testing::MakeCube()};
+  }
+  static std::vector<Surface> MakeSurfaces() {
+    Surface top;
+    top.name = "top";
+    top.robot = 0;
+    top.body = 0;
+    top.X_BS = MakeIsometry(RotationFromRpy(Vector3(M_PI, 0, 0)), Vector3::Zero());
+    top.polygon = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    Surface bottom;
+    bottom.name = "bottom";
+    bottom.robot = 1;
+    bottom.body = 0;
+    bottom.X_BS = MakeIsometry(Matrix3::Identity(), Vector3(0, 0, -0.1));  // z up, into the cube
+    bottom.polygon = {{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}};
+    bottom.friction = 0.5;
+    return {top, bottom};
+  }
+  ValidationReport Check() const {
+    ValidationInput in;
+    in.geometry = &stance_;
+    in.forces = &stance_;
+    in.contact_forces = &forces_;
+    in.q = &q_;
+    return Validate(system_, in);
+  }
+  RobotSystem system_;
+  Stance stance_;
+  SystemConfiguration q_;
+  std::vector<ContactForce> forces_;
+};
+
+TEST_F(CubeOnGround, RestingCubeIsValid) {
+  const ValidationReport r = Check();
+  EXPECT_TRUE(r.ok) << (r.failures.empty() ? "" : r.failures.front());
+  EXPECT_LT(r.max_equilibrium_residual, 1e-9);
+}
+
+TEST_F(CubeOnGround, LiftedCubeBreaksTheContact) {
+  q_[1][2] = 0.2;
+  const ValidationReport r = Check();
+  EXPECT_FALSE(r.ok);
+  EXPECT_NEAR(r.max_contact_residual, 0.1, 1e-9);
+}
+
+TEST_F(CubeOnGround, MissingForceBreaksEquilibrium) {
+  forces_[0].vertex_forces[0].setZero();
+  const ValidationReport r = Check();
+  EXPECT_FALSE(r.ok);
+  // A quarter of the weight missing: 4.905 N vertically.
+  EXPECT_NEAR(r.max_equilibrium_residual, 2.0 * 9.81 / 4, 1e-9);
+}
+
+TEST_F(CubeOnGround, ForceOutsideTheFrictionConeIsCaught) {
+  // A tangential push balanced by its opposite: equilibrium holds, friction (mu 0.5) fails.
+  forces_[0].vertex_forces[0].x() += 4.0;
+  forces_[0].vertex_forces[1].x() -= 4.0;
+  const ValidationReport r = Check();
+  EXPECT_FALSE(r.ok);
+  EXPECT_NEAR(r.max_friction_violation, 4.0 - 0.5 * 2.0 * 9.81 / 4, 1e-9);
+  EXPECT_LT(r.max_equilibrium_residual, 1e-2);  // the moment of the pair is small
+}
+
+TEST_F(CubeOnGround, PullingForceIsCaught) {
+  forces_[0].vertex_forces[0].z() = -1.0;
+  forces_[0].vertex_forces[2].z() += 1.0 + 2.0 * 9.81 / 4;
+  EXPECT_GT(Check().max_friction_violation, 0.9);
+}
+
+TEST_F(CubeOnGround, PlacementOutsideTheGroundPolygonIsCaught) {
+  q_[1][0] = 1.05;  // the cube hangs over the ground's edge at x = 1
+  stance_ = Stance({Contact{stance_.contacts()[0].pair, Placement{1.05, 0.0, 0.0}}});
+  const ValidationReport r = Check();
+  EXPECT_FALSE(r.ok);
+  EXPECT_NEAR(r.max_inclusion_violation, 0.15, 1e-9);
+}
+
+}  // namespace
+}  // namespace mcsp
