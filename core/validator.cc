@@ -25,6 +25,50 @@ bool Checked(const ValidationInput& in, int robot) {
 
 }  // namespace
 
+std::vector<Eigen::VectorXd> ContactGeneralizedForces(
+    const RobotSystem& system, const SystemConfiguration& q, const Stance& forces,
+    const std::vector<ContactForce>& contact_forces) {
+  MCSP_THROW_UNLESS(contact_forces.size() == forces.size(),
+                    "one ContactForce per force-bearing contact is needed");
+  std::vector<RobotData> data;
+  std::vector<Eigen::VectorXd> tau;
+  for (int r = 0; r < system.num_robots(); ++r) {
+    const RobotModel& m = system.robot(r);
+    data.push_back(m.MakeData());
+    ForwardKinematics(m, q[static_cast<size_t>(r)], &data.back());
+    tau.push_back(m.nv() > 0 && m.total_mass() > 0 ? GravityGeneralizedForces(m, data.back())
+                                                   : Eigen::VectorXd::Zero(m.nv()));
+  }
+  auto apply = [&](int s, const Vector3& p_B, const Wrench& w) {
+    const Surface& surf = system.surface(s);
+    const RobotModel& m = system.robot(surf.robot);
+    if (m.nv() == 0) return;
+    Eigen::VectorXd jtw = Eigen::VectorXd::Zero(m.nv());
+    AddWrenchGeneralizedForces(m, data[static_cast<size_t>(surf.robot)], surf.body, p_B, w, &jtw);
+    tau[static_cast<size_t>(surf.robot)] -= jtw;
+  };
+  for (size_t k = 0; k < forces.size(); ++k) {
+    const Contact& c = forces.contacts()[k];
+    const ContactForce& f = contact_forces[k];
+    const ContactPatch patch = MakeContactPatch(system, c);
+    if (patch.type == ContactType::kBilateral) {
+      apply(patch.bearer, patch.origin_bearer, f.wrench);
+      apply(patch.other, patch.origin_other, -f.wrench);
+      continue;
+    }
+    MCSP_THROW_UNLESS(
+        f.vertex_forces.size() == patch.p_bearer.size(),
+        "contact " + system.PairName(c.pair) + ": one force per polygon vertex needed");
+    for (size_t v = 0; v < f.vertex_forces.size(); ++v) {
+      Wrench w;
+      w << f.vertex_forces[v], Vector3::Zero();
+      apply(patch.bearer, patch.p_bearer[v], w);
+      apply(patch.other, patch.p_other[v], -w);
+    }
+  }
+  return tau;
+}
+
 ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
                           const ValidationTolerances& tol) {
   MCSP_THROW_UNLESS(in.geometry && in.forces && in.contact_forces && in.q,
@@ -70,51 +114,27 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
     }
   }
 
-  // Generalized forces of every robot: tau = g(q) - sum J^T w.
-  std::vector<Eigen::VectorXd> tau;
-  for (int r = 0; r < system.num_robots(); ++r) {
-    const RobotModel& m = system.robot(r);
-    tau.push_back(m.nv() > 0 && m.total_mass() > 0
-                      ? GravityGeneralizedForces(m, data[static_cast<size_t>(r)])
-                      : Eigen::VectorXd::Zero(m.nv()));
-  }
-  auto apply = [&](int s, const Vector3& p_B, const Wrench& w) {
-    const Surface& surf = system.surface(s);
-    const RobotModel& m = system.robot(surf.robot);
-    if (m.nv() == 0) return;
-    Eigen::VectorXd jtw = Eigen::VectorXd::Zero(m.nv());
-    AddWrenchGeneralizedForces(m, data[static_cast<size_t>(surf.robot)], surf.body, p_B, w, &jtw);
-    tau[static_cast<size_t>(surf.robot)] -= jtw;
-  };
+  const std::vector<Eigen::VectorXd> tau =
+      ContactGeneralizedForces(system, q, *in.forces, *in.contact_forces);
+  // Coulomb: every vertex force pushes into the bearer (along its inward z) within the cone.
   for (size_t k = 0; k < in.forces->size(); ++k) {
     const Contact& c = in.forces->contacts()[k];
     const ContactForce& f = (*in.contact_forces)[k];
     const ContactPatch patch = MakeContactPatch(system, c);
-    if (patch.type == ContactType::kBilateral) {
-      apply(patch.bearer, patch.origin_bearer, f.wrench);
-      apply(patch.other, patch.origin_other, -f.wrench);
-      continue;
-    }
-    MCSP_THROW_UNLESS(
-        f.vertex_forces.size() == patch.p_bearer.size(),
-        "contact " + system.PairName(c.pair) + ": one force per polygon vertex needed");
+    if (patch.type == ContactType::kBilateral) continue;
     const SurfaceFrame fb = frame(patch.bearer);
     for (size_t v = 0; v < f.vertex_forces.size(); ++v) {
       const Vector3& fv = f.vertex_forces[v];
-      Wrench w;
-      w << fv, Vector3::Zero();
-      apply(patch.bearer, patch.p_bearer[v], w);
-      apply(patch.other, patch.p_other[v], -w);
-      // Coulomb: the force pushes into the bearer (along its inward z) within the cone.
       const double fn = fv.dot(fb.z);
       const double ft = (fv - fn * fb.z).norm();
       const double viol = std::max(-fn, ft - patch.friction * fn);
       rep.max_friction_violation = std::max(rep.max_friction_violation, viol);
-      if (viol > tol.friction)
+      if (viol > tol.friction) {
         Fail(&rep,
              "contact " + system.PairName(c.pair) + " vertex " + std::to_string(v) +
                  " outside the friction cone by",
              viol, tol.friction);
+      }
     }
   }
 

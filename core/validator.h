@@ -58,6 +58,12 @@ struct ValidationReport {
   double min_distance = 0.0;  // +inf if collisions were not checked
 };
 
+// tau = g(q) - sum_k J_k^T w_k of every robot under the forces of the force-bearing stance
+// (bearer +w, other -w); empty vectors for robots without degrees of freedom.
+std::vector<Eigen::VectorXd> ContactGeneralizedForces(
+    const RobotSystem& system, const SystemConfiguration& q, const Stance& forces,
+    const std::vector<ContactForce>& contact_forces);
+
 ValidationReport Validate(const RobotSystem& system, const ValidationInput& input,
                           const ValidationTolerances& tol = ValidationTolerances());
 

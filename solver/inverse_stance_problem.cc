@@ -61,11 +61,24 @@ Placement InitialPlacement(const RobotSystem& system, const SurfacePair& pair,
 
 }  // namespace
 
+ActiveSet AllTorqueBounds(const RobotSystem& system, const std::vector<int>& robots) {
+  ActiveSet out;
+  for (int r : robots) {
+    const RobotModel& m = system.robot(r);
+    for (int b : m.moving_joint_bodies()) {
+      if (std::isfinite(m.body(b).joint.limits.effort)) {
+        out.torque_joints.emplace_back(r, m.body(b).joint.v_index);
+      }
+    }
+  }
+  return out;
+}
+
 InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
                                            const InverseStanceQuery& query,
                                            const SolverOptions& options,
                                            const CollisionModel* collisions,
-                                           const std::vector<CollisionPair>& collision_pairs)
+                                           const ActiveSet& active)
     : system_(system), query_(query), options_(options) {
   CheckConfigurationSet(system, query.warm_start, "warm start");
   CheckConfigurationSet(system, query.goal, "goal configuration");
@@ -170,7 +183,11 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
     terms_.push_back(std::make_unique<PolygonInclusionConstraint>(system, layout_, query.added));
   }
   for (int r : query.component) {
-    auto eq = std::make_unique<StaticEquilibriumConstraint>(system, layout_, r);
+    std::vector<int> bounded;
+    for (const auto& [robot, v] : active.torque_joints) {
+      if (robot == r) bounded.push_back(v);
+    }
+    auto eq = std::make_unique<StaticEquilibriumConstraint>(system, layout_, r, bounded);
     if (eq->rows() > 0) terms_.push_back(std::move(eq));
   }
   for (const ForceBlock& b : layout_.forces) {
@@ -179,9 +196,9 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
           std::make_unique<FrictionConstraint>(system, layout_, b, options.friction_cone));
     }
   }
-  if (collisions != nullptr && !collision_pairs.empty()) {
+  if (collisions != nullptr && !active.collision_pairs.empty()) {
     terms_.push_back(std::make_unique<CollisionConstraint>(
-        system, layout_, *collisions, collision_pairs, options.collision_margin));
+        system, layout_, *collisions, active.collision_pairs, options.collision_margin));
   }
   for (const auto& t : terms_) {
     row_offset_.push_back(num_rows_);

@@ -16,14 +16,25 @@
 
 namespace mcsp {
 
+// Which collision pairs and joint torque bounds (robot, v index) a problem constrains. The
+// solver constrains every torque bound, and the collision pairs in rounds (near ones first).
+struct ActiveSet {
+  std::vector<CollisionPair> collision_pairs;
+  std::vector<std::pair<int, int>> torque_joints;
+};
+
+// Every finite torque bound of the robots (tests, and a solver that wants them all at once).
+ActiveSet AllTorqueBounds(const RobotSystem& system, const std::vector<int>& robots);
+
 class InverseStanceProblem {
  public:
   // Throws InputError on an inconsistent query (sizes, NaN, a component that is not closed
   // under the stance's robot-robot contacts, a removed or added pair that does not fit).
-  // collision_pairs: pairs to constrain (may be empty); model must outlive the problem.
+  // active: the collision pairs and torque bounds to constrain; collisions (the model of the
+  // pairs) must outlive the problem and may be null when there are no pairs.
   InverseStanceProblem(const RobotSystem& system, const InverseStanceQuery& query,
                        const SolverOptions& options, const CollisionModel* collisions,
-                       const std::vector<CollisionPair>& collision_pairs);
+                       const ActiveSet& active);
   ~InverseStanceProblem();
 
   int num_variables() const { return layout_.num_variables; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "solver/collision_model.h"
 #include "solver/fcl_collision_checker.h"
@@ -42,12 +43,14 @@ InverseStanceSolver::~InverseStanceSolver() = default;
 
 InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) {
   const auto start = std::chrono::steady_clock::now();
-  // Collision pairs: those close at the warm start are constrained; after each solve
+  // Active set: every torque bound; collision pairs close at the warm start. After each solve
   // every pair is checked, and pairs found too close join the constrained set for another
   // round from the last answer.
   Stance geometry = query.stance;
   if (query.type == QueryType::kType3) geometry = query.stance.With(Contact{query.added, {}});
-  std::vector<CollisionPair> all_pairs, active;
+  std::vector<CollisionPair> all_pairs;
+  ActiveSet active = AllTorqueBounds(system_, query.component);
+  std::vector<CollisionPair>& active_pairs = active.collision_pairs;
   if (checker_) {
     all_pairs = checker_->PairsFor(geometry, query.component);
     const std::vector<CollisionDistance> d = checker_->Distances(query.warm_start, all_pairs);
@@ -55,7 +58,7 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
       // A pair already penetrating at the warm start would stall the first iterations on a
       // non-smooth distance; it joins after the first round if it still collides.
       if (d[i].distance > 0.0 && d[i].distance < options_.collision_activation) {
-        active.push_back(all_pairs[i]);
+        active_pairs.push_back(all_pairs[i]);
       }
     }
   }
@@ -78,17 +81,19 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
       result.added_placement = problem.PlacementAt(out.x);
       result.geometry = query.stance.With(Contact{query.added, result.added_placement});
     }
-    if (!result.solved() || !checker_ || round >= options_.collision_rounds) break;
-    const std::vector<CollisionDistance> d = checker_->Distances(result.q, all_pairs);
+    if (!result.solved() || round >= options_.active_set_rounds) break;
     bool added = false;
-    for (size_t i = 0; i < all_pairs.size(); ++i) {
-      if (d[i].distance >= options_.collision_margin - tolerances_.collision) continue;
-      const bool known = std::any_of(active.begin(), active.end(), [&](const CollisionPair& p) {
-        return SameBodies(p, all_pairs[i]);
-      });
-      if (!known) {
-        active.push_back(all_pairs[i]);
-        added = true;
+    if (checker_) {
+      const std::vector<CollisionDistance> d = checker_->Distances(result.q, all_pairs);
+      for (size_t i = 0; i < all_pairs.size(); ++i) {
+        if (d[i].distance >= options_.collision_margin - tolerances_.collision) continue;
+        const bool known =
+            std::any_of(active_pairs.begin(), active_pairs.end(),
+                        [&](const CollisionPair& p) { return SameBodies(p, all_pairs[i]); });
+        if (!known) {
+          active_pairs.push_back(all_pairs[i]);
+          added = true;
+        }
       }
     }
     if (!added) break;

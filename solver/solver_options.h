@@ -22,7 +22,7 @@ struct SolverOptions {
   double collision_margin = 0.005;     // m, required distance between bodies
   double collision_activation = 0.10;  // m: pairs closer than this at the warm start are
                                        // constrained; the rest are re-checked after the solve
-  int collision_rounds = 3;            // re-solves that add pairs found too close
+  int active_set_rounds = 3;           // re-solves that add collision pairs found too close
   // Weight on |f / f_share|^2 (f_share: the component's weight divided among its contact
   // points): picks one force distribution among the many that balance the system, and keeps
   // the NLP strictly convex in the forces.

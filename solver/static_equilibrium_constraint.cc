@@ -6,7 +6,8 @@
 namespace mcsp {
 
 StaticEquilibriumConstraint::StaticEquilibriumConstraint(const RobotSystem& system,
-                                                         const NlpLayout& layout, int robot)
+                                                         const NlpLayout& layout, int robot,
+                                                         const std::vector<int>& bounded_joints)
     : system_(system), layout_(layout), robot_(robot) {
   const RobotModel& m = system.robot(robot);
   if (HasFreeFlyer(m.kind())) {
@@ -19,6 +20,10 @@ StaticEquilibriumConstraint::StaticEquilibriumConstraint(const RobotSystem& syst
   for (int b : m.moving_joint_bodies()) {
     const Joint& j = m.body(b).joint;
     if (!std::isfinite(j.limits.effort)) continue;
+    if (std::find(bounded_joints.begin(), bounded_joints.end(), j.v_index) ==
+        bounded_joints.end()) {
+      continue;
+    }
     row_index_.push_back(j.v_index);
     lower_.push_back(-j.limits.effort);
     upper_.push_back(j.limits.effort);

@@ -2,7 +2,8 @@
 //   tau = g(q) - sum_k J_k(q)^T w_k
 // over the wrenches w_k its contacts apply (bearer side +w, other side -w: Newton's third
 // law). Free-flyer rows must vanish (the robot or object is in equilibrium as a free body);
-// joint rows with a finite effort limit stay within [-effort, effort].
+// the listed joint rows stay within [-effort, effort] (the solver lists the joints whose
+// torque comes near its bound: see ActiveSet in inverse_stance_problem.h).
 #pragma once
 
 #include "solver/constraint_term.h"
@@ -11,7 +12,9 @@ namespace mcsp {
 
 class StaticEquilibriumConstraint : public ConstraintTerm {
  public:
-  StaticEquilibriumConstraint(const RobotSystem& system, const NlpLayout& layout, int robot);
+  // bounded_joints: v indices of the joints whose torque is bounded (finite effort only).
+  StaticEquilibriumConstraint(const RobotSystem& system, const NlpLayout& layout, int robot,
+                              const std::vector<int>& bounded_joints);
   std::string name() const override { return "static equilibrium"; }
   int rows() const override { return static_cast<int>(row_index_.size()); }
   const std::vector<int>& columns() const override { return cols_; }
