@@ -30,6 +30,7 @@ add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(solver)
+add_subdirectory(coordinator)
 add_subdirectory(bench)
 
 if(MCSP_BUILD_TESTS)

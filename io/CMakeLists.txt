@@ -1,5 +1,6 @@
 # mcsp::io — URDF -> RobotModel (urdfdom) and scenario / plan files (protobuf text format).
 add_library(mcsp_io STATIC
+  plan_io.cc
   scenario_loader.cc
   urdf_loader.cc
 )

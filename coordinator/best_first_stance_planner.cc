@@ -1,0 +1,370 @@
+#include "coordinator/best_first_stance_planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "coordinator/stance_distance.h"
+#include "core/adjacency.h"
+#include "core/contact_component.h"
+#include "core/validator.h"
+#include "solver/collision_model.h"
+#include "solver/fcl_collision_checker.h"
+
+namespace mcsp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// Length of the kinematic chain from a surface to its robot's root: a bound on how far the
+// surface can move while the root stays put.
+double ChainLength(const RobotSystem& system, int surface) {
+  const Surface& s = system.surface(surface);
+  const RobotModel& m = system.robot(s.robot);
+  double len = s.X_BS.translation().norm();
+  for (int b = s.body; b > 0; b = m.body(b).parent)
+    len += m.body(b).joint.X_PJ.translation().norm();
+  return len;
+}
+
+// Distance from a world point to a surface's polygon.
+double DistanceToPolygon(const RobotSystem& system, int surface, const SystemConfiguration& q,
+                         const Vector3& p_W) {
+  const Surface& s = system.surface(surface);
+  const SurfaceFrame f = system.ComputeSurfaceFrameAt(surface, q);
+  const Vector3 d = p_W - f.o;
+  const Eigen::Vector2d p(d.dot(f.x), d.dot(f.y));
+  const double normal = std::abs(d.dot(f.z));
+  double in_plane = 0.0;
+  const auto margins = PolygonInclusionMargins(s.polygon, {p});
+  bool inside = true;
+  for (double m : margins) inside = inside && m >= 0.0;
+  if (!inside) {
+    in_plane = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < s.polygon.size(); ++i) {
+      const Eigen::Vector2d a = s.polygon[i], b = s.polygon[(i + 1) % s.polygon.size()];
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      in_plane = std::min(in_plane, (p - (a + t * (b - a))).norm());
+    }
+  }
+  return std::hypot(normal, in_plane);
+}
+
+}  // namespace
+
+const char* ToString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kTimeLimit:
+      return "time limit";
+    case PlanStatus::kExpansionLimit:
+      return "expansion limit";
+    case PlanStatus::kExhausted:
+      return "exhausted";
+    case PlanStatus::kStartInfeasible:
+      return "start infeasible";
+    case PlanStatus::kInvalid:
+      return "invalid";
+  }
+  return "?";
+}
+
+struct BestFirstStancePlanner::Node {
+  PlanStep step;
+  int parent = -1;
+  double cost = 0.0;
+};
+
+struct BestFirstStancePlanner::Impl {
+  const Scenario& sc;
+  Evaluator* evaluator;
+  SolverOptions solver_options;
+  PlanningGoal goal;
+  Adjacency adjacency;
+  std::vector<Node> tree;
+
+  Impl(const Scenario& s, Evaluator* e, const SolverOptions& o)
+      : sc(s),
+        evaluator(e),
+        solver_options(o),
+        goal(s),
+        adjacency(s.system.CandidatePairs(), s.persistent) {}
+
+  // Every free-flying robot with mass must keep a force-bearing path to the environment or a
+  // fixed base: otherwise no posture can hold it, and no NLP is needed to say so.
+  bool Supported(const Stance& forces) const {
+    const RobotSystem& sys = sc.system;
+    for (const std::vector<int>& comp : ContactComponents(sys, forces)) {
+      bool needs = false, anchored = false;
+      for (int r : comp) {
+        const RobotModel& m = sys.robot(r);
+        if (HasFreeFlyer(m.kind()) && m.total_mass() > 0) needs = true;
+        if (m.kind() == RobotKind::kFixedBase) anchored = true;
+      }
+      for (const Contact& c : forces.contacts()) {
+        const bool in = std::find(comp.begin(), comp.end(), c.pair.r1) != comp.end();
+        if (in && sys.robot(c.pair.r2).kind() == RobotKind::kEnvironment) anchored = true;
+      }
+      if (needs && !anchored) return false;
+    }
+    return true;
+  }
+
+  // A new contact whose surfaces are farther apart than their chains can bring them.
+  bool Reachable(const SurfacePair& p, const SystemConfiguration& q) const {
+    const RobotSystem& sys = sc.system;
+    double reach = 0.0;
+    for (int s : {p.s1, p.s2}) {
+      const RobotModel& m = sys.robot(sys.surface(s).robot);
+      if (m.kind() == RobotKind::kRigidObject) return true;  // carried objects: no bound
+      if (m.kind() == RobotKind::kFreeBase) reach += 2.0 * ChainLength(sys, s);
+      if (m.kind() == RobotKind::kFixedBase) reach += ChainLength(sys, s);
+    }
+    const Vector3 o1 = sys.ComputeSurfaceFrameAt(p.s1, q).o;
+    return DistanceToPolygon(sys, p.s2, q, o1) <= reach;
+  }
+
+  std::vector<int> ComponentFor(const Stance& stance, const SurfacePair& p) const {
+    std::vector<int> comp = ComponentOf(sc.system, stance, p.r1);
+    return comp;
+  }
+
+  // Forces of contacts outside the query's component stay those of the parent (zero for a
+  // contact the parent had just added).
+  void InheritForces(const Node& parent, const std::vector<int>& component, PlanStep* step) const {
+    auto in_comp = [&](int r) {
+      return std::find(component.begin(), component.end(), r) != component.end();
+    };
+    for (size_t k = 0; k < step->force_stance.size(); ++k) {
+      const Contact& c = step->force_stance.contacts()[k];
+      if (in_comp(c.pair.r1) || in_comp(c.pair.r2)) continue;
+      const auto& pf = parent.step.force_stance.contacts();
+      for (size_t j = 0; j < pf.size(); ++j) {
+        if (pf[j].pair == c.pair) step->forces[k] = parent.step.forces[j];
+      }
+    }
+  }
+
+  bool GoalReached(const Node& n) const {
+    if (goal.stance()) {
+      return StanceDistance(*goal.stance(), n.step.stance, sc.options.rotation_scale) <
+             sc.options.delta;
+    }
+    return goal.FramesReached(n.step.q);
+  }
+
+  InverseStanceQuery BaseQuery(const Node& n) const {
+    InverseStanceQuery q;
+    q.stance = n.step.stance;
+    q.warm_start = n.step.q;
+    q.goal = goal.configuration();
+    q.weights = sc.options.weights;
+    q.persistent = sc.persistent;
+    return q;
+  }
+
+  Plan Extract(int id, PlanStatus status) const {
+    Plan plan;
+    plan.status = status;
+    for (int i = id; i >= 0; i = tree[static_cast<size_t>(i)].parent) {
+      plan.steps.insert(plan.steps.begin(), tree[static_cast<size_t>(i)].step);
+    }
+    plan.best_cost = tree[static_cast<size_t>(id)].cost;
+    return plan;
+  }
+};
+
+BestFirstStancePlanner::BestFirstStancePlanner(const Scenario& scenario, Evaluator* evaluator,
+                                               const SolverOptions& solver_options)
+    : impl_(std::make_unique<Impl>(scenario, evaluator, solver_options)) {}
+
+BestFirstStancePlanner::~BestFirstStancePlanner() = default;
+
+Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
+  Impl& im = *impl_;
+  const Scenario& sc = im.sc;
+  const auto start = Clock::now();
+  const double time_limit =
+      options.time_limit_s > 0 ? options.time_limit_s : sc.options.time_limit_s;
+  const int max_expansions =
+      options.max_expansions > 0 ? options.max_expansions : sc.options.max_expansions;
+  PlanStatistics stats;
+  im.tree.clear();
+
+  auto finish = [&](Plan plan) {
+    stats.tree_size = static_cast<int>(im.tree.size());
+    stats.steps = plan.steps.empty() ? 0 : static_cast<int>(plan.steps.size()) - 1;
+    stats.wall_time_s = Seconds(start);
+    plan.stats = stats;
+    plan.planner = "continuous";
+    return plan;
+  };
+
+  // Type 1: the start, for every robot at once, near the start guess.
+  InverseStanceQuery q1;
+  q1.type = QueryType::kType1;
+  q1.stance = sc.start_stance;
+  q1.warm_start = sc.start_configuration;
+  q1.goal = sc.start_configuration;
+  q1.weights = sc.options.weights;
+  q1.persistent = sc.persistent;
+  for (int r = 0; r < sc.system.num_robots(); ++r) {
+    if (sc.system.robot(r).kind() != RobotKind::kEnvironment) q1.component.push_back(r);
+  }
+  const InverseStanceResult r1 = im.evaluator->Evaluate({q1}).front();
+  ++stats.solves_type1;
+  stats.solve_time_s += r1.solve_time_s;
+  if (!r1.solved()) {
+    Plan p;
+    p.status = PlanStatus::kStartInfeasible;
+    p.message = std::string("start stance: ") + ToString(r1.status) + " " + r1.message;
+    return finish(p);
+  }
+  ++stats.solved;
+  Node root;
+  root.step.stance = sc.start_stance;
+  root.step.geometry = r1.geometry;
+  root.step.force_stance = r1.force_stance;
+  root.step.forces = r1.forces;
+  root.step.q = r1.q;
+  root.step.change = "start";
+  root.cost = im.goal.Cost(r1.q);
+  im.tree.push_back(root);
+
+  // Lowest cost first; ties to the older node, so that the order is total.
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  queue.push({root.cost, 0});
+  int reached = im.GoalReached(root) ? 0 : -1;
+  double best = root.cost;
+
+  while (reached < 0) {
+    if (queue.empty()) return finish(im.Extract(0, PlanStatus::kExhausted));
+    if (Seconds(start) > time_limit) return finish(im.Extract(0, PlanStatus::kTimeLimit));
+    if (stats.expansions >= max_expansions)
+      return finish(im.Extract(0, PlanStatus::kExpansionLimit));
+    const int id = queue.top().second;
+    queue.pop();
+    ++stats.expansions;
+    const Node node = im.tree[static_cast<size_t>(id)];
+
+    std::vector<InverseStanceQuery> queries;
+    std::vector<SurfacePair> changed;
+    for (const SurfacePair& c : im.adjacency.RemovableContacts(node.step.stance)) {
+      if (!im.Supported(node.step.stance.Without(c))) {
+        ++stats.screened;
+        continue;
+      }
+      InverseStanceQuery q = im.BaseQuery(node);
+      q.type = QueryType::kType2;
+      q.removed = c;
+      q.component = im.ComponentFor(node.step.stance, c);
+      queries.push_back(q);
+      changed.push_back(c);
+    }
+    for (const SurfacePair& p : im.adjacency.AdditionClasses(node.step.stance)) {
+      if (!im.Reachable(p, node.step.q)) {
+        ++stats.screened;
+        continue;
+      }
+      InverseStanceQuery q = im.BaseQuery(node);
+      q.type = QueryType::kType3;
+      q.added = p;
+      q.component = im.ComponentFor(node.step.stance.With(Contact{p, {}}), p);
+      queries.push_back(q);
+      changed.push_back(p);
+    }
+    const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries);
+    for (size_t i = 0; i < results.size() && reached < 0; ++i) {
+      const InverseStanceResult& r = results[i];
+      (queries[i].type == QueryType::kType2 ? stats.solves_type2 : stats.solves_type3)++;
+      stats.solve_time_s += r.solve_time_s;
+      if (!r.solved()) continue;
+      ++stats.solved;
+      Node child;
+      child.parent = id;
+      child.step.stance = queries[i].type == QueryType::kType2
+                              ? node.step.stance.Without(queries[i].removed)
+                              : r.geometry;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Node& n : im.tree) {
+        nearest = std::min(
+            nearest, StanceDistance(child.step.stance, n.step.stance, sc.options.rotation_scale));
+      }
+      if (nearest <= sc.options.epsilon) {
+        ++stats.rejected_close;
+        continue;
+      }
+      child.step.geometry = r.geometry;
+      child.step.force_stance = r.force_stance;
+      child.step.forces = r.forces;
+      child.step.q = r.q;
+      child.step.change = std::string(queries[i].type == QueryType::kType2 ? "remove " : "add ") +
+                          sc.system.PairName(changed[i]);
+      im.InheritForces(node, queries[i].component, &child.step);
+      child.cost = im.goal.Cost(r.q);
+      best = std::min(best, child.cost);
+      const int cid = static_cast<int>(im.tree.size());
+      im.tree.push_back(child);
+      queue.push({child.cost, cid});
+      if (im.GoalReached(im.tree.back())) reached = cid;
+    }
+    if (options.on_expansion) {
+      PlanProgress p;
+      p.expansions = stats.expansions;
+      p.tree_size = static_cast<int>(im.tree.size());
+      p.queue_size = static_cast<int>(queue.size());
+      p.best_cost = best;
+      p.solves = stats.solves();
+      p.elapsed_s = Seconds(start);
+      options.on_expansion(p);
+    }
+  }
+  Plan plan = im.Extract(reached, PlanStatus::kSolved);
+  const double margin = im.solver_options.collisions == CollisionAvoidance::kEnforced
+                            ? im.solver_options.collision_margin
+                            : -1.0;
+  const std::string bad = ValidatePlan(sc.system, plan, margin);
+  if (!bad.empty()) {
+    plan.status = PlanStatus::kInvalid;
+    plan.message = bad;
+  }
+  return finish(plan);
+}
+
+std::string ValidatePlan(const RobotSystem& system, const Plan& plan, double collision_margin) {
+  std::unique_ptr<CollisionModel> model;
+  std::unique_ptr<FclCollisionChecker> checker;
+  if (collision_margin >= 0.0) {
+    model = std::make_unique<CollisionModel>(system);
+    checker = std::make_unique<FclCollisionChecker>(system, *model);
+  }
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& s = plan.steps[i];
+    ValidationInput in;
+    in.geometry = &s.geometry;
+    in.forces = &s.force_stance;
+    in.contact_forces = &s.forces;
+    in.q = &s.q;
+    in.collisions = checker.get();
+    in.collision_margin = std::max(0.0, collision_margin);
+    const ValidationReport rep = Validate(system, in);
+    if (!rep.ok) return "step " + std::to_string(i) + ": " + rep.failures.front();
+    // The step's stance must be one contact away from the previous one.
+    if (i > 0) {
+      const size_t a = plan.steps[i - 1].stance.size(), b = s.stance.size();
+      if (!((a + 1 == b) || (b + 1 == a))) {
+        return "step " + std::to_string(i) + ": not adjacent to the previous stance";
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace mcsp

@@ -1,0 +1,119 @@
+#include "coordinator/planning_goal.h"
+
+#include <cmath>
+
+#include "core/contact_equations.h"
+#include "core/contact_patch.h"
+#include "core/kinematics.h"
+
+namespace mcsp {
+namespace {
+
+double Angle(const Matrix3& a, const Matrix3& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+Matrix3 RootRotation(const Eigen::VectorXd& q) {
+  return Eigen::Quaterniond(q[6], q[3], q[4], q[5]).normalized().toRotationMatrix();
+}
+
+}  // namespace
+
+Stance StanceAt(const RobotSystem& system, const SystemConfiguration& q, double tolerance) {
+  std::vector<Contact> contacts;
+  for (const SurfacePair& p : system.CandidatePairs()) {
+    const RecoveredPlacement r = RecoverPlacement(system.ComputeSurfaceFrameAt(p.s1, q),
+                                                  system.ComputeSurfaceFrameAt(p.s2, q));
+    if (r.closure_error > tolerance) continue;
+    const Contact c{p, r.placement};
+    const ContactPatch patch = MakeContactPatch(system, c);
+    const auto on_other = ComputeBearerVerticesOnOther(system, p, r.placement);
+    bool inside = true;
+    for (double m : PolygonInclusionMargins(system.surface(patch.other).polygon, on_other.points)) {
+      if (m < -tolerance) inside = false;
+    }
+    if (inside) contacts.push_back(c);
+  }
+  return Stance(std::move(contacts));
+}
+
+PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
+  const RobotSystem& sys = sc.system;
+  q_goal_ = sc.start_configuration;
+  switch (sc.goal.kind) {
+    case Goal::Kind::kConfiguration:
+      q_goal_ = sc.goal.configuration;
+      stance_ = StanceAt(sys, q_goal_, 1e-3);
+      break;
+    case Goal::Kind::kStance: {
+      stance_ = sc.goal.stance;
+      // Move each free-flying robot by the mean displacement of its goal contacts.
+      for (int r = 0; r < sys.num_robots(); ++r) {
+        if (!HasFreeFlyer(sys.robot(r).kind())) continue;
+        Vector3 shift = Vector3::Zero();
+        int n = 0;
+        for (const Contact& c : sc.goal.stance.contacts()) {
+          for (int s : {c.pair.s1, c.pair.s2}) {
+            if (sys.surface(s).robot != r) continue;
+            const int other = s == c.pair.s1 ? c.pair.s2 : c.pair.s1;
+            // Where the goal contact puts this surface, approximately: on the other surface.
+            shift += sys.ComputeSurfaceFrameAt(other, sc.start_configuration).o -
+                     sys.ComputeSurfaceFrameAt(s, sc.start_configuration).o;
+            ++n;
+          }
+        }
+        if (n > 0) q_goal_[static_cast<size_t>(r)].head<3>() += shift / n;
+      }
+      break;
+    }
+    case Goal::Kind::kFrames:
+      for (const FrameTarget& t : sc.goal.frames) {
+        if (!HasFreeFlyer(sys.robot(t.robot).kind())) continue;
+        const RobotModel& m = sys.robot(t.robot);
+        RobotData d = m.MakeData();
+        ForwardKinematics(m, sc.start_configuration[static_cast<size_t>(t.robot)], &d);
+        const Vector3 now = d.X_WB[static_cast<size_t>(t.body)] * t.p_BQ;
+        q_goal_[static_cast<size_t>(t.robot)].head<3>() += t.p_WQ_target - now;
+      }
+      break;
+  }
+}
+
+double PlanningGoal::Cost(const SystemConfiguration& q) const {
+  const RobotSystem& sys = scenario_.system;
+  double f = 0.0;
+  if (scenario_.goal.kind == Goal::Kind::kFrames) {
+    for (const FrameTarget& t : scenario_.goal.frames) {
+      const RobotModel& m = sys.robot(t.robot);
+      RobotData d = m.MakeData();
+      ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);
+      const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
+      f += (X * t.p_BQ - t.p_WQ_target).norm();
+      if (t.R_WB_target) f += scenario_.options.rotation_scale * Angle(X.linear(), *t.R_WB_target);
+    }
+    return f;
+  }
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    if (!HasFreeFlyer(sys.robot(r).kind())) continue;
+    const Eigen::VectorXd& a = q[static_cast<size_t>(r)];
+    const Eigen::VectorXd& b = q_goal_[static_cast<size_t>(r)];
+    f += (a.head<3>() - b.head<3>()).norm() +
+         scenario_.options.rotation_scale * Angle(RootRotation(a), RootRotation(b));
+  }
+  return f;
+}
+
+bool PlanningGoal::FramesReached(const SystemConfiguration& q) const {
+  const RobotSystem& sys = scenario_.system;
+  for (const FrameTarget& t : scenario_.goal.frames) {
+    const RobotModel& m = sys.robot(t.robot);
+    RobotData d = m.MakeData();
+    ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);
+    const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
+    if ((X * t.p_BQ - t.p_WQ_target).norm() > t.position_tolerance) return false;
+    if (t.R_WB_target && Angle(X.linear(), *t.R_WB_target) > t.orientation_tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace mcsp

@@ -1,0 +1,39 @@
+// What the search steers to. From the scenario's goal (a stance, a configuration, or target
+// frames) it derives:
+//   * sigma_goal, the goal stance (Remark 3: sigma_goal = p_Sigma(q_goal) for a configuration
+//     goal: every candidate pair whose surfaces touch at q_goal);
+//   * q_goal, the configuration the queries' objective pulls towards (for stance and frame
+//     goals, the start configuration with each robot's root moved by the displacement its goal
+//     asks for);
+//   * the queue cost f(q): for every free-flying robot or object, the distance of its root
+//     to q_goal's plus rotation_scale times the angle between their orientations (m).
+#pragma once
+
+#include <optional>
+
+#include "core/scenario.h"
+
+namespace mcsp {
+
+class PlanningGoal {
+ public:
+  explicit PlanningGoal(const Scenario& scenario);
+
+  const SystemConfiguration& configuration() const { return q_goal_; }
+  // Empty for a frames goal (reached by frame tolerances instead).
+  const std::optional<Stance>& stance() const { return stance_; }
+  double Cost(const SystemConfiguration& q) const;
+  // For frames goals: every target within its tolerances at q.
+  bool FramesReached(const SystemConfiguration& q) const;
+
+ private:
+  const Scenario& scenario_;
+  SystemConfiguration q_goal_;
+  std::optional<Stance> stance_;
+};
+
+// p_Sigma(q): the candidate pairs whose surfaces are in contact at q (normals opposed, no gap,
+// the bearer polygon inside the other), with their placements.
+Stance StanceAt(const RobotSystem& system, const SystemConfiguration& q, double tolerance);
+
+}  // namespace mcsp

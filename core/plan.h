@@ -1,0 +1,56 @@
+// Plan (Definition 4): a feasible sequence of stances sigma_1 ... sigma_n, each adjacent to the
+// previous, with a transition configuration q'_i in F_sigma_{i-1} ∩ F_sigma_i and its contact
+// forces. Step 0 holds the start stance and its type 1 configuration.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/contact_patch.h"
+#include "core/robot_system.h"
+#include "core/stance.h"
+
+namespace mcsp {
+
+struct PlanStep {
+  Stance stance;                     // sigma_i
+  Stance geometry;                   // sigma_{i-1} ∪ sigma_i: contacts closed at q
+  Stance force_stance;               // sigma_{i-1} ∩ sigma_i: contacts carrying force at q
+  std::vector<ContactForce> forces;  // aligned with force_stance
+  SystemConfiguration q;             // q'_i
+  std::string change;                // "start", "add ..." or "remove ..."
+};
+
+enum class PlanStatus {
+  kSolved,
+  kTimeLimit,
+  kExpansionLimit,
+  kExhausted,        // queue emptied before the goal
+  kStartInfeasible,  // the type 1 query found no start posture
+  kInvalid,          // a step failed the validator
+};
+const char* ToString(PlanStatus s);
+
+struct PlanStatistics {
+  int steps = 0;
+  int tree_size = 0;  // nodes in V
+  int expansions = 0;
+  int solves_type1 = 0, solves_type2 = 0, solves_type3 = 0;
+  int solved = 0;          // queries that came back feasible
+  int screened = 0;        // candidates skipped before any NLP
+  int rejected_close = 0;  // feasible results closer than epsilon to the tree
+  double solve_time_s = 0.0;
+  double wall_time_s = 0.0;
+  int solves() const { return solves_type1 + solves_type2 + solves_type3; }
+};
+
+struct Plan {
+  PlanStatus status = PlanStatus::kExhausted;
+  std::string planner;  // "continuous" or "discrete"
+  std::vector<PlanStep> steps;
+  PlanStatistics stats;
+  double best_cost = 0.0;
+  std::string message;
+};
+
+}  // namespace mcsp

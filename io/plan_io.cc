@@ -1,0 +1,390 @@
+#include "io/plan_io.h"
+
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/kinematics.h"
+#include "io/scenario_loader.h"
+#include "io/urdf_loader.h"
+#include "plan.pb.h"
+
+namespace mcsp {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+proto::PlanStatus ToProtoStatus(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kSolved:
+      return proto::PLAN_SOLVED;
+    case PlanStatus::kTimeLimit:
+      return proto::PLAN_TIMEOUT;
+    case PlanStatus::kExpansionLimit:
+      return proto::PLAN_EXPANSION_LIMIT;
+    case PlanStatus::kExhausted:
+      return proto::PLAN_EXHAUSTED;
+    case PlanStatus::kStartInfeasible:
+      return proto::PLAN_START_INFEASIBLE;
+    case PlanStatus::kInvalid:
+      return proto::PLAN_INVALID;
+  }
+  return proto::PLAN_UNKNOWN;
+}
+
+void SetVec(const Vector3& v, proto::Vec3* out) {
+  out->set_x(v.x());
+  out->set_y(v.y());
+  out->set_z(v.z());
+}
+
+Vector3 GetVec(const proto::Vec3& v) { return Vector3(v.x(), v.y(), v.z()); }
+
+void FillContact(const RobotSystem& sys, const Contact& c, proto::Contact* out) {
+  out->set_surface1(sys.SurfaceName(c.pair.s1));
+  out->set_surface2(sys.SurfaceName(c.pair.s2));
+  out->set_x(c.placement.x);
+  out->set_y(c.placement.y);
+  out->set_theta(c.placement.theta);
+}
+
+void FillConfiguration(const RobotSystem& sys, const SystemConfiguration& q,
+                       google::protobuf::RepeatedPtrField<proto::RobotConfiguration>* out) {
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    const RobotModel& m = sys.robot(r);
+    if (m.nq() == 0) continue;
+    proto::RobotConfiguration* rc = out->Add();
+    rc->set_robot(m.name());
+    const Eigen::VectorXd& qr = q[static_cast<size_t>(r)];
+    if (HasFreeFlyer(m.kind())) {
+      SetVec(qr.head<3>(), rc->mutable_base()->mutable_position());
+      proto::Quaternion* quat = rc->mutable_base()->mutable_quaternion();
+      quat->set_x(qr[3]);
+      quat->set_y(qr[4]);
+      quat->set_z(qr[5]);
+      quat->set_w(qr[6]);
+    }
+    for (int b : m.moving_joint_bodies()) {
+      proto::JointValue* j = rc->add_joint();
+      j->set_name(m.body(b).joint.name);
+      j->set_value(qr[m.body(b).joint.q_index]);
+    }
+  }
+}
+
+// World points of a contact's bearer vertices at q.
+std::vector<Vector3> VertexPoints(const RobotSystem& sys, const Contact& c,
+                                  const SystemConfiguration& q) {
+  const ContactPatch patch = MakeContactPatch(sys, c);
+  const Surface& s = sys.surface(patch.bearer);
+  const RobotModel& m = sys.robot(s.robot);
+  RobotData d = m.MakeData();
+  ForwardKinematics(m, q[static_cast<size_t>(s.robot)], &d);
+  std::vector<Vector3> out;
+  for (const Vector3& p : patch.p_bearer) out.push_back(d.X_WB[static_cast<size_t>(s.body)] * p);
+  return out;
+}
+
+proto::Plan ToProto(const Scenario& sc, const Plan& plan) {
+  const RobotSystem& sys = sc.system;
+  proto::Plan out;
+  out.set_scenario(sc.name);
+  out.set_status(ToProtoStatus(plan.status));
+  out.set_planner(plan.planner);
+  for (const PlanStep& step : plan.steps) {
+    proto::PlanStep* ps = out.add_step();
+    for (const Contact& c : step.stance.contacts()) FillContact(sys, c, ps->add_contact());
+    FillConfiguration(sys, step.q, ps->mutable_configuration());
+    for (size_t k = 0; k < step.force_stance.size(); ++k) {
+      const Contact& c = step.force_stance.contacts()[k];
+      const ContactForce& f = step.forces[k];
+      proto::ContactForces* cf = ps->add_force();
+      cf->set_surface1(sys.SurfaceName(c.pair.s1));
+      cf->set_surface2(sys.SurfaceName(c.pair.s2));
+      if (f.vertex_forces.empty()) {
+        SetVec(f.wrench.head<3>(), cf->mutable_wrench_force());
+        SetVec(f.wrench.tail<3>(), cf->mutable_wrench_torque());
+      } else {
+        const std::vector<Vector3> pts = VertexPoints(sys, c, step.q);
+        for (size_t v = 0; v < f.vertex_forces.size(); ++v) {
+          proto::PointForce* pf = cf->add_point_force();
+          SetVec(pts[v], pf->mutable_point());
+          SetVec(f.vertex_forces[v], pf->mutable_force());
+        }
+      }
+    }
+    ps->set_change(step.change);
+  }
+  proto::PlanStatistics* st = out.mutable_stats();
+  st->set_steps(plan.stats.steps);
+  st->set_tree_size(plan.stats.tree_size);
+  st->set_expansions(plan.stats.expansions);
+  st->set_solves_type1(plan.stats.solves_type1);
+  st->set_solves_type2(plan.stats.solves_type2);
+  st->set_solves_type3(plan.stats.solves_type3);
+  st->set_screened_candidates(plan.stats.screened);
+  st->set_solve_time_s(plan.stats.solve_time_s);
+  st->set_wall_time_s(plan.stats.wall_time_s);
+  return out;
+}
+
+// JSON with full precision doubles.
+class Json {
+ public:
+  std::string str() const { return s_.str(); }
+  Json& raw(const std::string& t) {
+    s_ << t;
+    return *this;
+  }
+  Json& str(const std::string& t) {
+    s_ << '"';
+    for (char c : t) {
+      if (c == '"' || c == '\\') s_ << '\\';
+      s_ << c;
+    }
+    s_ << '"';
+    return *this;
+  }
+  Json& num(double v) {
+    if (std::isfinite(v)) {
+      s_ << std::setprecision(17) << v;
+    } else {
+      s_ << "null";
+    }
+    return *this;
+  }
+  Json& vec(const Vector3& v) {
+    raw("[").num(v.x()).raw(", ").num(v.y()).raw(", ").num(v.z()).raw("]");
+    return *this;
+  }
+
+ private:
+  std::ostringstream s_;
+};
+
+}  // namespace
+
+void WriteTextFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  MCSP_THROW_UNLESS(out.good(), path + ": cannot write file");
+  out << text;
+  out.close();
+  MCSP_THROW_UNLESS(out.good(), path + ": write failed");
+}
+
+void WritePlanFile(const std::string& path, const Scenario& sc, const Plan& plan) {
+  const proto::Plan msg = ToProto(sc, plan);
+  std::string bytes;
+  if (EndsWith(path, ".pbtxt")) {
+    MCSP_THROW_UNLESS(google::protobuf::TextFormat::PrintToString(msg, &bytes),
+                      path + ": cannot format plan");
+  } else if (EndsWith(path, ".pb")) {
+    MCSP_THROW_UNLESS(msg.SerializeToString(&bytes), path + ": cannot serialise plan");
+  } else {
+    throw InputError(path + ": plan files end in .pb (binary) or .pbtxt (text)");
+  }
+  WriteTextFile(path, bytes);
+}
+
+Plan ReadPlanFile(const std::string& path, const Scenario& sc) {
+  const RobotSystem& sys = sc.system;
+  const std::string bytes = ReadTextFile(path);
+  proto::Plan msg;
+  if (EndsWith(path, ".pbtxt")) {
+    google::protobuf::TextFormat::Parser parser;
+    MCSP_THROW_UNLESS(parser.ParseFromString(bytes, &msg), path + ": not a plan in text format");
+  } else {
+    MCSP_THROW_UNLESS(msg.ParseFromString(bytes), path + ": not a binary plan");
+  }
+  Plan plan;
+  plan.planner = msg.planner();
+  plan.status = msg.status() == proto::PLAN_SOLVED ? PlanStatus::kSolved : PlanStatus::kInvalid;
+  auto surface = [&](const std::string& name, const std::string& where) {
+    const auto s = sys.FindSurface(name);
+    MCSP_THROW_UNLESS(s.has_value(), path + ": " + where + ": unknown surface '" + name + "'");
+    return *s;
+  };
+  for (int i = 0; i < msg.step_size(); ++i) {
+    const proto::PlanStep& ps = msg.step(i);
+    const std::string where = "step[" + std::to_string(i) + "]";
+    PlanStep step;
+    std::vector<Contact> contacts;
+    for (const proto::Contact& c : ps.contact()) {
+      bool swapped = false;
+      const SurfacePair p =
+          sys.MakePair(surface(c.surface1(), where), surface(c.surface2(), where), &swapped);
+      const Placement pl{c.x(), c.y(), c.theta()};
+      contacts.push_back(Contact{p, swapped ? SwappedPlacement(pl) : pl});
+    }
+    step.stance = Stance(contacts);
+    step.q = sc.start_configuration;
+    for (const proto::RobotConfiguration& rc : ps.configuration()) {
+      const auto r = sys.FindRobot(rc.robot());
+      MCSP_THROW_UNLESS(r.has_value(),
+                        path + ": " + where + ": unknown robot '" + rc.robot() + "'");
+      const RobotModel& m = sys.robot(*r);
+      Eigen::VectorXd& q = step.q[static_cast<size_t>(*r)];
+      if (rc.has_base()) {
+        MCSP_THROW_UNLESS(HasFreeFlyer(m.kind()),
+                          path + ": " + where + ": robot '" + rc.robot() + "' has no free base");
+        q.head<3>() = GetVec(rc.base().position());
+        q[3] = rc.base().quaternion().x();
+        q[4] = rc.base().quaternion().y();
+        q[5] = rc.base().quaternion().z();
+        q[6] = rc.base().quaternion().w();
+      }
+      for (const proto::JointValue& j : rc.joint()) {
+        const auto b = m.FindJoint(j.name());
+        MCSP_THROW_UNLESS(
+            b.has_value() && m.body(*b).joint.q_index >= 0,
+            path + ": " + where + ": robot '" + rc.robot() + "' has no joint '" + j.name() + "'");
+        q[m.body(*b).joint.q_index] = j.value();
+      }
+    }
+    for (const proto::ContactForces& cf : ps.force()) {
+      bool swapped = false;
+      const SurfacePair p =
+          sys.MakePair(surface(cf.surface1(), where), surface(cf.surface2(), where), &swapped);
+      ContactForce f;
+      for (const proto::PointForce& pf : cf.point_force())
+        f.vertex_forces.push_back(GetVec(pf.force()));
+      if (cf.point_force_size() == 0)
+        f.wrench << GetVec(cf.wrench_force()), GetVec(cf.wrench_torque());
+      contacts.clear();
+      // Force-bearing stance, rebuilt contact by contact with the step's placements.
+      const Contact* in_stance = step.stance.Find(p);
+      step.force_stance =
+          step.force_stance.With(Contact{p, in_stance ? in_stance->placement : Placement{}});
+      step.forces.push_back(f);
+    }
+    // Forces were appended in file order; put them in stance order.
+    std::vector<ContactForce> ordered(step.forces.size());
+    for (size_t k = 0; k < step.force_stance.size(); ++k) {
+      const SurfacePair& p = step.force_stance.contacts()[k].pair;
+      for (int j = 0; j < ps.force_size(); ++j) {
+        bool sw = false;
+        if (sys.MakePair(surface(ps.force(j).surface1(), where),
+                         surface(ps.force(j).surface2(), where), &sw) == p) {
+          ordered[k] = step.forces[static_cast<size_t>(j)];
+        }
+      }
+    }
+    step.forces = ordered;
+    step.change = ps.change();
+    plan.steps.push_back(step);
+  }
+  // The geometry of a transition is sigma_{i-1} ∪ sigma_i.
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    PlanStep& s = plan.steps[i];
+    s.geometry = s.stance;
+    if (i > 0) {
+      for (const Contact& c : plan.steps[i - 1].stance.contacts()) {
+        if (!s.geometry.Contains(c.pair)) s.geometry = s.geometry.With(c);
+      }
+    }
+  }
+  return plan;
+}
+
+std::string PlanToJson(const Scenario& sc, const Plan& plan) {
+  const RobotSystem& sys = sc.system;
+  Json j;
+  j.raw("{\n  \"scenario\": ").str(sc.name).raw(",\n  \"status\": ").str(ToString(plan.status));
+  j.raw(",\n  \"planner\": ").str(plan.planner);
+  if (!plan.message.empty()) j.raw(",\n  \"message\": ").str(plan.message);
+  const PlanStatistics& st = plan.stats;
+  j.raw(",\n  \"stats\": {\"steps\": ").num(st.steps).raw(", \"tree_size\": ").num(st.tree_size);
+  j.raw(", \"expansions\": ").num(st.expansions).raw(", \"solves\": ").num(st.solves());
+  j.raw(", \"solves_type1\": ")
+      .num(st.solves_type1)
+      .raw(", \"solves_type2\": ")
+      .num(st.solves_type2);
+  j.raw(", \"solves_type3\": ").num(st.solves_type3).raw(", \"screened\": ").num(st.screened);
+  j.raw(", \"solve_time_s\": ").num(st.solve_time_s).raw(", \"wall_time_s\": ").num(st.wall_time_s);
+  j.raw("},\n  \"steps\": [");
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& s = plan.steps[i];
+    j.raw(i ? ",\n    {" : "\n    {").raw("\"change\": ").str(s.change).raw(", \"contacts\": [");
+    for (size_t k = 0; k < s.stance.size(); ++k) {
+      const Contact& c = s.stance.contacts()[k];
+      j.raw(k ? ", {" : "{").raw("\"robot1\": ").str(sys.robot(c.pair.r1).name());
+      j.raw(", \"surface1\": ").str(sys.surface(c.pair.s1).name);
+      j.raw(", \"robot2\": ").str(sys.robot(c.pair.r2).name());
+      j.raw(", \"surface2\": ").str(sys.surface(c.pair.s2).name);
+      j.raw(", \"x\": ").num(c.placement.x).raw(", \"y\": ").num(c.placement.y);
+      j.raw(", \"theta\": ").num(c.placement.theta).raw("}");
+    }
+    j.raw("],\n     \"configuration\": {");
+    bool first = true;
+    for (int r = 0; r < sys.num_robots(); ++r) {
+      const RobotModel& m = sys.robot(r);
+      if (m.num_joint_dofs() == 0) continue;
+      j.raw(first ? "" : ", ").str(m.name()).raw(": {");
+      first = false;
+      for (size_t b = 0; b < m.moving_joint_bodies().size(); ++b) {
+        const Joint& jt = m.body(m.moving_joint_bodies()[b]).joint;
+        j.raw(b ? ", " : "").str(jt.name).raw(": ").num(s.q[static_cast<size_t>(r)][jt.q_index]);
+      }
+      j.raw("}");
+    }
+    j.raw("},\n     \"base\": {");
+    first = true;
+    for (int r = 0; r < sys.num_robots(); ++r) {
+      const RobotModel& m = sys.robot(r);
+      if (!HasFreeFlyer(m.kind())) continue;
+      const Eigen::VectorXd& q = s.q[static_cast<size_t>(r)];
+      j.raw(first ? "" : ", ").str(m.name()).raw(": {\"position\": ").vec(q.head<3>());
+      j.raw(", \"quaternion\": [")
+          .num(q[3])
+          .raw(", ")
+          .num(q[4])
+          .raw(", ")
+          .num(q[5])
+          .raw(", ")
+          .num(q[6])
+          .raw("]}");
+      first = false;
+    }
+    j.raw("},\n     \"forces\": [");
+    for (size_t k = 0; k < s.force_stance.size(); ++k) {
+      const Contact& c = s.force_stance.contacts()[k];
+      const ContactForce& f = s.forces[k];
+      j.raw(k ? ", {" : "{").raw("\"robot1\": ").str(sys.robot(c.pair.r1).name());
+      j.raw(", \"surface1\": ").str(sys.surface(c.pair.s1).name);
+      j.raw(", \"robot2\": ").str(sys.robot(c.pair.r2).name());
+      j.raw(", \"surface2\": ").str(sys.surface(c.pair.s2).name);
+      if (f.vertex_forces.empty()) {
+        j.raw(", \"wrench\": {\"force\": ")
+            .vec(f.wrench.head<3>())
+            .raw(", \"torque\": ")
+            .vec(f.wrench.tail<3>())
+            .raw("}");
+      } else {
+        const std::vector<Vector3> pts = VertexPoints(sys, c, s.q);
+        j.raw(", \"points\": [");
+        for (size_t v = 0; v < pts.size(); ++v) {
+          j.raw(v ? ", {" : "{")
+              .raw("\"point\": ")
+              .vec(pts[v])
+              .raw(", \"force\": ")
+              .vec(f.vertex_forces[v])
+              .raw("}");
+        }
+        j.raw("]");
+      }
+      j.raw("}");
+    }
+    j.raw("]}");
+  }
+  j.raw("\n  ]\n}\n");
+  return j.str();
+}
+
+}  // namespace mcsp
