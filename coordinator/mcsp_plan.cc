@@ -89,6 +89,12 @@ int main(int argc, char** argv) {
       PrintUsage(std::cerr);
       return 2;
     }
+    const auto ends_with = [](const std::string& s, const std::string& x) {
+      return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+    };
+    if (!args.out.empty() && !ends_with(args.out, ".pb") && !ends_with(args.out, ".pbtxt")) {
+      throw mcsp::InputError(args.out + ": plan files end in .pb (binary) or .pbtxt (text)");
+    }
     const mcsp::LoadedScenario loaded = mcsp::LoadScenarioFile(args.scenario);
     const mcsp::Scenario& sc = loaded.scenario;
     const mcsp::SolverOptions solver_options;

@@ -1,1 +1,657 @@
-// placeholder until the collision module lands
+// CollisionModel: distances with known answers (separated, touching, penetrating), the
+// penetration contract checked through FCL's own separated distance, the distance gradient
+// against central finite differences of rigid motions, the pair list of the humanoid and its
+// collision-free half-sitting posture. Randomness is seeded.
+#include "solver/collision_model.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/kinematics.h"
+#include "io/urdf_loader.h"
+
+namespace mcsp {
+namespace {
+
+using Shape = CollisionGeometry::Shape;
+
+CollisionGeometry Geom(Shape shape, const Vector3& size,
+                       const Isometry3& X_BG = Isometry3::Identity()) {
+  CollisionGeometry g;
+  g.shape = shape;
+  g.size = size;
+  g.X_BG = X_BG;
+  return g;
+}
+
+RobotModel Object(const std::string& name, std::vector<CollisionGeometry> geometries) {
+  Body b;
+  b.name = name;
+  b.mass = 1.0;
+  b.inertia = Matrix3::Identity();
+  b.geometries = std::move(geometries);
+  return RobotModel(name, RobotKind::kRigidObject, {b});
+}
+
+// One single-body rigid object per entry; pair (i, j) is {{i, 0}, {j, 0}}.
+CollisionModel ObjectsModel(const std::vector<std::vector<CollisionGeometry>>& objects) {
+  std::vector<RobotModel> robots;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    robots.push_back(Object("object" + std::to_string(i), objects[i]));
+  }
+  return CollisionModel(RobotSystem(std::move(robots), {}));
+}
+
+CollisionPair P(int i, int j) { return {{i, 0}, {j, 0}}; }
+
+Isometry3 At(const Vector3& p, const Matrix3& R = Matrix3::Identity()) {
+  return MakeIsometry(R, p);
+}
+
+Matrix3 RandomRotation(std::mt19937* rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Quaterniond q(n(*rng), n(*rng), n(*rng), n(*rng));
+  return q.normalized().toRotationMatrix();
+}
+
+Vector3 RandomUnit(std::mt19937* rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Vector3(n(*rng), n(*rng), n(*rng)).normalized();
+}
+
+// The contract every result must meet, whatever the case.
+void ExpectConsistent(const CollisionDistance& d) {
+  EXPECT_NEAR(d.normal_W.norm(), 1.0, 1e-12);
+  EXPECT_LT((d.p_WB - d.p_WA - d.distance * d.normal_W).norm(), 1e-9)
+      << "distance " << d.distance;
+}
+
+void ExpectVec(const Vector3& actual, const Vector3& expected, double tol) {
+  EXPECT_LT((actual - expected).norm(), tol)
+      << "actual (" << actual.transpose() << ") expected (" << expected.transpose() << ")";
+}
+
+const Vector3 kUnitBox(1, 1, 1);
+const Vector3 kUnitCylinder(0.5, 1.0, 0.0);  // radius 0.5, length 1 along z
+const Vector3 kHalfSphere(0.5, 0.0, 0.0);    // radius 0.5
+
+TEST(CollisionDistance, BoxBoxKnownAnswers) {
+  const CollisionModel m =
+      ObjectsModel({{Geom(Shape::kBox, kUnitBox)}, {Geom(Shape::kBox, kUnitBox)}});
+  const CollisionDistance d = m.Distance(P(0, 1), At({0, 0, 0}), At({3.25, 0, 0}));
+  EXPECT_NEAR(d.distance, 2.25, 1e-12);
+  EXPECT_NEAR(d.p_WA.x(), 0.5, 1e-12);
+  EXPECT_NEAR(d.p_WB.x(), 2.75, 1e-12);
+  ExpectVec(d.normal_W, Vector3::UnitX(), 1e-12);
+  ExpectConsistent(d);
+
+  EXPECT_NEAR(m.Distance(P(0, 1), At({0, 0, 0}), At({2.25, 0.3, -0.2})).distance, 1.25, 1e-12);
+  // B swapped to the -x side: the normal follows B.
+  const CollisionDistance back = m.Distance(P(0, 1), At({0, 0, 0}), At({-2.25, 0, 0}));
+  EXPECT_NEAR(back.distance, 1.25, 1e-12);
+  ExpectVec(back.normal_W, -Vector3::UnitX(), 1e-12);
+  // B turned 45 degrees about z presents its vertical edge at x = 2 - sqrt(2)/2.
+  const Matrix3 Rz = Eigen::AngleAxisd(M_PI / 4, Vector3::UnitZ()).toRotationMatrix();
+  EXPECT_NEAR(m.Distance(P(0, 1), At({0, 0, 0}), At({2, 0, 0}, Rz)).distance,
+              1.5 - std::sqrt(0.5), 1e-12);
+}
+
+TEST(CollisionDistance, SphereKnownAnswers) {
+  const CollisionModel m = ObjectsModel({{Geom(Shape::kSphere, kHalfSphere)},
+                                         {Geom(Shape::kSphere, Vector3(0.25, 0, 0))},
+                                         {Geom(Shape::kBox, kUnitBox)}});
+  const Vector3 dir = Vector3(1, -2, 2) / 3.0;
+  const CollisionDistance ss = m.Distance(P(0, 1), At({0, 0, 0}), At(2.0 * dir));
+  EXPECT_NEAR(ss.distance, 1.25, 1e-12);
+  ExpectVec(ss.p_WA, 0.5 * dir, 1e-12);
+  ExpectVec(ss.p_WB, 1.75 * dir, 1e-12);
+  ExpectVec(ss.normal_W, dir, 1e-12);
+
+  // Sphere A facing box face x = 1.5; then the box's corner (1.5, 1.5, 1.5).
+  const CollisionDistance sb = m.Distance(P(0, 2), At({0, 0, 0}), At({2, 0.3, 0.2}));
+  EXPECT_NEAR(sb.distance, 1.0, 1e-12);
+  ExpectVec(sb.p_WB, Vector3(1.5, 0, 0), 1e-12);
+  EXPECT_NEAR(m.Distance(P(0, 2), At({0, 0, 0}), At({2, 2, 2})).distance,
+              1.5 * std::sqrt(3.0) - 0.5, 1e-12);
+  // Same pair listed box first: witness points and normal swap roles.
+  const CollisionDistance bs = m.Distance(P(2, 0), At({2, 0.3, 0.2}), At({0, 0, 0}));
+  EXPECT_NEAR(bs.distance, 1.0, 1e-12);
+  ExpectVec(bs.p_WA, Vector3(1.5, 0, 0), 1e-12);
+  ExpectVec(bs.p_WB, Vector3(0.5, 0, 0), 1e-12);
+  ExpectVec(bs.normal_W, -Vector3::UnitX(), 1e-12);
+}
+
+TEST(CollisionDistance, CylinderBoxKnownAnswers) {
+  const CollisionModel m =
+      ObjectsModel({{Geom(Shape::kCylinder, kUnitCylinder)}, {Geom(Shape::kBox, kUnitBox)}});
+  // Side against face, cap against face, rim against the box edge {x = 1.5, z = 1.5}.
+  // GJK on the round side converges to its tolerance only, hence 1e-9.
+  const CollisionDistance side = m.Distance(P(0, 1), At({0, 0, 0}), At({2, 0.1, 0.1}));
+  EXPECT_NEAR(side.distance, 1.0, 1e-9);
+  ExpectVec(side.normal_W, Vector3::UnitX(), 1e-6);
+  const CollisionDistance cap = m.Distance(P(0, 1), At({0, 0, 0}), At({0.1, 0.2, 2}));
+  EXPECT_NEAR(cap.distance, 1.0, 1e-9);
+  ExpectVec(cap.normal_W, Vector3::UnitZ(), 1e-6);
+  const CollisionDistance rim = m.Distance(P(0, 1), At({0, 0, 0}), At({2, 0, 2}));
+  EXPECT_NEAR(rim.distance, std::sqrt(2.0), 1e-9);
+  ExpectVec(rim.p_WA, Vector3(0.5, 0, 0.5), 1e-5);
+  ExpectVec(rim.p_WB, Vector3(1.5, 0, 1.5), 1e-5);
+  ExpectConsistent(rim);
+}
+
+TEST(CollisionDistance, GeometryPosesInBodyFrameAreApplied) {
+  // The sphere sits 1 m along the body's x axis; the body is turned 90 degrees about z, so
+  // the sphere ends up at world (0, 1, 0), 1.5 from the box centred at (0, 3, 0).
+  const Isometry3 X_BG = At({1, 0, 0});
+  const CollisionModel m = ObjectsModel(
+      {{Geom(Shape::kSphere, kHalfSphere, X_BG)}, {Geom(Shape::kBox, kUnitBox)}});
+  const Matrix3 Rz = Eigen::AngleAxisd(M_PI / 2, Vector3::UnitZ()).toRotationMatrix();
+  const CollisionDistance d = m.Distance(P(0, 1), At({0, 0, 0}, Rz), At({0, 3, 0}));
+  EXPECT_NEAR(d.distance, 1.0, 1e-12);
+  ExpectVec(d.normal_W, Vector3::UnitY(), 1e-12);
+}
+
+TEST(CollisionDistance, BodyDistanceIsTheMinimumOverGeometries) {
+  // Body 0: spheres at x = 0 and x = 5; the box at x = 6.5 is 0.5 from the second one only.
+  const CollisionModel m = ObjectsModel(
+      {{Geom(Shape::kSphere, kHalfSphere), Geom(Shape::kSphere, kHalfSphere, At({5, 0, 0}))},
+       {Geom(Shape::kBox, kUnitBox)}});
+  EXPECT_EQ(m.NumGeometries({0, 0}), 2);
+  const CollisionDistance d = m.Distance(P(0, 1), At({0, 0, 0}), At({6.5, 0, 0}));
+  EXPECT_NEAR(d.distance, 0.5, 1e-12);
+  ExpectVec(d.p_WA, Vector3(5.5, 0, 0), 1e-12);
+  // Moved near the first sphere, the box is penetrated by it: the minimum is negative.
+  EXPECT_NEAR(m.Distance(P(0, 1), At({0, 0, 0}), At({0.9, 0, 0})).distance, -0.1, 1e-12);
+}
+
+TEST(CollisionDistance, PenetrationKnownAnswers) {
+  const CollisionModel m = ObjectsModel({{Geom(Shape::kBox, kUnitBox)},
+                                         {Geom(Shape::kBox, kUnitBox)},
+                                         {Geom(Shape::kSphere, kHalfSphere)},
+                                         {Geom(Shape::kSphere, Vector3(0.2, 0, 0))},
+                                         {Geom(Shape::kCylinder, kUnitCylinder)},
+                                         {Geom(Shape::kCylinder, Vector3(0.3, 1.0, 0))},
+                                         {Geom(Shape::kCylinder, Vector3(0.3, 1.0, 0))}});
+  struct Case {
+    const char* what;
+    CollisionPair pair;
+    Vector3 p_A, p_B;
+    double distance;
+    Vector3 normal;
+  };
+  const Case cases[] = {
+      {"box-box along +x", P(0, 1), {0, 0, 0}, {0.8, 0.1, 0.05}, -0.2, Vector3::UnitX()},
+      {"box-box along -x", P(0, 1), {0, 0, 0}, {-0.8, 0.1, 0.05}, -0.2, -Vector3::UnitX()},
+      {"box-box along z", P(0, 1), {0, 0, 0}, {0.1, -0.2, 0.95}, -0.05, Vector3::UnitZ()},
+      {"sphere-sphere", P(2, 3), {0, 0, 0}, {0, 0.5, 0}, -0.2, Vector3::UnitY()},
+      // Centre of the small sphere inside the box, 0.1 from its -x face: push the box +x.
+      {"sphere inside box", P(3, 0), {0, 0, 0}, {0.4, 0, 0}, -0.3, Vector3::UnitX()},
+      {"cylinder side into box", P(4, 0), {0, 0, 0}, {0.9, 0.1, 0.1}, -0.1, Vector3::UnitX()},
+      {"cylinder cap into box", P(4, 0), {0, 0, 0}, {0.05, 0, 0.9}, -0.1, Vector3::UnitZ()},
+      {"parallel cylinders", P(5, 6), {0, 0, 0}, {0.5, 0, 0.2}, -0.1, Vector3::UnitX()},
+      {"sphere in cylinder", P(4, 2), {0, 0, 0}, {0, 0.6, 0.1}, -0.4, Vector3::UnitY()},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const CollisionDistance d = m.Distance(c.pair, At(c.p_A), At(c.p_B));
+    EXPECT_NEAR(d.distance, c.distance, 1e-9);
+    ExpectVec(d.normal_W, c.normal, 1e-6);
+    ExpectConsistent(d);
+  }
+}
+
+TEST(CollisionDistance, TouchingShapesGetAUsableNormal) {
+  // A foot-like box standing exactly on a ground box, a cylinder on its cap, a sphere: FCL's
+  // witness points coincide there and give no direction by themselves.
+  const CollisionModel m = ObjectsModel({{Geom(Shape::kBox, Vector3(10, 10, 0.1))},
+                                         {Geom(Shape::kBox, Vector3(0.23, 0.131, 0.03))},
+                                         {Geom(Shape::kCylinder, Vector3(0.05, 0.2, 0))},
+                                         {Geom(Shape::kSphere, Vector3(0.1, 0, 0))}});
+  const Isometry3 ground = At({0, 0, -0.05});
+  const double heights[] = {0.015, 0.1, 0.1};
+  for (int body = 1; body <= 3; ++body) {
+    SCOPED_TRACE("body " + std::to_string(body));
+    const CollisionDistance d = m.Distance(P(0, body), ground, At({0.3, -0.2, heights[body - 1]}));
+    EXPECT_NEAR(d.distance, 0.0, 1e-9);
+    ExpectVec(d.normal_W, Vector3::UnitZ(), 1e-9);
+    ExpectConsistent(d);
+  }
+}
+
+struct ShapeCase {
+  const char* name;
+  CollisionGeometry geometry;
+};
+
+// Robot-sized shapes with offsets in their body frames, so that body and geometry frames
+// differ in every check below.
+std::vector<ShapeCase> RobotSizedShapes() {
+  const Isometry3 offset = At({0.02, -0.03, 0.05}, RotationFromRpy(Vector3(0.3, -0.2, 0.5)));
+  return {{"box", Geom(Shape::kBox, Vector3(0.23, 0.131, 0.03), offset)},
+          {"cylinder", Geom(Shape::kCylinder, Vector3(0.05, 0.22, 0), offset)},
+          {"sphere", Geom(Shape::kSphere, Vector3(0.045, 0, 0), offset)},
+          {"box2", Geom(Shape::kBox, Vector3(0.22, 0.24, 0.24), offset.inverse())},
+          {"cylinder2", Geom(Shape::kCylinder, Vector3(0.045, 0.08, 0), offset.inverse())}};
+}
+
+// Places B along dir from A so that the distance is target (bisection on the distance).
+Isometry3 PlaceAtDistance(const CollisionModel& m, const CollisionPair& pair, const Isometry3& X_WA,
+                          const Matrix3& R_WB, const Vector3& dir, double target) {
+  double lo = 0.0;
+  double hi = 2.0;
+  for (int k = 0; k < 80; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double d = m.Distance(pair, X_WA, At(X_WA.translation() + mid * dir, R_WB)).distance;
+    (d < target ? lo : hi) = mid;
+  }
+  return At(X_WA.translation() + hi * dir, R_WB);
+}
+
+TEST(CollisionDistance, PenetrationIsSeparatingAndExactWhereKnown) {
+  // For random penetrations of every shape pair: translating B by the reported depth (plus
+  // 1e-7) along the normal must separate the shapes, which FCL's own separated-distance query
+  // then confirms. For box-box and sphere pairs the depth is exact, so a translation 1e-6
+  // shorter must still leave them penetrating. Cylinder pairs are only bounded (see header):
+  // the test reports how much shorter a separating translation could be found.
+  const std::vector<ShapeCase> shapes = RobotSizedShapes();
+  std::vector<std::vector<CollisionGeometry>> objects;
+  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
+  const CollisionModel m = ObjectsModel(objects);
+  std::mt19937 rng(20240601);
+  std::uniform_real_distribution<double> depth(0.0, 0.03);
+  for (int a = 0; a < static_cast<int>(shapes.size()); ++a) {
+    for (int b = a; b < static_cast<int>(shapes.size()); ++b) {
+      const CollisionPair pair = P(a, b);
+      const bool cylinder = objects[static_cast<size_t>(a)][0].shape == Shape::kCylinder ||
+                            objects[static_cast<size_t>(b)][0].shape == Shape::kCylinder;
+      const bool sphere = objects[static_cast<size_t>(a)][0].shape == Shape::kSphere ||
+                          objects[static_cast<size_t>(b)][0].shape == Shape::kSphere;
+      const bool exact = !cylinder || sphere;
+      int loose = 0;
+      for (int trial = 0; trial < 60; ++trial) {
+        const Isometry3 X_WA = At(Vector3::Zero(), RandomRotation(&rng));
+        const Matrix3 R_WB = RandomRotation(&rng);
+        const Vector3 dir = RandomUnit(&rng);
+        const Isometry3 X_WB = PlaceAtDistance(m, pair, X_WA, R_WB, dir, -depth(rng));
+        const CollisionDistance d = m.Distance(pair, X_WA, X_WB);
+        ASSERT_LE(d.distance, 1e-9);
+        ExpectConsistent(d);
+        auto moved = [&](double t) {
+          Isometry3 X = X_WB;
+          X.translation() += t * d.normal_W;
+          return m.Distance(pair, X_WA, X).distance;
+        };
+        EXPECT_GT(moved(-d.distance + 1e-7), 0.0)
+            << shapes[static_cast<size_t>(a)].name << "-" << shapes[static_cast<size_t>(b)].name;
+        if (d.distance < -1e-5) {
+          const bool still_penetrating = moved(-d.distance - 1e-6) < 0.0;
+          if (exact) {
+            EXPECT_TRUE(still_penetrating) << shapes[static_cast<size_t>(a)].name << "-"
+                                           << shapes[static_cast<size_t>(b)].name << " depth "
+                                           << -d.distance;
+          }
+          if (!still_penetrating) ++loose;
+        }
+      }
+      if (!exact) {
+        std::printf("  %s-%s: depth tight along the normal in %d of 60 random penetrations\n",
+                    shapes[static_cast<size_t>(a)].name, shapes[static_cast<size_t>(b)].name,
+                    60 - loose);
+      }
+    }
+  }
+}
+
+// Analytic first-order change of the distance for a small rigid motion of one body: the
+// witness point fixed on that body moves by dt + dw x (p - origin).
+double PredictedChange(const CollisionDistance& d, bool move_a, const Vector3& origin,
+                       const Vector3& dt, const Vector3& dw) {
+  const Vector3& p = move_a ? d.p_WA : d.p_WB;
+  const double along = d.normal_W.dot(dt + dw.cross(p - origin));
+  return move_a ? -along : along;
+}
+
+Isometry3 Moved(const Isometry3& X, const Vector3& dt, const Vector3& dw) {
+  return At(X.translation() + dt, ExpSO3(dw) * X.linear());
+}
+
+struct GradientStats {
+  double max_error = 0.0;
+  int checks = 0;
+};
+
+// Central differences of distance for 12 rigid motions of A and 12 of B, step h, against
+// PredictedChange; returns the worst absolute error of the derivative.
+double WorstGradientError(const CollisionModel& m, const CollisionPair& pair,
+                          const Isometry3& X_WA, const Isometry3& X_WB) {
+  const double h = 1e-6;
+  const CollisionDistance d0 = m.Distance(pair, X_WA, X_WB);
+  double worst = 0.0;
+  for (const bool move_a : {true, false}) {
+    for (int k = 0; k < 6; ++k) {
+      Vector3 dt = Vector3::Zero();
+      Vector3 dw = Vector3::Zero();
+      (k < 3 ? dt : dw)[k % 3] = h;
+      const Isometry3& X = move_a ? X_WA : X_WB;
+      auto at = [&](double sign) {
+        const Isometry3 Xs = Moved(X, sign * dt, sign * dw);
+        return (move_a ? m.Distance(pair, Xs, X_WB) : m.Distance(pair, X_WA, Xs)).distance;
+      };
+      const double numeric = (at(1.0) - at(-1.0)) / (2.0 * h);
+      const double analytic = PredictedChange(d0, move_a, X.translation(), dt, dw) / h;
+      worst = std::max(worst, std::abs(numeric - analytic));
+    }
+  }
+  return worst;
+}
+
+TEST(CollisionDistance, GradientMatchesFiniteDifferencesWhenSeparated) {
+  // Random separated poses at 1 to 30 cm, generic random rotations, so the closest features
+  // are unique (vertex-face or edge-edge for boxes; box-box is only non-smooth on the measure
+  // zero set of parallel features, which a seeded random draw does not hit). Tolerances are on
+  // the derivative (dimensionless for translations, metres for rotations):
+  //   sphere pairs: FCL's closed forms, 1e-6;
+  //   box-box: GJK on polytopes is exact, 1e-6;
+  //   with a cylinder: GJK converges to ~1e-12 in distance, the finite difference then carries
+  //   ~1e-6 of noise and the witness points a little more, 1e-4.
+  const std::vector<ShapeCase> shapes = RobotSizedShapes();
+  std::vector<std::vector<CollisionGeometry>> objects;
+  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
+  const CollisionModel m = ObjectsModel(objects);
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> gap(0.01, 0.3);
+  for (int a = 0; a < static_cast<int>(shapes.size()); ++a) {
+    for (int b = a; b < static_cast<int>(shapes.size()); ++b) {
+      const Shape sa = objects[static_cast<size_t>(a)][0].shape;
+      const Shape sb = objects[static_cast<size_t>(b)][0].shape;
+      const bool cylinder = sa == Shape::kCylinder || sb == Shape::kCylinder;
+      const bool sphere = sa == Shape::kSphere || sb == Shape::kSphere;
+      const double tol = (cylinder && !(sphere && (sa != Shape::kCylinder || sb != Shape::kCylinder)))
+                             ? 1e-4
+                             : 1e-6;
+      double worst = 0.0;
+      for (int trial = 0; trial < 20; ++trial) {
+        const CollisionPair pair = P(a, b);
+        const Isometry3 X_WA = At(Vector3(0.1, -0.2, 0.3), RandomRotation(&rng));
+        const Isometry3 X_WB =
+            PlaceAtDistance(m, pair, X_WA, RandomRotation(&rng), RandomUnit(&rng), gap(rng));
+        ASSERT_GT(m.Distance(pair, X_WA, X_WB).distance, 0.005);
+        worst = std::max(worst, WorstGradientError(m, pair, X_WA, X_WB));
+      }
+      std::printf("  %s-%s: worst |finite difference - normal.(dp_B - dp_A)| = %.2e (tol %.0e)\n",
+                  shapes[static_cast<size_t>(a)].name, shapes[static_cast<size_t>(b)].name, worst,
+                  tol);
+      EXPECT_LT(worst, tol) << shapes[static_cast<size_t>(a)].name << "-"
+                            << shapes[static_cast<size_t>(b)].name;
+    }
+  }
+}
+
+TEST(CollisionDistance, GradientIsConsistentWhenPenetratingExactPairs) {
+  // Box-box and sphere pairs have exact penetration depths; with generic poses the deepest
+  // features are unique and the same finite-difference check holds.
+  const std::vector<ShapeCase> shapes = RobotSizedShapes();
+  std::vector<std::vector<CollisionGeometry>> objects;
+  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
+  const CollisionModel m = ObjectsModel(objects);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> depth(0.002, 0.02);
+  const std::pair<int, int> exact_pairs[] = {{0, 3}, {0, 0}, {2, 0}, {2, 1}, {2, 2}, {4, 2}};
+  for (const auto& [a, b] : exact_pairs) {
+    double worst = 0.0;
+    for (int trial = 0; trial < 20; ++trial) {
+      const CollisionPair pair = P(a, b);
+      const Isometry3 X_WA = At(Vector3(0.1, -0.2, 0.3), RandomRotation(&rng));
+      const Isometry3 X_WB =
+          PlaceAtDistance(m, pair, X_WA, RandomRotation(&rng), RandomUnit(&rng), -depth(rng));
+      worst = std::max(worst, WorstGradientError(m, pair, X_WA, X_WB));
+    }
+    std::printf("  penetrating %s-%s: worst derivative error %.2e\n",
+                shapes[static_cast<size_t>(a)].name, shapes[static_cast<size_t>(b)].name, worst);
+    EXPECT_LT(worst, 1e-5) << shapes[static_cast<size_t>(a)].name << "-"
+                           << shapes[static_cast<size_t>(b)].name;
+  }
+}
+
+TEST(CollisionDistance, IsAPureFunctionOfItsInputs) {
+  const std::vector<ShapeCase> shapes = RobotSizedShapes();
+  std::vector<std::vector<CollisionGeometry>> objects;
+  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
+  const CollisionModel m = ObjectsModel(objects);
+  const CollisionModel copy = m;
+  std::mt19937 rng(5);
+  std::vector<std::pair<Isometry3, Isometry3>> poses;
+  for (int i = 0; i < 20; ++i) {
+    poses.push_back({At(0.1 * RandomUnit(&rng), RandomRotation(&rng)),
+                     At(0.2 * RandomUnit(&rng), RandomRotation(&rng))});
+  }
+  std::vector<CollisionDistance> first;
+  for (const auto& [X_WA, X_WB] : poses) first.push_back(m.Distance(P(1, 3), X_WA, X_WB));
+  // Other queries in between, then the same ones in reverse order and through a copy.
+  for (const auto& [X_WA, X_WB] : poses) m.Distance(P(0, 4), X_WA, X_WB);
+  for (size_t i = poses.size(); i-- > 0;) {
+    const CollisionDistance again = copy.Distance(P(1, 3), poses[i].first, poses[i].second);
+    EXPECT_EQ(again.distance, first[i].distance);
+    EXPECT_EQ(again.p_WA, first[i].p_WA);
+    EXPECT_EQ(again.normal_W, first[i].normal_W);
+  }
+}
+
+TEST(CollisionDistance, TimePerCall) {
+  const std::vector<ShapeCase> shapes = RobotSizedShapes();
+  std::vector<std::vector<CollisionGeometry>> objects;
+  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
+  const CollisionModel m = ObjectsModel(objects);
+  struct Timed {
+    const char* what;
+    CollisionPair pair;
+    double distance;
+  };
+  const Timed cases[] = {{"box-box separated", P(0, 3), 0.05},
+                         {"cylinder-box separated", P(1, 0), 0.05},
+                         {"cylinder-cylinder separated", P(1, 4), 0.05},
+                         {"sphere-box separated", P(2, 0), 0.05},
+                         {"box-box penetrating", P(0, 3), -0.01},
+                         {"cylinder-box penetrating", P(1, 0), -0.01},
+                         {"sphere-box penetrating", P(2, 0), -0.01}};
+  std::mt19937 rng(3);
+  for (const Timed& c : cases) {
+    const int poses = 50;
+    const int repeats = 40;
+    std::vector<std::pair<Isometry3, Isometry3>> at;
+    for (int i = 0; i < poses; ++i) {
+      const Isometry3 X_WA = At(Vector3::Zero(), RandomRotation(&rng));
+      at.push_back({X_WA, PlaceAtDistance(m, c.pair, X_WA, RandomRotation(&rng),
+                                          RandomUnit(&rng), c.distance)});
+    }
+    double sink = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int r = 0; r < repeats; ++r) {
+      for (const auto& [X_WA, X_WB] : at) sink += m.Distance(c.pair, X_WA, X_WB).distance;
+    }
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+        (poses * repeats);
+    std::printf("  Distance, %s: %.2f us per call (checksum %.3f)\n", c.what, us, sink);
+  }
+}
+
+TEST(CollisionModel, RejectsMissingGeometryAndBadSizes) {
+  const CollisionModel m = ObjectsModel({{Geom(Shape::kBox, kUnitBox)}, {}});
+  EXPECT_TRUE(m.HasGeometry({0, 0}));
+  EXPECT_FALSE(m.HasGeometry({1, 0}));
+  EXPECT_FALSE(m.HasGeometry({2, 0}));
+  EXPECT_FALSE(m.HasGeometry({0, 1}));
+  EXPECT_TRUE(m.Pairs({}).empty());  // the body without geometry pairs with nothing
+  EXPECT_THROW(m.Distance(P(0, 1), At({0, 0, 0}), At({2, 0, 0})), InputError);
+  EXPECT_THROW(m.Distance(P(0, 5), At({0, 0, 0}), At({2, 0, 0})), InputError);
+  EXPECT_THROW(ObjectsModel({{Geom(Shape::kBox, Vector3(1, 0, 1))}}), InputError);
+  EXPECT_THROW(ObjectsModel({{Geom(Shape::kCylinder, Vector3(0.1, -1, 0))}}), InputError);
+}
+
+std::string ModelPath(const std::string& file) {
+  return std::string(MCSP_SOURCE_DIR) + "/scenarios/models/" + file;
+}
+
+RobotModel Ground(const std::string& name = "ground") {
+  return LoadUrdfModel(ModelPath("flat_ground.urdf"), name, RobotKind::kEnvironment);
+}
+
+RobotModel Humanoid() {
+  return LoadUrdfModel(ModelPath("hrp2like.urdf"), "hrp2", RobotKind::kFreeBase);
+}
+
+std::string Name(const RobotSystem& s, const BodyRef& b) {
+  return s.robot(b.robot).name() + "/" + s.robot(b.robot).body(b.body).name;
+}
+
+TEST(CollisionModel, HumanoidOnGroundPairs) {
+  const RobotSystem system({Ground(), Humanoid()}, {});
+  const CollisionModel m(system);
+  const RobotModel& hrp2 = system.robot(1);
+  const std::vector<CollisionPair> pairs = m.Pairs({});
+
+  // Independent count: every body pair with geometry, minus adjacent self pairs.
+  int with_geometry = 0;
+  int expected_self = 0;
+  for (int i = 0; i < hrp2.num_bodies(); ++i) {
+    if (hrp2.body(i).geometries.empty()) continue;
+    ++with_geometry;
+    for (int j = i + 1; j < hrp2.num_bodies(); ++j) {
+      if (!hrp2.body(j).geometries.empty() && !hrp2.AreAdjacent(i, j)) ++expected_self;
+    }
+  }
+  EXPECT_EQ(static_cast<int>(pairs.size()), expected_self + with_geometry);
+  int self = 0;
+  int with_ground = 0;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const CollisionPair& p = pairs[k];
+    EXPECT_TRUE(p.a < p.b);
+    if (k > 0) {
+      const CollisionPair& q = pairs[k - 1];
+      EXPECT_TRUE(q.a < p.a || (q.a == p.a && q.b < p.b)) << "not sorted at " << k;
+    }
+    EXPECT_TRUE(m.HasGeometry(p.a) && m.HasGeometry(p.b));
+    EXPECT_FALSE(p.a.robot == 0 && p.b.robot == 0) << "environment-environment pair";
+    if (p.a.robot == p.b.robot) {
+      ++self;
+      EXPECT_FALSE(hrp2.AreAdjacent(p.a.body, p.b.body))
+          << Name(system, p.a) << " - " << Name(system, p.b);
+    } else {
+      ++with_ground;
+    }
+  }
+  EXPECT_EQ(with_ground, with_geometry);
+  std::printf("  hrp2like on flat ground: %zu pairs (%d self, %d with the ground), %d bodies "
+              "with geometry out of %d\n",
+              pairs.size(), self, with_ground, with_geometry, hrp2.num_bodies());
+
+  // Exclusions are order-insensitive.
+  const BodyRef ground{0, 0};
+  const BodyRef rfoot{1, *hrp2.FindBody("RLEG_LINK5")};
+  const BodyRef lfoot{1, *hrp2.FindBody("LLEG_LINK5")};
+  const BodyRef rhand{1, *hrp2.FindBody("RARM_LINK6")};
+  const BodyRef chest{1, *hrp2.FindBody("CHEST_LINK1")};
+  CollisionPairOptions options;
+  options.excluded = {{rfoot, ground}, {ground, lfoot}, {rhand, chest}};
+  const std::vector<CollisionPair> kept = m.Pairs(options);
+  EXPECT_EQ(kept.size(), pairs.size() - 3);
+  for (const CollisionPair& p : kept) {
+    for (const CollisionPair& e : options.excluded) {
+      EXPECT_FALSE(SameBodies(p, e)) << Name(system, p.a) << " - " << Name(system, p.b);
+    }
+  }
+}
+
+TEST(CollisionModel, NoEnvironmentEnvironmentPairs) {
+  const RobotSystem system(
+      {Ground(), LoadUrdfModel(ModelPath("stands.urdf"), "stands", RobotKind::kEnvironment),
+       Object("ball", {Geom(Shape::kSphere, Vector3(0.1, 0, 0))})},
+      {});
+  const CollisionModel m(system);
+  const std::vector<CollisionPair> pairs = m.Pairs({});
+  ASSERT_EQ(pairs.size(), 2u);  // ground-ball, stands-ball
+  for (const CollisionPair& p : pairs) EXPECT_EQ(p.b.robot, 2);
+}
+
+Eigen::VectorXd HalfSitting(const RobotModel& model) {
+  Eigen::VectorXd q = model.NeutralConfiguration();
+  q.head<3>() = Vector3(0, 0, 0.648702);
+  q.segment<4>(3) = Eigen::Vector4d(0, 0, 0, 1);
+  auto set = [&](const std::string& joint, double value) {
+    const std::optional<int> b = model.FindJoint(joint);
+    ASSERT_TRUE(b.has_value()) << joint;
+    q[model.body(*b).joint.q_index] = value;
+  };
+  for (const std::string side : {"RLEG", "LLEG"}) {
+    set(side + "_JOINT2", -0.453786);
+    set(side + "_JOINT3", 0.872665);
+    set(side + "_JOINT4", -0.418879);
+  }
+  set("RARM_JOINT0", 0.261799);
+  set("RARM_JOINT1", -0.17453);
+  set("RARM_JOINT3", -0.523599);
+  set("RARM_JOINT6", 0.1);
+  set("LARM_JOINT0", 0.261799);
+  set("LARM_JOINT1", 0.17453);
+  set("LARM_JOINT3", -0.523599);
+  set("LARM_JOINT6", 0.1);
+  return q;
+}
+
+TEST(CollisionModel, HumanoidHalfSittingIsCollisionFree) {
+  const RobotSystem system({Ground(), Humanoid()}, {});
+  const CollisionModel m(system);
+  const RobotModel& hrp2 = system.robot(1);
+  RobotData data = hrp2.MakeData();
+  ForwardKinematics(hrp2, HalfSitting(hrp2), &data);
+  const RobotModel& ground = system.robot(0);
+  RobotData ground_data = ground.MakeData();
+  ForwardKinematics(ground, Eigen::VectorXd(0), &ground_data);
+  auto pose = [&](const BodyRef& b) -> const Isometry3& {
+    return (b.robot == 0 ? ground_data : data).X_WB[static_cast<size_t>(b.body)];
+  };
+
+  double min_self = std::numeric_limits<double>::infinity();
+  CollisionPair closest;
+  int self_pairs = 0;
+  const std::vector<CollisionPair> pairs = m.Pairs({});
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const CollisionPair& p : pairs) {
+    const CollisionDistance d = m.Distance(p, pose(p.a), pose(p.b));
+    if (p.a.robot != 1 || p.b.robot != 1) continue;
+    ++self_pairs;
+    EXPECT_GT(d.distance, 0.0) << Name(system, p.a) << " - " << Name(system, p.b);
+    if (d.distance < min_self) {
+      min_self = d.distance;
+      closest = p;
+    }
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("  half-sitting: %d self pairs, minimum self distance %.4f m between %s and %s\n",
+              self_pairs, min_self, Name(system, closest.a).c_str(),
+              Name(system, closest.b).c_str());
+  std::printf("  all %zu pairs evaluated in %.1f us\n", pairs.size(), us);
+
+  for (const char* foot : {"RLEG_LINK5", "LLEG_LINK5"}) {
+    const BodyRef f{1, *hrp2.FindBody(foot)};
+    const CollisionDistance d = m.Distance({{0, 0}, f}, pose({0, 0}), pose(f));
+    std::printf("  %s to ground: %.3e m, normal (%.3f, %.3f, %.3f)\n", foot, d.distance,
+                d.normal_W.x(), d.normal_W.y(), d.normal_W.z());
+    // The sole box bottom lies on the sole plane, 2e-7 m above the ground in this posture.
+    EXPECT_NEAR(d.distance, 0.0, 1e-6) << foot;
+    EXPECT_GT(d.normal_W.z(), 0.999) << foot;
+  }
+}
+
+}  // namespace
+}  // namespace mcsp

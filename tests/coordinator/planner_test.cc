@@ -1,0 +1,95 @@
+// The continuous planner end to end in one process: it plans biped_flat, every step passes the
+// validator, the same scenario plans to the same plan, and plan files read back unchanged.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "coordinator/best_first_stance_planner.h"
+#include "coordinator/in_process_evaluator.h"
+#include "coordinator/stance_distance.h"
+#include "io/plan_io.h"
+#include "io/scenario_loader.h"
+
+namespace mcsp {
+namespace {
+
+Scenario LoadScenario(const std::string& name) {
+  return LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/" + name).scenario;
+}
+
+Plan PlanIt(const Scenario& sc) {
+  const SolverOptions options;
+  InProcessEvaluator evaluator(sc.system, options);
+  BestFirstStancePlanner planner(sc, &evaluator, options);
+  PlannerRunOptions run;
+  run.time_limit_s = 300;
+  return planner.Run(run);
+}
+
+TEST(BestFirstStancePlanner, BipedFlatPlansAndValidates) {
+  const Scenario sc = LoadScenario("biped_flat.pbtxt");
+  const Plan plan = PlanIt(sc);
+  ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
+  ASSERT_GE(plan.steps.size(), 3u);
+  EXPECT_EQ(ValidatePlan(sc.system, plan, SolverOptions().collision_margin), "");
+  // Adjacent stances differ by exactly one contact.
+  for (size_t i = 1; i < plan.steps.size(); ++i) {
+    const Stance& a = plan.steps[i - 1].stance;
+    const Stance& b = plan.steps[i].stance;
+    const Stance& big = a.size() > b.size() ? a : b;
+    const Stance& small = a.size() > b.size() ? b : a;
+    ASSERT_EQ(big.size(), small.size() + 1);
+    for (const Contact& c : small.contacts()) EXPECT_TRUE(big.Contains(c.pair));
+  }
+  // The last stance is the goal's, within delta.
+  const Stance goal = StanceAt(sc.system, sc.goal.configuration, 1e-3);
+  EXPECT_LT(StanceDistance(goal, plan.steps.back().stance, sc.options.rotation_scale),
+            sc.options.delta);
+  // The walk emerges from the search: it alternates feet (every other step removes one).
+  for (size_t i = 1; i < plan.steps.size(); ++i) {
+    EXPECT_EQ(plan.steps[i].stance.size(), i % 2 == 1 ? 1u : 2u) << plan.steps[i].change;
+  }
+  std::printf("biped_flat: %d steps, tree %d, %d solves, %.2f s\n", plan.stats.steps,
+              plan.stats.tree_size, plan.stats.solves(), plan.stats.wall_time_s);
+}
+
+TEST(BestFirstStancePlanner, SameScenarioSamePlan) {
+  const Scenario sc = LoadScenario("biped_flat.pbtxt");
+  const Plan a = PlanIt(sc);
+  const Plan b = PlanIt(sc);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].change, b.steps[i].change);
+    EXPECT_EQ(StanceDistance(a.steps[i].stance, b.steps[i].stance, 1.0), 0.0);
+    for (size_t r = 0; r < a.steps[i].q.size(); ++r)
+      EXPECT_TRUE(a.steps[i].q[r] == b.steps[i].q[r]);
+  }
+  EXPECT_EQ(a.stats.tree_size, b.stats.tree_size);
+}
+
+TEST(PlanFiles, TextAndBinaryRoundTripAndStillValidate) {
+  const Scenario sc = LoadScenario("biped_flat.pbtxt");
+  const Plan plan = PlanIt(sc);
+  ASSERT_EQ(plan.status, PlanStatus::kSolved);
+  for (const char* ext : {".pbtxt", ".pb"}) {
+    const std::string path = ::testing::TempDir() + "/plan" + ext;
+    WritePlanFile(path, sc, plan);
+    const Plan back = ReadPlanFile(path, sc);
+    ASSERT_EQ(back.steps.size(), plan.steps.size());
+    for (size_t i = 0; i < plan.steps.size(); ++i) {
+      EXPECT_LT(StanceDistance(back.steps[i].stance, plan.steps[i].stance, 1.0), 1e-12);
+      for (size_t r = 0; r < plan.steps[i].q.size(); ++r) {
+        EXPECT_LT((back.steps[i].q[r] - plan.steps[i].q[r]).norm(), 1e-12);
+      }
+    }
+    EXPECT_EQ(ValidatePlan(sc.system, back, SolverOptions().collision_margin), "") << ext;
+    std::remove(path.c_str());
+  }
+  const std::string json = PlanToJson(sc, plan);
+  EXPECT_NE(json.find("\"status\": \"solved\""), std::string::npos);
+  EXPECT_NE(json.find("\"tree_size\""), std::string::npos);
+  EXPECT_NE(json.find("\"surface1\": \"r_sole\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mcsp
