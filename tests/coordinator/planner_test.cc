@@ -53,6 +53,29 @@ TEST(BestFirstStancePlanner, BipedFlatPlansAndValidates) {
               plan.stats.tree_size, plan.stats.solves(), plan.stats.wall_time_s);
 }
 
+// The paper's Fig. 5: over the hill, slopes up to 30 degrees; a gait emerges by itself.
+TEST(BestFirstStancePlanner, BipedTerrainPlansAndValidates) {
+  const Scenario sc = LoadScenario("biped_terrain.pbtxt");
+  const Plan plan = PlanIt(sc);
+  ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
+  EXPECT_EQ(ValidatePlan(sc.system, plan, SolverOptions().collision_margin), "");
+  // It walks: single and double support alternate, and the feet visit the patches in order.
+  int last_patch = 1;
+  for (size_t i = 1; i < plan.steps.size(); ++i) {
+    EXPECT_EQ(plan.steps[i].stance.size(), i % 2 == 1 ? 1u : 2u) << plan.steps[i].change;
+    for (const Contact& c : plan.steps[i].stance.contacts()) {
+      const int patch = std::stoi(sc.system.surface(c.pair.s2).name.substr(1));
+      EXPECT_GE(patch, last_patch - 1) << plan.steps[i].change;
+    }
+    for (const Contact& c : plan.steps[i].stance.contacts()) {
+      last_patch = std::max(last_patch, std::stoi(sc.system.surface(c.pair.s2).name.substr(1)));
+    }
+  }
+  EXPECT_EQ(last_patch, 7);
+  std::printf("biped_terrain: %d steps, tree %d, %d solves, %.1f s\n", plan.stats.steps,
+              plan.stats.tree_size, plan.stats.solves(), plan.stats.wall_time_s);
+}
+
 TEST(BestFirstStancePlanner, SameScenarioSamePlan) {
   const Scenario sc = LoadScenario("biped_flat.pbtxt");
   const Plan a = PlanIt(sc);
