@@ -13,3 +13,7 @@ target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 add_executable(mcsp-plan mcsp_plan.cc)
 target_link_libraries(mcsp-plan PRIVATE mcsp::planner mcsp::io)
 target_compile_options(mcsp-plan PRIVATE ${MCSP_WARNINGS})
+
+add_executable(mcsp-validate mcsp_validate.cc)
+target_link_libraries(mcsp-validate PRIVATE mcsp::planner mcsp::io)
+target_compile_options(mcsp-validate PRIVATE ${MCSP_WARNINGS})

@@ -338,13 +338,21 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   return finish(plan);
 }
 
-std::string ValidatePlan(const RobotSystem& system, const Plan& plan, double collision_margin) {
+ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
+                                   double collision_margin) {
   std::unique_ptr<CollisionModel> model;
   std::unique_ptr<FclCollisionChecker> checker;
   if (collision_margin >= 0.0) {
     model = std::make_unique<CollisionModel>(system);
     checker = std::make_unique<FclCollisionChecker>(system, *model);
   }
+  ValidationReport all;
+  all.min_distance = std::numeric_limits<double>::infinity();
+  auto fail = [&](size_t i, const std::string& what) {
+    all.ok = false;
+    all.failures.push_back("step " + std::to_string(i) + ": " + what);
+  };
+  if (plan.steps.empty()) fail(0, "the plan has no steps");
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     const PlanStep& s = plan.steps[i];
     ValidationInput in;
@@ -355,16 +363,42 @@ std::string ValidatePlan(const RobotSystem& system, const Plan& plan, double col
     in.collisions = checker.get();
     in.collision_margin = std::max(0.0, collision_margin);
     const ValidationReport rep = Validate(system, in);
-    if (!rep.ok) return "step " + std::to_string(i) + ": " + rep.failures.front();
-    // The step's stance must be one contact away from the previous one.
-    if (i > 0) {
-      const size_t a = plan.steps[i - 1].stance.size(), b = s.stance.size();
-      if (!((a + 1 == b) || (b + 1 == a))) {
-        return "step " + std::to_string(i) + ": not adjacent to the previous stance";
-      }
+    for (const std::string& f : rep.failures) fail(i, f);
+    all.max_contact_residual = std::max(all.max_contact_residual, rep.max_contact_residual);
+    all.max_inclusion_violation =
+        std::max(all.max_inclusion_violation, rep.max_inclusion_violation);
+    all.max_equilibrium_residual =
+        std::max(all.max_equilibrium_residual, rep.max_equilibrium_residual);
+    all.max_friction_violation = std::max(all.max_friction_violation, rep.max_friction_violation);
+    all.max_joint_limit_violation =
+        std::max(all.max_joint_limit_violation, rep.max_joint_limit_violation);
+    all.max_torque_violation = std::max(all.max_torque_violation, rep.max_torque_violation);
+    all.min_distance = std::min(all.min_distance, rep.min_distance);
+    if (i == 0) continue;
+    // Definition 4: sigma_i is sigma_{i-1} with one contact added or removed, and the
+    // transition closes their union and loads their intersection.
+    const Stance& a = plan.steps[i - 1].stance;
+    const Stance& b = s.stance;
+    const Stance& big = a.size() > b.size() ? a : b;
+    const Stance& small = a.size() > b.size() ? b : a;
+    bool adjacent = big.size() == small.size() + 1;
+    for (const Contact& c : small.contacts()) adjacent = adjacent && big.Contains(c.pair);
+    if (!adjacent) fail(i, "not adjacent to the previous stance");
+    for (const Contact& c : big.contacts()) {
+      if (!s.geometry.Contains(c.pair))
+        fail(i, "transition does not close " + system.PairName(c.pair));
+    }
+    for (const Contact& c : s.force_stance.contacts()) {
+      if (!small.Contains(c.pair))
+        fail(i, "force on " + system.PairName(c.pair) + ", which is not in both stances");
     }
   }
-  return "";
+  return all;
+}
+
+std::string ValidatePlan(const RobotSystem& system, const Plan& plan, double collision_margin) {
+  const ValidationReport rep = ValidatePlanSteps(system, plan, collision_margin);
+  return rep.ok ? "" : rep.failures.front();
 }
 
 }  // namespace mcsp

@@ -15,6 +15,7 @@
 #include "coordinator/planning_goal.h"
 #include "core/plan.h"
 #include "core/scenario.h"
+#include "core/validator.h"
 #include "solver/solver_options.h"
 
 namespace mcsp {
@@ -50,7 +51,11 @@ class BestFirstStancePlanner {
 };
 
 // Checks every step of a plan with the independent validator (collisions through FCL when
-// margin >= 0). Returns the first failure, or an empty string.
+// margin >= 0) and that consecutive stances differ by exactly one contact. The report holds the
+// worst value of each residual over all steps and every failure, prefixed by its step.
+ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
+                                   double collision_margin);
+// The first failure of ValidatePlanSteps, or an empty string.
 std::string ValidatePlan(const RobotSystem& system, const Plan& plan, double collision_margin);
 
 }  // namespace mcsp

@@ -3,3 +3,7 @@ mcsp_add_test(planner_test SOURCES planner_test.cc DEPS mcsp::planner mcsp::io)
 add_test(NAME mcsp_plan_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli_test.sh $<TARGET_FILE:mcsp-plan>
                  ${PROJECT_SOURCE_DIR}/scenarios/biped_flat.pbtxt)
+
+add_test(NAME mcsp_validate_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli_test.sh $<TARGET_FILE:mcsp-plan>
+                 $<TARGET_FILE:mcsp-validate> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,52 @@
+// mcsp-validate SCENARIO PLAN: re-checks a plan file with the independent validator alone and
+// prints the worst residual of each kind. Exit 0 when valid, 1 when not, 2 on bad input.
+#include <cstdio>
+#include <iostream>
+
+#include "coordinator/best_first_stance_planner.h"
+#include "core/error.h"
+#include "io/plan_io.h"
+#include "io/scenario_loader.h"
+#include "solver/solver_options.h"
+
+int main(int argc, char** argv) {
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::cout << "usage: mcsp-validate SCENARIO PLAN.pb|PLAN.pbtxt\n"
+                 "  Checks every step of the plan: contact residuals, polygon inclusion, static\n"
+                 "  equilibrium, friction, joint limits, torques, collisions, adjacency.\n"
+                 "  Exit 0 valid, 1 invalid, 2 bad input.\n";
+    return 0;
+  }
+  if (argc != 3) {
+    std::cerr << "usage: mcsp-validate SCENARIO PLAN.pb|PLAN.pbtxt\n";
+    return 2;
+  }
+  try {
+    const mcsp::Scenario sc = mcsp::LoadScenarioFile(argv[1]).scenario;
+    const mcsp::Plan plan = mcsp::ReadPlanFile(argv[2], sc);
+    const mcsp::ValidationReport r =
+        mcsp::ValidatePlanSteps(sc.system, plan, mcsp::SolverOptions().collision_margin);
+    const mcsp::ValidationTolerances tol;
+    std::printf("%zu steps\n", plan.steps.size());
+    std::printf("contact residual      %.3e (tolerance %.1e)\n", r.max_contact_residual,
+                tol.contact);
+    std::printf("polygon inclusion     %.3e (tolerance %.1e)\n", r.max_inclusion_violation,
+                tol.inclusion);
+    std::printf("equilibrium residual  %.3e (tolerance %.1e)\n", r.max_equilibrium_residual,
+                tol.equilibrium);
+    std::printf("friction violation    %.3e (tolerance %.1e)\n", r.max_friction_violation,
+                tol.friction);
+    std::printf("joint limit violation %.3e (tolerance %.1e)\n", r.max_joint_limit_violation,
+                tol.joint_limit);
+    std::printf("torque violation      %.3e (tolerance %.1e)\n", r.max_torque_violation,
+                tol.torque);
+    std::printf("minimum distance      %.4f m (margin %.3f)\n", r.min_distance,
+                mcsp::SolverOptions().collision_margin);
+    for (const std::string& f : r.failures) std::printf("FAIL %s\n", f.c_str());
+    std::printf("%s\n", r.ok ? "valid" : "INVALID");
+    return r.ok ? 0 : 1;
+  } catch (const mcsp::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}
