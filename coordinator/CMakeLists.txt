@@ -2,6 +2,7 @@
 # implementation; mcsp-plan.
 add_library(mcsp_planner STATIC
   best_first_stance_planner.cc
+  discrete_stance_planner.cc
   in_process_evaluator.cc
   planning_goal.cc
   stance_distance.cc

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "coordinator/best_first_stance_planner.h"
+#include "coordinator/discrete_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
 #include "core/error.h"
 #include "io/plan_io.h"
@@ -15,10 +16,11 @@ namespace {
 
 void PrintUsage(std::ostream& os) {
   os << "usage: mcsp-plan SCENARIO [--in-process] [--out PLAN.pb|PLAN.pbtxt] [--json PLAN.json]\n"
-        "                 [--time-limit S] [--max-expansions N] [--planner continuous]\n"
+        "                 [--time-limit S] [--max-expansions N] [--planner continuous|discrete]\n"
         "                 [--quiet]\n"
         "  Plans a feasible sequence of stances (Algorithm 2 of Bouyarmane & Kheddar 2011).\n"
         "  --in-process   solve in this process (the only mode until the DDS fleet lands)\n"
+        "  --planner P    continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)\n"
         "  --out FILE     write the plan, binary (.pb) or text (.pbtxt)\n"
         "  --json FILE    write the plan as JSON (viewer, scripts)\n"
         "  --time-limit S / --max-expansions N   override the scenario's limits\n"
@@ -63,9 +65,9 @@ bool ParseArgs(int argc, char** argv, Args* a) {
         throw mcsp::InputError("mcsp-plan: --max-expansions wants a count > 0, got '" + v + "'");
     } else if (s == "--planner") {
       a->planner = value("--planner");
-      if (a->planner != "continuous") {
-        throw mcsp::InputError("mcsp-plan: --planner " + a->planner +
-                               ": only the continuous planner (Algorithm 2) exists so far");
+      if (a->planner != "continuous" && a->planner != "discrete") {
+        throw mcsp::InputError("mcsp-plan: --planner wants continuous or discrete, got '" +
+                               a->planner + "'");
       }
     } else if (s == "--quiet") {
       a->quiet = true;
@@ -99,7 +101,6 @@ int main(int argc, char** argv) {
     const mcsp::Scenario& sc = loaded.scenario;
     const mcsp::SolverOptions solver_options;
     mcsp::InProcessEvaluator evaluator(sc.system, solver_options);
-    mcsp::BestFirstStancePlanner planner(sc, &evaluator, solver_options);
     mcsp::PlannerRunOptions run;
     run.time_limit_s = args.time_limit;
     run.max_expansions = args.max_expansions;
@@ -112,7 +113,14 @@ int main(int argc, char** argv) {
                      p.elapsed_s > 0 ? p.solves / p.elapsed_s : 0.0, p.elapsed_s);
       };
     }
-    const mcsp::Plan plan = planner.Run(run);
+    mcsp::Plan plan;
+    if (args.planner == "discrete") {
+      mcsp::DiscreteStancePlanner planner(sc, &evaluator, solver_options);
+      plan = planner.Run(run);
+    } else {
+      mcsp::BestFirstStancePlanner planner(sc, &evaluator, solver_options);
+      plan = planner.Run(run);
+    }
     if (!args.quiet) std::fprintf(stderr, "\n");
     const mcsp::PlanStatistics& st = plan.stats;
     std::printf(

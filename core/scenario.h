@@ -46,6 +46,8 @@ struct PlannerOptions {
   double rotation_scale = 0.1;  // m per rad in DISTANCE
   double time_limit_s = 600.0;
   int max_expansions = 100000;
+  double discrete_grid_step = 0.15;      // m, Algorithm 1's E_finite
+  double discrete_cost_increment = 0.5;  // added to a failed transition's cost
   CostWeights weights;
 };
 

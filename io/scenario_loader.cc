@@ -473,6 +473,8 @@ class Builder {
     o.time_limit_s = positive("time_limit_s", p.time_limit_s());
     if (p.max_expansions() <= 0) throw site.Error("max_expansions", -1, "must be > 0");
     o.max_expansions = p.max_expansions();
+    o.discrete_grid_step = positive("discrete_grid_step", p.discrete_grid_step());
+    o.discrete_cost_increment = positive("discrete_cost_increment", p.discrete_cost_increment());
     const proto::CostWeights& w = p.weights();
     const Site ws = site.Nested("weights");
     auto non_negative = [&](const char* field, double v) {

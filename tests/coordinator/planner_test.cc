@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "coordinator/best_first_stance_planner.h"
+#include "coordinator/discrete_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
 #include "coordinator/stance_distance.h"
 #include "io/plan_io.h"
@@ -88,6 +89,24 @@ TEST(BestFirstStancePlanner, SameScenarioSamePlan) {
       EXPECT_TRUE(a.steps[i].q[r] == b.steps[i].q[r]);
   }
   EXPECT_EQ(a.stats.tree_size, b.stats.tree_size);
+}
+
+// Algorithm 1, the discrete baseline, on the same problem: it plans and validates too, with
+// the placements of its finite contact set.
+TEST(DiscreteStancePlanner, BipedFlatPlansAndValidates) {
+  const Scenario sc = LoadScenario("biped_flat.pbtxt");
+  const SolverOptions options;
+  InProcessEvaluator evaluator(sc.system, options);
+  DiscreteStancePlanner planner(sc, &evaluator, options);
+  EXPECT_GT(planner.FiniteContactCount(), 1000);
+  PlannerRunOptions run;
+  run.time_limit_s = 300;
+  const Plan plan = planner.Run(run);
+  ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
+  EXPECT_EQ(plan.planner, "discrete");
+  EXPECT_EQ(ValidatePlan(sc.system, plan, options.collision_margin), "");
+  std::printf("discrete biped_flat: %d steps, tree %d, %d solves, %.2f s\n", plan.stats.steps,
+              plan.stats.tree_size, plan.stats.solves(), plan.stats.wall_time_s);
 }
 
 TEST(PlanFiles, TextAndBinaryRoundTripAndStillValidate) {

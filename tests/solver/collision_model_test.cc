@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -70,8 +72,7 @@ Vector3 RandomUnit(std::mt19937* rng) {
 // The contract every result must meet, whatever the case.
 void ExpectConsistent(const CollisionDistance& d) {
   EXPECT_NEAR(d.normal_W.norm(), 1.0, 1e-12);
-  EXPECT_LT((d.p_WB - d.p_WA - d.distance * d.normal_W).norm(), 1e-9)
-      << "distance " << d.distance;
+  EXPECT_LT((d.p_WB - d.p_WA - d.distance * d.normal_W).norm(), 1e-9) << "distance " << d.distance;
 }
 
 void ExpectVec(const Vector3& actual, const Vector3& expected, double tol) {
@@ -98,10 +99,11 @@ TEST(CollisionDistance, BoxBoxKnownAnswers) {
   const CollisionDistance back = m.Distance(P(0, 1), At({0, 0, 0}), At({-2.25, 0, 0}));
   EXPECT_NEAR(back.distance, 1.25, 1e-12);
   ExpectVec(back.normal_W, -Vector3::UnitX(), 1e-12);
-  // B turned 45 degrees about z presents its vertical edge at x = 2 - sqrt(2)/2.
+  // B turned 45 degrees about z presents its vertical edge at x = 2 - sqrt(2)/2. FCL's libccd
+  // GJK answers 0.937 here (a non-minimal pair of points); GST_INDEP is right.
   const Matrix3 Rz = Eigen::AngleAxisd(M_PI / 4, Vector3::UnitZ()).toRotationMatrix();
-  EXPECT_NEAR(m.Distance(P(0, 1), At({0, 0, 0}), At({2, 0, 0}, Rz)).distance,
-              1.5 - std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(m.Distance(P(0, 1), At({0, 0, 0}), At({2, 0, 0}, Rz)).distance, 1.5 - std::sqrt(0.5),
+              1e-12);
 }
 
 TEST(CollisionDistance, SphereKnownAnswers) {
@@ -147,12 +149,41 @@ TEST(CollisionDistance, CylinderBoxKnownAnswers) {
   ExpectConsistent(rim);
 }
 
+TEST(CollisionDistance, AxisAlignedCylindersKnownAnswers) {
+  // Symmetric poses like these are where libccd's GJK returns non-minimal distances (off by
+  // centimetres); the certified answer must still be exact.
+  const CollisionModel m = ObjectsModel({{Geom(Shape::kCylinder, Vector3(0.3, 1.0, 0))},
+                                         {Geom(Shape::kCylinder, Vector3(0.2, 0.6, 0))}});
+  const Matrix3 Ry = Eigen::AngleAxisd(M_PI / 2, Vector3::UnitY()).toRotationMatrix();
+  struct Case {
+    const char* what;
+    Isometry3 X_WB;
+    double distance;
+    Vector3 normal;
+  };
+  const Case cases[] = {
+      {"side by side", At({1, 0, 0.1}), 0.5, Vector3::UnitX()},
+      {"stacked on the axis", At({0, 0, 1.2}), 0.4, Vector3::UnitZ()},
+      // B lies along x above A: A's cap at z = 0.5, B's lowest line at z = 1.8.
+      {"crossed above the cap", At({0, 0, 2}, Ry), 1.3, Vector3::UnitZ()},
+      {"side by side, 45 degrees around", At({0.5, 0.5, 0}), std::sqrt(0.5) - 0.5,
+       Vector3(1, 1, 0).normalized()},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const CollisionDistance d = m.Distance(P(0, 1), At({0, 0, 0}), c.X_WB);
+    EXPECT_NEAR(d.distance, c.distance, 1e-8);
+    ExpectVec(d.normal_W, c.normal, 1e-6);
+    ExpectConsistent(d);
+  }
+}
+
 TEST(CollisionDistance, GeometryPosesInBodyFrameAreApplied) {
   // The sphere sits 1 m along the body's x axis; the body is turned 90 degrees about z, so
   // the sphere ends up at world (0, 1, 0), 1.5 from the box centred at (0, 3, 0).
   const Isometry3 X_BG = At({1, 0, 0});
-  const CollisionModel m = ObjectsModel(
-      {{Geom(Shape::kSphere, kHalfSphere, X_BG)}, {Geom(Shape::kBox, kUnitBox)}});
+  const CollisionModel m =
+      ObjectsModel({{Geom(Shape::kSphere, kHalfSphere, X_BG)}, {Geom(Shape::kBox, kUnitBox)}});
   const Matrix3 Rz = Eigen::AngleAxisd(M_PI / 2, Vector3::UnitZ()).toRotationMatrix();
   const CollisionDistance d = m.Distance(P(0, 1), At({0, 0, 0}, Rz), At({0, 3, 0}));
   EXPECT_NEAR(d.distance, 1.0, 1e-12);
@@ -242,25 +273,29 @@ std::vector<ShapeCase> RobotSizedShapes() {
           {"cylinder2", Geom(Shape::kCylinder, Vector3(0.045, 0.08, 0), offset.inverse())}};
 }
 
-// Places B along dir from A so that the distance is target (bisection on the distance).
+// Places B so that its geometry centre lies along dir from A's geometry centre, at the distance
+// target (bisection on the distance; centres coinciding means penetration).
 Isometry3 PlaceAtDistance(const CollisionModel& m, const CollisionPair& pair, const Isometry3& X_WA,
-                          const Matrix3& R_WB, const Vector3& dir, double target) {
+                          const CollisionGeometry& ga, const Matrix3& R_WB,
+                          const CollisionGeometry& gb, const Vector3& dir, double target) {
+  const Vector3 centre_a = X_WA * ga.X_BG.translation();
+  auto place = [&](double t) {
+    return At(centre_a + t * dir - R_WB * gb.X_BG.translation(), R_WB);
+  };
   double lo = 0.0;
   double hi = 2.0;
   for (int k = 0; k < 80; ++k) {
     const double mid = 0.5 * (lo + hi);
-    const double d = m.Distance(pair, X_WA, At(X_WA.translation() + mid * dir, R_WB)).distance;
-    (d < target ? lo : hi) = mid;
+    (m.Distance(pair, X_WA, place(mid)).distance < target ? lo : hi) = mid;
   }
-  return At(X_WA.translation() + hi * dir, R_WB);
+  return place(hi);
 }
 
-TEST(CollisionDistance, PenetrationIsSeparatingAndExactWhereKnown) {
-  // For random penetrations of every shape pair: translating B by the reported depth (plus
-  // 1e-7) along the normal must separate the shapes, which FCL's own separated-distance query
-  // then confirms. For box-box and sphere pairs the depth is exact, so a translation 1e-6
-  // shorter must still leave them penetrating. Cylinder pairs are only bounded (see header):
-  // the test reports how much shorter a separating translation could be found.
+TEST(CollisionDistance, PenetrationDepthIsSeparatingAndTight) {
+  // For random penetrations of every shape pair, checked by FCL's GJK (which decides the sign
+  // of every distance below): translating B along the normal by the reported depth plus 1e-7
+  // separates the shapes, and by the depth minus 1e-6 does not. So the depth is an upper bound
+  // (as it is by construction) and no shorter translation along the normal exists.
   const std::vector<ShapeCase> shapes = RobotSizedShapes();
   std::vector<std::vector<CollisionGeometry>> objects;
   for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
@@ -270,41 +305,28 @@ TEST(CollisionDistance, PenetrationIsSeparatingAndExactWhereKnown) {
   for (int a = 0; a < static_cast<int>(shapes.size()); ++a) {
     for (int b = a; b < static_cast<int>(shapes.size()); ++b) {
       const CollisionPair pair = P(a, b);
-      const bool cylinder = objects[static_cast<size_t>(a)][0].shape == Shape::kCylinder ||
-                            objects[static_cast<size_t>(b)][0].shape == Shape::kCylinder;
-      const bool sphere = objects[static_cast<size_t>(a)][0].shape == Shape::kSphere ||
-                          objects[static_cast<size_t>(b)][0].shape == Shape::kSphere;
-      const bool exact = !cylinder || sphere;
-      int loose = 0;
+      const std::string name = std::string(shapes[static_cast<size_t>(a)].name) + "-" +
+                               shapes[static_cast<size_t>(b)].name;
       for (int trial = 0; trial < 60; ++trial) {
         const Isometry3 X_WA = At(Vector3::Zero(), RandomRotation(&rng));
         const Matrix3 R_WB = RandomRotation(&rng);
         const Vector3 dir = RandomUnit(&rng);
-        const Isometry3 X_WB = PlaceAtDistance(m, pair, X_WA, R_WB, dir, -depth(rng));
+        const Isometry3 X_WB =
+            PlaceAtDistance(m, pair, X_WA, objects[static_cast<size_t>(a)][0], R_WB,
+                            objects[static_cast<size_t>(b)][0], dir, -depth(rng));
         const CollisionDistance d = m.Distance(pair, X_WA, X_WB);
-        ASSERT_LE(d.distance, 1e-9);
+        ASSERT_LE(d.distance, 1e-9) << name << " trial " << trial;
         ExpectConsistent(d);
         auto moved = [&](double t) {
           Isometry3 X = X_WB;
           X.translation() += t * d.normal_W;
           return m.Distance(pair, X_WA, X).distance;
         };
-        EXPECT_GT(moved(-d.distance + 1e-7), 0.0)
-            << shapes[static_cast<size_t>(a)].name << "-" << shapes[static_cast<size_t>(b)].name;
+        EXPECT_GT(moved(-d.distance + 1e-7), 0.0) << name << " trial " << trial;
         if (d.distance < -1e-5) {
-          const bool still_penetrating = moved(-d.distance - 1e-6) < 0.0;
-          if (exact) {
-            EXPECT_TRUE(still_penetrating) << shapes[static_cast<size_t>(a)].name << "-"
-                                           << shapes[static_cast<size_t>(b)].name << " depth "
-                                           << -d.distance;
-          }
-          if (!still_penetrating) ++loose;
+          EXPECT_LT(moved(-d.distance - 1e-6), 0.0)
+              << name << " trial " << trial << " depth " << -d.distance;
         }
-      }
-      if (!exact) {
-        std::printf("  %s-%s: depth tight along the normal in %d of 60 random penetrations\n",
-                    shapes[static_cast<size_t>(a)].name, shapes[static_cast<size_t>(b)].name,
-                    60 - loose);
       }
     }
   }
@@ -330,8 +352,8 @@ struct GradientStats {
 
 // Central differences of distance for 12 rigid motions of A and 12 of B, step h, against
 // PredictedChange; returns the worst absolute error of the derivative.
-double WorstGradientError(const CollisionModel& m, const CollisionPair& pair,
-                          const Isometry3& X_WA, const Isometry3& X_WB) {
+double WorstGradientError(const CollisionModel& m, const CollisionPair& pair, const Isometry3& X_WA,
+                          const Isometry3& X_WB) {
   const double h = 1e-6;
   const CollisionDistance d0 = m.Distance(pair, X_WA, X_WB);
   double worst = 0.0;
@@ -358,10 +380,11 @@ TEST(CollisionDistance, GradientMatchesFiniteDifferencesWhenSeparated) {
   // are unique (vertex-face or edge-edge for boxes; box-box is only non-smooth on the measure
   // zero set of parallel features, which a seeded random draw does not hit). Tolerances are on
   // the derivative (dimensionless for translations, metres for rotations):
-  //   sphere pairs: FCL's closed forms, 1e-6;
+  //   pairs with a sphere: FCL's closed forms, 1e-6;
   //   box-box: GJK on polytopes is exact, 1e-6;
-  //   with a cylinder: GJK converges to ~1e-12 in distance, the finite difference then carries
-  //   ~1e-6 of noise and the witness points a little more, 1e-4.
+  //   cylinder with box or cylinder: GJK only converges (to 1e-12 in distance), which leaves
+  //   the finite difference ~1e-6 of noise and the witness points a little more (worst seen
+  //   ~1e-5), 1e-4.
   const std::vector<ShapeCase> shapes = RobotSizedShapes();
   std::vector<std::vector<CollisionGeometry>> objects;
   for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
@@ -374,15 +397,15 @@ TEST(CollisionDistance, GradientMatchesFiniteDifferencesWhenSeparated) {
       const Shape sb = objects[static_cast<size_t>(b)][0].shape;
       const bool cylinder = sa == Shape::kCylinder || sb == Shape::kCylinder;
       const bool sphere = sa == Shape::kSphere || sb == Shape::kSphere;
-      const double tol = (cylinder && !(sphere && (sa != Shape::kCylinder || sb != Shape::kCylinder)))
-                             ? 1e-4
-                             : 1e-6;
+      const double tol = (cylinder && !sphere) ? 1e-4 : 1e-6;
       double worst = 0.0;
       for (int trial = 0; trial < 20; ++trial) {
         const CollisionPair pair = P(a, b);
         const Isometry3 X_WA = At(Vector3(0.1, -0.2, 0.3), RandomRotation(&rng));
+        const Matrix3 R_WB = RandomRotation(&rng);
         const Isometry3 X_WB =
-            PlaceAtDistance(m, pair, X_WA, RandomRotation(&rng), RandomUnit(&rng), gap(rng));
+            PlaceAtDistance(m, pair, X_WA, objects[static_cast<size_t>(a)][0], R_WB,
+                            objects[static_cast<size_t>(b)][0], RandomUnit(&rng), gap(rng));
         ASSERT_GT(m.Distance(pair, X_WA, X_WB).distance, 0.005);
         worst = std::max(worst, WorstGradientError(m, pair, X_WA, X_WB));
       }
@@ -395,29 +418,38 @@ TEST(CollisionDistance, GradientMatchesFiniteDifferencesWhenSeparated) {
   }
 }
 
-TEST(CollisionDistance, GradientIsConsistentWhenPenetratingExactPairs) {
-  // Box-box and sphere pairs have exact penetration depths; with generic poses the deepest
-  // features are unique and the same finite-difference check holds.
+TEST(CollisionDistance, GradientMatchesFiniteDifferencesWhenPenetrating) {
+  // Random penetrations of 2 to 20 mm, generic poses so the deepest features are unique. Box-box
+  // and sphere pairs have closed-form depths; with a cylinder the depth comes from the search
+  // over directions, converged to a step of 1e-7 rad, and still differentiates to ~1e-7.
   const std::vector<ShapeCase> shapes = RobotSizedShapes();
   std::vector<std::vector<CollisionGeometry>> objects;
   for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
   const CollisionModel m = ObjectsModel(objects);
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> depth(0.002, 0.02);
-  const std::pair<int, int> exact_pairs[] = {{0, 3}, {0, 0}, {2, 0}, {2, 1}, {2, 2}, {4, 2}};
-  for (const auto& [a, b] : exact_pairs) {
+  const double tol = 1e-5;
+  struct Case {
+    int a, b;
+  };
+  const Case cases[] = {{0, 3}, {0, 0}, {2, 0}, {2, 1}, {2, 2},
+                        {4, 2}, {1, 0}, {1, 3}, {1, 4}, {4, 4}};
+  for (const Case& c : cases) {
     double worst = 0.0;
     for (int trial = 0; trial < 20; ++trial) {
-      const CollisionPair pair = P(a, b);
+      const CollisionPair pair = P(c.a, c.b);
       const Isometry3 X_WA = At(Vector3(0.1, -0.2, 0.3), RandomRotation(&rng));
+      const Matrix3 R_WB = RandomRotation(&rng);
       const Isometry3 X_WB =
-          PlaceAtDistance(m, pair, X_WA, RandomRotation(&rng), RandomUnit(&rng), -depth(rng));
+          PlaceAtDistance(m, pair, X_WA, objects[static_cast<size_t>(c.a)][0], R_WB,
+                          objects[static_cast<size_t>(c.b)][0], RandomUnit(&rng), -depth(rng));
       worst = std::max(worst, WorstGradientError(m, pair, X_WA, X_WB));
     }
-    std::printf("  penetrating %s-%s: worst derivative error %.2e\n",
-                shapes[static_cast<size_t>(a)].name, shapes[static_cast<size_t>(b)].name, worst);
-    EXPECT_LT(worst, 1e-5) << shapes[static_cast<size_t>(a)].name << "-"
-                           << shapes[static_cast<size_t>(b)].name;
+    std::printf("  penetrating %s-%s: worst derivative error %.2e (tol %.0e)\n",
+                shapes[static_cast<size_t>(c.a)].name, shapes[static_cast<size_t>(c.b)].name, worst,
+                tol);
+    EXPECT_LT(worst, tol) << shapes[static_cast<size_t>(c.a)].name << "-"
+                          << shapes[static_cast<size_t>(c.b)].name;
   }
 }
 
@@ -455,13 +487,11 @@ TEST(CollisionDistance, TimePerCall) {
     CollisionPair pair;
     double distance;
   };
-  const Timed cases[] = {{"box-box separated", P(0, 3), 0.05},
-                         {"cylinder-box separated", P(1, 0), 0.05},
-                         {"cylinder-cylinder separated", P(1, 4), 0.05},
-                         {"sphere-box separated", P(2, 0), 0.05},
-                         {"box-box penetrating", P(0, 3), -0.01},
-                         {"cylinder-box penetrating", P(1, 0), -0.01},
-                         {"sphere-box penetrating", P(2, 0), -0.01}};
+  const Timed cases[] = {
+      {"box-box separated", P(0, 3), 0.05},           {"cylinder-box separated", P(1, 0), 0.05},
+      {"cylinder-cylinder separated", P(1, 4), 0.05}, {"sphere-box separated", P(2, 0), 0.05},
+      {"box-box penetrating", P(0, 3), -0.01},        {"cylinder-box penetrating", P(1, 0), -0.01},
+      {"sphere-box penetrating", P(2, 0), -0.01}};
   std::mt19937 rng(3);
   for (const Timed& c : cases) {
     const int poses = 50;
@@ -469,8 +499,11 @@ TEST(CollisionDistance, TimePerCall) {
     std::vector<std::pair<Isometry3, Isometry3>> at;
     for (int i = 0; i < poses; ++i) {
       const Isometry3 X_WA = At(Vector3::Zero(), RandomRotation(&rng));
-      at.push_back({X_WA, PlaceAtDistance(m, c.pair, X_WA, RandomRotation(&rng),
-                                          RandomUnit(&rng), c.distance)});
+      const Matrix3 R_WB = RandomRotation(&rng);
+      at.push_back(
+          {X_WA, PlaceAtDistance(m, c.pair, X_WA, objects[static_cast<size_t>(c.pair.a.robot)][0],
+                                 R_WB, objects[static_cast<size_t>(c.pair.b.robot)][0],
+                                 RandomUnit(&rng), c.distance)});
     }
     double sink = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
@@ -550,9 +583,10 @@ TEST(CollisionModel, HumanoidOnGroundPairs) {
     }
   }
   EXPECT_EQ(with_ground, with_geometry);
-  std::printf("  hrp2like on flat ground: %zu pairs (%d self, %d with the ground), %d bodies "
-              "with geometry out of %d\n",
-              pairs.size(), self, with_ground, with_geometry, hrp2.num_bodies());
+  std::printf(
+      "  hrp2like on flat ground: %zu pairs (%d self, %d with the ground), %d bodies "
+      "with geometry out of %d\n",
+      pairs.size(), self, with_ground, with_geometry, hrp2.num_bodies());
 
   // Exclusions are order-insensitive.
   const BodyRef ground{0, 0};
