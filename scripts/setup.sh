@@ -13,6 +13,8 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools libddsc0debian
   # math, optimisation, models, collision, files
   libeigen3-dev coinor-libipopt-dev liburdfdom-dev liburdfdom-tools libfcl-dev
+  # an optimised BLAS for MUMPS' dense fronts (it replaces the reference libblas.so.3)
+  libopenblas0-serial
   libprotobuf-dev protobuf-compiler
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
