@@ -7,11 +7,13 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/error.h"
 
@@ -20,12 +22,14 @@ namespace {
 
 using Shape = CollisionGeometry::Shape;
 
-// libccd's GJK stops when an iteration improves the distance by less than this. Polytopes
-// converge exactly anyway; for cylinders the default 1e-6 leaves witness points millimetres
-// off, which would spoil the gradient, while 1e-12 costs about twice the time (still ~3 us).
+// GJK stops when an iteration improves the distance by less than this. Polytopes converge
+// exactly anyway; for cylinders the default 1e-6 leaves witness points up to a millimetre off,
+// which spoils the gradient and fails certification, while 1e-12 costs about twice the time.
 constexpr double kGjkTolerance = 1e-12;
 // Below this separation FCL's witness points may coincide and give no direction.
 constexpr double kDegenerateDistance = 1e-9;
+// Largest accepted gap between FCL's distance and the lower bound that certifies it (m).
+constexpr double kCertifyTolerance = 1e-8;
 // |u . axis| below this counts as perpendicular when naming the supporting feature.
 constexpr double kTie = 1e-9;
 
@@ -53,7 +57,8 @@ double SupportValue(const Placed& s, const Vector3& u) {
       return centre + 0.5 * (size.x() * std::abs(v.x()) + size.y() * std::abs(v.y()) +
                              size.z() * std::abs(v.z()));
     case Shape::kCylinder:
-      return centre + 0.5 * size.y() * std::abs(v.z()) + size.x() * std::hypot(v.x(), v.y());
+      return centre + 0.5 * size.y() * std::abs(v.z()) +
+             size.x() * std::sqrt(v.x() * v.x() + v.y() * v.y());
     case Shape::kSphere:
       return centre + size.x();
   }
@@ -100,7 +105,7 @@ Feature SupportFeature(const Placed& s, const Vector3& u) {
     case Shape::kCylinder: {
       const double radius = size.x();
       const double half_length = 0.5 * size.y();
-      const double rho = std::hypot(v.x(), v.y());
+      const double rho = std::sqrt(v.x() * v.x() + v.y() * v.y());
       const double z = SignOrZero(v.z()) * half_length;
       if (rho <= kTie) {
         f.dim = 2;
@@ -161,9 +166,9 @@ std::pair<Vector3, Vector3> ClosestPointsOfSegments(const Vector3& p0, const Vec
   return {p0 + s * d1, q0 + t * d2};
 }
 
-// Signed distance along the axis u (pointing from A towards B): minus the overlap of the
-// projections, h_A(u) + h_B(-u). Translating B by that overlap along u separates the shapes,
-// so the overlap bounds the penetration depth from above for every u.
+// Overlap of the projections of A and B on the axis u (pointing from A towards B),
+// h_A(u) + h_B(-u). Translating B by it along u separates the shapes, so for every u it bounds
+// the penetration depth from above and, negated, the distance of separated shapes from below.
 double Overlap(const Placed& A, const Placed& B, const Vector3& u) {
   return SupportValue(A, u) + SupportValue(B, -u);
 }
@@ -225,25 +230,58 @@ void AddIfDirection(const Vector3& v, std::vector<Vector3>* out) {
   if (n > 1e-9) out->push_back(v / n);
 }
 
+// Unit axes across which the overlap has a crease: box axes (u perpendicular to an edge) and
+// cylinder axes (u perpendicular to the side). Optima with edge or side contact lie on a crease.
+void AddCreaseAxes(const Placed& s, std::vector<Vector3>* axes) {
+  const Matrix3 R = s.X_WG.linear();
+  if (s.g->shape == Shape::kBox) {
+    for (int i = 0; i < 3; ++i) axes->push_back(R.col(i));
+  } else if (s.g->shape == Shape::kCylinder) {
+    axes->push_back(R.col(2));
+  }
+}
+
 // Local search on the sphere of directions from u: each accepted step lowers the overlap, so
-// the result stays an upper bound of the depth and only gets tighter.
+// the result stays an upper bound of the depth and only gets tighter. A plain pattern search
+// stalls in the valleys along creases, so each round also tries to snap onto nearby creases and
+// to slide along them.
 void RefineAxis(const Placed& A, const Placed& B, Vector3* u, double* overlap) {
+  std::vector<Vector3> creases;
+  AddCreaseAxes(A, &creases);
+  AddCreaseAxes(B, &creases);
   double step = 0.05;
   double phase = 0.0;
   int evaluations = 0;
-  while (step > 1e-9 && evaluations < 800) {
+  std::vector<Vector3> candidates;
+  while (step > 1e-7 && evaluations < 1500) {
     const Vector3 t1 = u->unitOrthogonal();
     const Vector3 t2 = u->cross(t1);
-    bool moved = false;
-    for (int k = 0; k < 8 && !moved; ++k) {
+    candidates.clear();
+    for (const Vector3& e : creases) {
+      const double off = u->dot(e);
+      if (std::abs(off) > 4.0 * step) continue;
+      const Vector3 on = *u - off * e;  // nearest direction on the crease
+      const Vector3 along = e.cross(on);
+      candidates.push_back(on + step * along);
+      candidates.push_back(on - step * along);
+      candidates.push_back(on);
+    }
+    for (int k = 0; k < 8; ++k) {
       const double angle = phase + k * (M_PI / 4.0);
-      const Vector3 c = (*u + step * (std::cos(angle) * t1 + std::sin(angle) * t2)).normalized();
-      const double o = Overlap(A, B, c);
+      candidates.push_back(*u + step * (std::cos(angle) * t1 + std::sin(angle) * t2));
+    }
+    bool moved = false;
+    for (const Vector3& c : candidates) {
+      const double n = c.norm();
+      if (n < 1e-12) continue;
+      const Vector3 cu = c / n;
+      const double o = Overlap(A, B, cu);
       ++evaluations;
       if (o < *overlap) {
-        *u = c;
         *overlap = o;
+        *u = cu;
         moved = true;
+        break;
       }
     }
     if (moved) {
@@ -255,11 +293,15 @@ void RefineAxis(const Placed& A, const Placed& B, Vector3* u, double* overlap) {
   }
 }
 
-// Signed distance of penetrating, touching or nearly touching geometries (see the header).
-CollisionDistance PenetrationDistance(const Placed& A, const Placed& B) {
-  std::vector<Vector3> seeds;
-  seeds.reserve(32);
-  bool analytic_fcl = false;
+// Signed distance as minus the smallest overlap over directions: exact for penetration (the
+// penetration depth is the smallest overlap) and for separation (the distance is the largest
+// gap), up to how well the search finds that optimum. Used where FCL's distance is missing or
+// uncertified: penetrating, touching, or when both of FCL's GJKs failed their check.
+CollisionDistance SearchDistance(const Placed& A, const Placed& B,
+                                 const std::vector<Vector3>& extra_seeds) {
+  std::vector<Vector3> seeds = extra_seeds;
+  seeds.reserve(seeds.size() + 32);
+  bool exact_sphere_normal = false;
   {
     fcl::CollisionRequestd request(4, true);
     request.gjk_solver_type = fcl::GST_LIBCCD;
@@ -272,8 +314,9 @@ CollisionDistance PenetrationDistance(const Placed& A, const Placed& B) {
     for (size_t i = 0; i < result.numContacts(); ++i) {
       AddIfDirection(result.getContact(i).normal, &seeds);
     }
-    // FCL's sphere routines are exact, so their normal is already the optimum.
-    analytic_fcl = !seeds.empty() && (A.g->shape == Shape::kSphere || B.g->shape == Shape::kSphere);
+    // FCL's sphere routines are closed forms, so their contact normal is already the optimum.
+    exact_sphere_normal =
+        result.numContacts() > 0 && (A.g->shape == Shape::kSphere || B.g->shape == Shape::kSphere);
   }
   AddIfDirection(B.X_WG.translation() - A.X_WG.translation(), &seeds);
   std::vector<Vector3> faces_a, edges_a, faces_b, edges_b;
@@ -302,39 +345,68 @@ CollisionDistance PenetrationDistance(const Placed& A, const Placed& B) {
       }
     }
   }
-  const bool complete_sat = A.g->shape == Shape::kBox && B.g->shape == Shape::kBox;
+  // Two boxes that no SAT axis separates intersect, and then the SAT minimum is the exact
+  // depth; separated boxes have their distance along a direction that is no SAT axis.
+  const bool sat_exact =
+      A.g->shape == Shape::kBox && B.g->shape == Shape::kBox && best_overlap >= 0.0;
   const bool two_spheres = A.g->shape == Shape::kSphere && B.g->shape == Shape::kSphere;
-  if (!complete_sat && !two_spheres && !analytic_fcl) RefineAxis(A, B, &best, &best_overlap);
+  if (!sat_exact && !two_spheres && !exact_sphere_normal) {
+    RefineAxis(A, B, &best, &best_overlap);
+  }
   return FromAxis(A, B, best);
 }
 
-CollisionDistance GeometryDistance(const Placed& A, const Placed& B) {
-  // Unsigned query on purpose: with enable_signed_distance FCL would run libccd's EPA, and
-  // would also lose its exact sphere routines.
-  fcl::DistanceRequestd request(true, false, 0.0, 0.0, kGjkTolerance, fcl::GST_LIBCCD);
+// FCL's separated distance with one GJK, certified: the witness points bound the distance from
+// above, the gap of the projections along their direction bounds it from below, and the answer
+// is accepted only when the two agree. Either GJK of FCL 0.7 returns non-minimal distances in
+// some poses (libccd: boxes turned by 45 degrees, axis-aligned cylinders, errors of centimetres;
+// GST_INDEP: about 1 in 200 random box-box poses, sub-millimetre), always caught by this test.
+enum class FclAnswer { kCertified, kIntersecting, kUncertified };
+
+FclAnswer CertifiedFclDistance(const Placed& A, const Placed& B, fcl::GJKSolverType solver,
+                               CollisionDistance* out, std::vector<Vector3>* directions) {
+  fcl::DistanceRequestd request(true, false, 0.0, 0.0, kGjkTolerance, solver);
   fcl::DistanceResultd result;
-  double d = -1.0;
   try {
     fcl::distance(A.g->fcl_shape.get(), A.X_WG, B.g->fcl_shape.get(), B.X_WG, request, result);
-    d = result.min_distance;
   } catch (const std::exception&) {
-    d = -1.0;
+    return FclAnswer::kUncertified;
   }
-  if (d > kDegenerateDistance) {
-    const Vector3 p_WA = result.nearest_points[0];
-    const Vector3 p_WB = result.nearest_points[1];
-    const Vector3 w = p_WB - p_WA;
-    const double n = w.norm();
-    if (std::abs(n - d) <= 1e-6 * (1.0 + d)) {
-      CollisionDistance r;
-      r.distance = d;
-      r.p_WA = p_WA;
-      r.p_WB = p_WB;
-      r.normal_W = w / n;
-      return r;
-    }
+  const double d = result.min_distance;
+  if (d < 0.0) return FclAnswer::kIntersecting;  // FCL says -1, without witness points
+  if (!(d > kDegenerateDistance)) return FclAnswer::kUncertified;
+  const Vector3 p_WA = result.nearest_points[0];
+  const Vector3 p_WB = result.nearest_points[1];
+  const Vector3 w = p_WB - p_WA;
+  const double n = w.norm();
+  if (!(n > kDegenerateDistance)) return FclAnswer::kUncertified;
+  const Vector3 u = w / n;
+  directions->push_back(u);
+  const double gap = -Overlap(A, B, u);
+  if (n - gap > kCertifyTolerance * (1.0 + n) || std::abs(n - d) > kCertifyTolerance * (1.0 + d)) {
+    return FclAnswer::kUncertified;
   }
-  return PenetrationDistance(A, B);
+  out->distance = n;
+  out->p_WA = p_WA;
+  out->p_WB = p_WB;
+  out->normal_W = u;
+  return FclAnswer::kCertified;
+}
+
+CollisionDistance GeometryDistance(const Placed& A, const Placed& B) {
+  // Unsigned queries on purpose: with enable_signed_distance FCL would run libccd's EPA, and
+  // would also lose its closed forms for spheres. GST_INDEP first: libccd fails more often on
+  // the axis-aligned and symmetric poses robots are usually put in.
+  // An intersection found by GJK is final: the search below is right either way.
+  CollisionDistance r;
+  std::vector<Vector3> directions;
+  const FclAnswer indep = CertifiedFclDistance(A, B, fcl::GST_INDEP, &r, &directions);
+  if (indep == FclAnswer::kCertified) return r;
+  if (indep == FclAnswer::kUncertified &&
+      CertifiedFclDistance(A, B, fcl::GST_LIBCCD, &r, &directions) == FclAnswer::kCertified) {
+    return r;
+  }
+  return SearchDistance(A, B, directions);
 }
 
 Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {

@@ -1,27 +1,38 @@
 // Signed distances between the collision geometries of a RobotSystem's bodies, for the
 // collision-avoidance constraints of the inverse stance solver (DESIGN.md section 4).
 //
-// Separated geometries use FCL 0.7's distance query (exact for spheres against anything,
-// GJK otherwise: exact for box-box, converged to about 1e-12 for cylinders). Penetrating or
-// touching ones never use FCL's signed distance: its libccd EPA aborts the process on an
-// internal assertion (uncatchable) for sphere and cylinder pairs in shallow contact and for
-// axis-aligned touching boxes, and its GST_INDEP variant returns wrong depths. Instead, FCL's
-// collision query (analytic for spheres and box-box, MPR otherwise) supplies candidate normals,
-// and the depth is the smallest overlap of the two shapes' projections over those candidates,
-// the box faces, the edge-edge axes and a local search on the sphere of directions. Every
-// candidate overlap is an exact upper bound of the penetration depth, so:
-//   * sphere-sphere, sphere-box, sphere-cylinder and box-box depths are exact;
-//   * depths involving a cylinder and a box or cylinder are exact or conservative (too deep);
-//     FCL's own MPR estimate is never improved upon by less than nothing, and is often several
-//     millimetres too deep for 2 cm penetrations;
-// so the distance is never larger than the true signed distance, beyond about 1e-9.
+// How a distance is computed, and why (FCL 0.7.0 as packaged by Debian):
+//   * Separated shapes: FCL's unsigned distance query, GJK solver GST_INDEP, then GST_LIBCCD.
+//     Each answer is certified before use: the witness points bound the distance from above,
+//     the gap between the projections of the shapes along the witness direction bounds it from
+//     below, and the two must agree within 1e-8 m. Both GJKs fail that test in some poses and
+//     then return too large a distance: libccd for boxes turned by 45 degrees and axis-aligned
+//     cylinders (errors of centimetres, e.g. 0.937 instead of 0.793 for unit boxes), GST_INDEP
+//     for about 1 random box-box pose in 200 (below a millimetre). Spheres use FCL's closed
+//     forms.
+//   * Penetrating or touching shapes: never FCL's signed distance. With enable_signed_distance
+//     libccd runs EPA, which aborts the process on an internal assertion (uncatchable) for
+//     spheres and cylinders in shallow contact and even for some axis-aligned boxes in contact,
+//     and under-estimates the depths of round shapes; GST_INDEP returns wrong depths. Instead
+//     the depth is the smallest overlap h_A(u) + h_B(-u) of the projections of the two shapes
+//     on a direction u, minimised over FCL's collision normals (closed forms for spheres, SAT
+//     for box-box, MPR otherwise), the SAT axes, the centre line, and a local search on the
+//     sphere of directions. Every overlap is the length of a translation along u that
+//     separates the shapes, so the depth can only be too large, never too small; it is exact
+//     for box-box and sphere pairs, and in tests the search matched a global search over 20000
+//     directions in all of 600 random cylinder-box and cylinder-cylinder penetrations. The same
+//     search serves, as a last resort, separated shapes whose FCL distance was not certified.
 //
-// Contract of CollisionDistance, in every case: p_WB - p_WA = distance * normal_W, with both
-// points on their bodies' supporting planes along normal_W, and
+// Contract of CollisionDistance, in every case: p_WB - p_WA = distance * normal_W, and
 //   d(distance) = normal_W . (dp_B - dp_A)
 // to first order, where dp is the motion of a witness point held fixed on its body. Where the
 // closest (or deepest) features are not unique (parallel faces or edges) the distance is not
-// differentiable and this is one valid one-sided derivative.
+// differentiable and this is one valid one-sided derivative. Touching shapes (distance ~ 0)
+// still get the normal of the touching faces.
+//
+// Cost, per geometry pair (2 shared cores, RelWithDebInfo): about 1 us box-box, 3 us cylinder-box,
+// 0.2 us with a sphere when separated; penetration costs 5 us box-box and 20-30 us with a
+// cylinder (the search).
 //
 // Thread safety: a CollisionModel is immutable after construction; copies share their shapes
 // and may be used from several threads at once. Distance keeps no state between calls.
