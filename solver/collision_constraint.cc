@@ -22,15 +22,22 @@ void CollisionConstraint::Bounds(Eigen::Ref<Eigen::VectorXd> lower,
   upper.setConstant(2e19);
 }
 
-CollisionDistance CollisionConstraint::DistanceAt(const NlpPoint& at,
-                                                  const CollisionPair& p) const {
-  return model_.Distance(p, at.data(p.a.robot).X_WB[static_cast<size_t>(p.a.body)],
-                         at.data(p.b.robot).X_WB[static_cast<size_t>(p.b.body)]);
+const std::vector<CollisionDistance>& CollisionConstraint::DistancesAt(const NlpPoint& at) const {
+  if (cached_.size() == pairs_.size() && cached_x_.size() == at.x().size() && cached_x_ == at.x()) {
+    return cached_;
+  }
+  cached_.clear();
+  for (const CollisionPair& p : pairs_) {
+    cached_.push_back(model_.Distance(p, at.data(p.a.robot).X_WB[static_cast<size_t>(p.a.body)],
+                                      at.data(p.b.robot).X_WB[static_cast<size_t>(p.b.body)]));
+  }
+  cached_x_ = at.x();
+  return cached_;
 }
 
 void CollisionConstraint::Evaluate(const NlpPoint& at, Eigen::Ref<Eigen::VectorXd> g) const {
-  for (size_t i = 0; i < pairs_.size(); ++i)
-    g[static_cast<int>(i)] = DistanceAt(at, pairs_[i]).distance;
+  const std::vector<CollisionDistance>& d = DistancesAt(at);
+  for (size_t i = 0; i < pairs_.size(); ++i) g[static_cast<int>(i)] = d[i].distance;
 }
 
 void CollisionConstraint::Jacobian(const NlpPoint& at, Eigen::Ref<Eigen::MatrixXd> J) const {
@@ -38,7 +45,7 @@ void CollisionConstraint::Jacobian(const NlpPoint& at, Eigen::Ref<Eigen::MatrixX
   Matrix6X Jp;
   for (size_t i = 0; i < pairs_.size(); ++i) {
     const CollisionPair& p = pairs_[i];
-    const CollisionDistance d = DistanceAt(at, p);
+    const CollisionDistance& d = DistancesAt(at)[i];
     auto add = [&](const BodyRef& b, const Vector3& p_W, double sign) {
       if (!at.layout().IsFree(b.robot)) return;
       const RobotModel& m = system_.robot(b.robot);

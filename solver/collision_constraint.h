@@ -20,13 +20,17 @@ class CollisionConstraint : public ConstraintTerm {
   void Jacobian(const NlpPoint& at, Eigen::Ref<Eigen::MatrixXd> J) const override;
 
  private:
-  CollisionDistance DistanceAt(const NlpPoint& at, const CollisionPair& p) const;
+  // Distances of every pair at the point, computed once per point: Ipopt asks for the values
+  // and the Jacobian at the same x.
+  const std::vector<CollisionDistance>& DistancesAt(const NlpPoint& at) const;
 
   const RobotSystem& system_;
   const CollisionModel& model_;
   std::vector<CollisionPair> pairs_;
   double margin_;
   std::vector<int> cols_;
+  mutable Eigen::VectorXd cached_x_;
+  mutable std::vector<CollisionDistance> cached_;
 };
 
 }  // namespace mcsp

@@ -9,6 +9,7 @@
 #include "core/contact_component.h"
 #include "core/error.h"
 #include "io/scenario_loader.h"
+#include "solver/fcl_collision_checker.h"
 
 namespace mcsp {
 namespace {
@@ -59,7 +60,10 @@ void CheckDerivatives(InverseStanceProblem* p, const Eigen::VectorXd& x) {
   }
   for (int r = 0; r < p->num_constraints(); ++r) {
     const double err = (J.row(r) - Jfd.row(r)).norm() / std::max(1.0, Jfd.row(r).norm());
-    EXPECT_LT(err, 1e-6) << "row " << r << " (" << p->RowName(r) << ")";
+    // Distances between cylinders come from GJK, converged to about 1e-8 m: their finite
+    // differences carry that noise (measured worst 7.5e-6 relative).
+    const double tol = p->RowName(r) == "collision" ? 1e-4 : 1e-6;
+    EXPECT_LT(err, tol) << "row " << r << " (" << p->RowName(r) << ")";
   }
   EXPECT_LT((grad - gfd).norm() / std::max(1.0, gfd.norm()), 1e-6);
 }
@@ -97,6 +101,28 @@ TEST(InverseStanceProblem, Type3DerivativesMatchFiniteDifferencesQuadraticCone) 
   EXPECT_GE(p.layout().placement_offset, 0);
   std::mt19937 rng(3);
   CheckDerivatives(&p, RandomPoint(p, &rng));
+}
+
+TEST(InverseStanceProblem, CollisionRowsMatchFiniteDifferences) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = BaseQuery(sc);
+  q.type = QueryType::kType1;
+  const CollisionModel model(sc.system);
+  const FclCollisionChecker checker(sc.system, model);
+  // Separated pairs (smooth distances) of the humanoid and the ground.
+  const std::vector<CollisionPair> all = checker.PairsFor(q.stance, q.component);
+  const std::vector<CollisionDistance> d = checker.Distances(q.warm_start, all);
+  ActiveSet active = AllTorqueBounds(sc.system, q.component);
+  for (size_t i = 0; i < all.size() && active.collision_pairs.size() < 40; ++i) {
+    if (d[i].distance > 0.05) active.collision_pairs.push_back(all[i]);
+  }
+  ASSERT_EQ(active.collision_pairs.size(), 40u);
+  InverseStanceProblem p(sc.system, q, SolverOptions(), &model, active);
+  std::mt19937 rng(5);
+  Eigen::VectorXd x = p.InitialPoint();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < x.size(); ++i) x[i] += 0.01 * u(rng);
+  CheckDerivatives(&p, x);
 }
 
 TEST(InverseStanceProblem, RejectsMalformedQueries) {
