@@ -5,6 +5,7 @@ add_library(mcsp_planner STATIC
   discrete_stance_planner.cc
   in_process_evaluator.cc
   planning_goal.cc
+  stance_tree.cc
   stance_distance.cc
 )
 add_library(mcsp::planner ALIAS mcsp_planner)

@@ -6,6 +6,7 @@
 #include <queue>
 
 #include "coordinator/stance_distance.h"
+#include "coordinator/stance_tree.h"
 #include "core/adjacency.h"
 #include "core/contact_component.h"
 #include "core/validator.h"
@@ -75,19 +76,13 @@ const char* ToString(PlanStatus s) {
   return "?";
 }
 
-struct BestFirstStancePlanner::Node {
-  PlanStep step;
-  int parent = -1;
-  double cost = 0.0;
-};
-
 struct BestFirstStancePlanner::Impl {
   const Scenario& sc;
   Evaluator* evaluator;
   SolverOptions solver_options;
   PlanningGoal goal;
   Adjacency adjacency;
-  std::vector<Node> tree;
+  StanceTree tree;
 
   Impl(const Scenario& s, Evaluator* e, const SolverOptions& o)
       : sc(s),
@@ -137,7 +132,8 @@ struct BestFirstStancePlanner::Impl {
 
   // Forces of contacts outside the query's component stay those of the parent (zero for a
   // contact the parent had just added).
-  void InheritForces(const Node& parent, const std::vector<int>& component, PlanStep* step) const {
+  void InheritForces(const StanceTreeNode& parent, const std::vector<int>& component,
+                     PlanStep* step) const {
     auto in_comp = [&](int r) {
       return std::find(component.begin(), component.end(), r) != component.end();
     };
@@ -151,7 +147,7 @@ struct BestFirstStancePlanner::Impl {
     }
   }
 
-  bool GoalReached(const Node& n) const {
+  bool GoalReached(const StanceTreeNode& n) const {
     if (goal.stance()) {
       return StanceDistance(*goal.stance(), n.step.stance, sc.options.rotation_scale) <
              sc.options.delta;
@@ -159,7 +155,7 @@ struct BestFirstStancePlanner::Impl {
     return goal.FramesReached(n.step.q);
   }
 
-  InverseStanceQuery BaseQuery(const Node& n) const {
+  InverseStanceQuery BaseQuery(const StanceTreeNode& n) const {
     InverseStanceQuery q;
     q.stance = n.step.stance;
     q.warm_start = n.step.q;
@@ -167,16 +163,6 @@ struct BestFirstStancePlanner::Impl {
     q.weights = sc.options.weights;
     q.persistent = sc.persistent;
     return q;
-  }
-
-  Plan Extract(int id, PlanStatus status) const {
-    Plan plan;
-    plan.status = status;
-    for (int i = id; i >= 0; i = tree[static_cast<size_t>(i)].parent) {
-      plan.steps.insert(plan.steps.begin(), tree[static_cast<size_t>(i)].step);
-    }
-    plan.best_cost = tree[static_cast<size_t>(id)].cost;
-    return plan;
   }
 };
 
@@ -195,47 +181,21 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   const int max_expansions =
       options.max_expansions > 0 ? options.max_expansions : sc.options.max_expansions;
   PlanStatistics stats;
-  im.tree.clear();
-
+  im.tree.Clear();
   auto finish = [&](Plan plan) {
-    stats.tree_size = static_cast<int>(im.tree.size());
-    stats.steps = plan.steps.empty() ? 0 : static_cast<int>(plan.steps.size()) - 1;
-    stats.wall_time_s = Seconds(start);
-    plan.stats = stats;
-    plan.planner = "continuous";
-    return plan;
+    return FinishRun(std::move(plan), sc.system, im.solver_options, im.tree, stats, "continuous",
+                     start);
   };
-
-  // Type 1: the start, for every robot at once, near the start guess.
-  InverseStanceQuery q1;
-  q1.type = QueryType::kType1;
-  q1.stance = sc.start_stance;
-  q1.warm_start = sc.start_configuration;
-  q1.goal = sc.start_configuration;
-  q1.weights = sc.options.weights;
-  q1.persistent = sc.persistent;
-  for (int r = 0; r < sc.system.num_robots(); ++r) {
-    if (sc.system.robot(r).kind() != RobotKind::kEnvironment) q1.component.push_back(r);
-  }
-  const InverseStanceResult r1 = im.evaluator->Evaluate({q1}).front();
-  ++stats.solves_type1;
-  stats.solve_time_s += r1.solve_time_s;
-  if (!r1.solved()) {
+  StanceTreeNode root;
+  std::string why;
+  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &why)) {
     Plan p;
     p.status = PlanStatus::kStartInfeasible;
-    p.message = std::string("start stance: ") + ToString(r1.status) + " " + r1.message;
+    p.message = why;
     return finish(p);
   }
-  ++stats.solved;
-  Node root;
-  root.step.stance = sc.start_stance;
-  root.step.geometry = r1.geometry;
-  root.step.force_stance = r1.force_stance;
-  root.step.forces = r1.forces;
-  root.step.q = r1.q;
-  root.step.change = "start";
-  root.cost = im.goal.Cost(r1.q);
-  im.tree.push_back(root);
+  root.cost = im.goal.Cost(root.step.q);
+  im.tree.Add(root);
 
   // Lowest cost first; ties to the older node, so that the order is total.
   using Entry = std::pair<double, int>;
@@ -245,14 +205,14 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   double best = root.cost;
 
   while (reached < 0) {
-    if (queue.empty()) return finish(im.Extract(0, PlanStatus::kExhausted));
-    if (Seconds(start) > time_limit) return finish(im.Extract(0, PlanStatus::kTimeLimit));
+    if (queue.empty()) return finish(im.tree.Extract(0, PlanStatus::kExhausted));
+    if (Seconds(start) > time_limit) return finish(im.tree.Extract(0, PlanStatus::kTimeLimit));
     if (stats.expansions >= max_expansions)
-      return finish(im.Extract(0, PlanStatus::kExpansionLimit));
+      return finish(im.tree.Extract(0, PlanStatus::kExpansionLimit));
     const int id = queue.top().second;
     queue.pop();
     ++stats.expansions;
-    const Node node = im.tree[static_cast<size_t>(id)];
+    const StanceTreeNode node = im.tree.node(id);
 
     std::vector<InverseStanceQuery> queries;
     std::vector<SurfacePair> changed;
@@ -287,13 +247,13 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       stats.solve_time_s += r.solve_time_s;
       if (!r.solved()) continue;
       ++stats.solved;
-      Node child;
+      StanceTreeNode child;
       child.parent = id;
       child.step.stance = queries[i].type == QueryType::kType2
                               ? node.step.stance.Without(queries[i].removed)
                               : r.geometry;
       double nearest = std::numeric_limits<double>::infinity();
-      for (const Node& n : im.tree) {
+      for (const StanceTreeNode& n : im.tree.nodes()) {
         nearest = std::min(
             nearest, StanceDistance(child.step.stance, n.step.stance, sc.options.rotation_scale));
       }
@@ -310,15 +270,14 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       im.InheritForces(node, queries[i].component, &child.step);
       child.cost = im.goal.Cost(r.q);
       best = std::min(best, child.cost);
-      const int cid = static_cast<int>(im.tree.size());
-      im.tree.push_back(child);
+      const int cid = im.tree.Add(child);
       queue.push({child.cost, cid});
-      if (im.GoalReached(im.tree.back())) reached = cid;
+      if (im.GoalReached(child)) reached = cid;
     }
     if (options.on_expansion) {
       PlanProgress p;
       p.expansions = stats.expansions;
-      p.tree_size = static_cast<int>(im.tree.size());
+      p.tree_size = im.tree.size();
       p.queue_size = static_cast<int>(queue.size());
       p.best_cost = best;
       p.solves = stats.solves();
@@ -326,16 +285,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       options.on_expansion(p);
     }
   }
-  Plan plan = im.Extract(reached, PlanStatus::kSolved);
-  const double margin = im.solver_options.collisions == CollisionAvoidance::kEnforced
-                            ? im.solver_options.collision_margin
-                            : -1.0;
-  const std::string bad = ValidatePlan(sc.system, plan, margin);
-  if (!bad.empty()) {
-    plan.status = PlanStatus::kInvalid;
-    plan.message = bad;
-  }
-  return finish(plan);
+  return finish(im.tree.Extract(reached, PlanStatus::kSolved));
 }
 
 ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,

@@ -45,7 +45,6 @@ class BestFirstStancePlanner {
   Plan Run(const PlannerRunOptions& options);
 
  private:
-  struct Node;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

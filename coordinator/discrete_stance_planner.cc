@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "coordinator/stance_distance.h"
+#include "coordinator/stance_tree.h"
 #include "core/adjacency.h"
 #include "core/contact_component.h"
 #include "core/contact_patch.h"
@@ -40,11 +41,7 @@ struct DiscreteStancePlanner::Impl {
   PlanningGoal goal;
   Adjacency adjacency;
   std::map<SurfacePair, std::vector<Placement>> finite;  // E_finite by surface pair
-  struct Node {
-    PlanStep step;
-    int parent = -1;
-  };
-  std::vector<Node> tree;
+  StanceTree tree;
 
   Impl(const Scenario& s, Evaluator* e, const SolverOptions& o)
       : sc(s),
@@ -163,50 +160,20 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   const int max_expansions =
       options.max_expansions > 0 ? options.max_expansions : sc.options.max_expansions;
   PlanStatistics stats;
-  im.tree.clear();
+  im.tree.Clear();
   auto finish = [&](Plan plan) {
-    stats.tree_size = static_cast<int>(im.tree.size());
-    stats.steps = plan.steps.empty() ? 0 : static_cast<int>(plan.steps.size()) - 1;
-    stats.wall_time_s = Seconds(start);
-    plan.stats = stats;
-    plan.planner = "discrete";
-    return plan;
+    return FinishRun(std::move(plan), sc.system, im.solver_options, im.tree, stats, "discrete",
+                     start);
   };
-  auto extract = [&](int id, PlanStatus status) {
-    Plan plan;
-    plan.status = status;
-    for (int i = id; i >= 0; i = im.tree[static_cast<size_t>(i)].parent) {
-      plan.steps.insert(plan.steps.begin(), im.tree[static_cast<size_t>(i)].step);
-    }
-    return plan;
-  };
-
-  InverseStanceQuery q1;
-  q1.type = QueryType::kType1;
-  q1.stance = sc.start_stance;
-  q1.warm_start = sc.start_configuration;
-  q1.goal = sc.start_configuration;
-  q1.weights = sc.options.weights;
-  q1.persistent = sc.persistent;
-  for (int r = 0; r < sc.system.num_robots(); ++r) {
-    if (sc.system.robot(r).kind() != RobotKind::kEnvironment) q1.component.push_back(r);
-  }
-  const InverseStanceResult r1 = im.evaluator->Evaluate({q1}).front();
-  ++stats.solves_type1;
-  stats.solve_time_s += r1.solve_time_s;
-  if (!r1.solved()) {
+  StanceTreeNode root;
+  std::string why;
+  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &why)) {
     Plan p;
     p.status = PlanStatus::kStartInfeasible;
+    p.message = why;
     return finish(p);
   }
-  ++stats.solved;
-  Impl::Node root;
-  root.step.stance = root.step.geometry = sc.start_stance;
-  root.step.force_stance = r1.force_stance;
-  root.step.forces = r1.forces;
-  root.step.q = r1.q;
-  root.step.change = "start";
-  im.tree.push_back(root);
+  im.tree.Add(root);
 
   struct Transition {
     double cost;
@@ -224,7 +191,7 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   long seq = 0;
   const double delta = std::max(sc.options.delta, sc.options.discrete_grid_step);
   auto enqueue_from = [&](int id) {
-    const Impl::Node& n = im.tree[static_cast<size_t>(id)];
+    const StanceTreeNode& n = im.tree.node(id);
     for (const SurfacePair& c : im.adjacency.RemovableContacts(n.step.stance)) {
       const Stance to = n.step.stance.Without(c);
       if (known.insert(Key(to)).second) queue.push({im.Cost(to), seq++, id, to, c, true});
@@ -247,13 +214,14 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   };
   int goal_id = reached(sc.start_stance) ? 0 : -1;
   while (goal_id < 0) {
-    if (queue.empty()) return finish(extract(0, PlanStatus::kExhausted));
-    if (Seconds(start) > time_limit) return finish(extract(0, PlanStatus::kTimeLimit));
-    if (stats.expansions >= max_expansions) return finish(extract(0, PlanStatus::kExpansionLimit));
+    if (queue.empty()) return finish(im.tree.Extract(0, PlanStatus::kExhausted));
+    if (Seconds(start) > time_limit) return finish(im.tree.Extract(0, PlanStatus::kTimeLimit));
+    if (stats.expansions >= max_expansions)
+      return finish(im.tree.Extract(0, PlanStatus::kExpansionLimit));
     Transition t = queue.top();
     queue.pop();
     ++stats.expansions;
-    const Impl::Node from = im.tree[static_cast<size_t>(t.from)];
+    const StanceTreeNode from = im.tree.node(t.from);
     InverseStanceQuery q;
     q.type = QueryType::kType2;
     q.warm_start = from.step.q;
@@ -274,7 +242,7 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
       continue;
     }
     ++stats.solved;
-    Impl::Node child;
+    StanceTreeNode child;
     child.parent = t.from;
     child.step.stance = t.to;
     child.step.geometry = r.geometry;
@@ -282,30 +250,20 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
     child.step.forces = r.forces;
     child.step.q = r.q;
     child.step.change = std::string(t.removal ? "remove " : "add ") + sc.system.PairName(t.pair);
-    const int id = static_cast<int>(im.tree.size());
-    im.tree.push_back(child);
+    const int id = im.tree.Add(child);
     if (reached(t.to)) goal_id = id;
     enqueue_from(id);
     if (options.on_expansion) {
       PlanProgress p;
       p.expansions = stats.expansions;
-      p.tree_size = static_cast<int>(im.tree.size());
+      p.tree_size = im.tree.size();
       p.queue_size = static_cast<int>(queue.size());
       p.solves = stats.solves();
       p.elapsed_s = Seconds(start);
       options.on_expansion(p);
     }
   }
-  Plan plan = extract(goal_id, PlanStatus::kSolved);
-  const double margin = im.solver_options.collisions == CollisionAvoidance::kEnforced
-                            ? im.solver_options.collision_margin
-                            : -1.0;
-  const std::string bad = ValidatePlan(sc.system, plan, margin);
-  if (!bad.empty()) {
-    plan.status = PlanStatus::kInvalid;
-    plan.message = bad;
-  }
-  return finish(plan);
+  return finish(im.tree.Extract(goal_id, PlanStatus::kSolved));
 }
 
 }  // namespace mcsp

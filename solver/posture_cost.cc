@@ -35,7 +35,7 @@ PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
   }
 }
 
-double PostureCost::Value(const NlpPoint& at) const {
+Eigen::VectorXd PostureCost::Offset(const NlpPoint& at) const {
   Eigen::VectorXd d = at.x() - target_;
   // q and -q are the same rotation: measure to the nearer sign of the goal quaternion.
   for (int r = 0; r < system_.num_robots(); ++r) {
@@ -45,6 +45,11 @@ double PostureCost::Value(const NlpPoint& at) const {
       d.segment<4>(o) = at.x().segment<4>(o) + target_.segment<4>(o);
     }
   }
+  return d;
+}
+
+double PostureCost::Value(const NlpPoint& at) const {
+  const Eigen::VectorXd d = Offset(at);
   double v = d.cwiseProduct(d).dot(weight_);
   for (const auto& [s, o_goal] : surfaces_)
     v += surface_weight_ * (at.frame(s).o - o_goal).squaredNorm();
@@ -52,14 +57,7 @@ double PostureCost::Value(const NlpPoint& at) const {
 }
 
 void PostureCost::Gradient(const NlpPoint& at, Eigen::Ref<Eigen::VectorXd> grad) const {
-  Eigen::VectorXd d = at.x() - target_;
-  for (int r = 0; r < system_.num_robots(); ++r) {
-    if (!layout_.IsFree(r) || !HasFreeFlyer(system_.robot(r).kind())) continue;
-    const int o = layout_.q_offset[static_cast<size_t>(r)] + 3;
-    if (at.x().segment<4>(o).dot(target_.segment<4>(o)) < 0) {
-      d.segment<4>(o) = at.x().segment<4>(o) + target_.segment<4>(o);
-    }
-  }
+  const Eigen::VectorXd d = Offset(at);
   grad = 2.0 * d.cwiseProduct(weight_);
   Matrix6X J;
   for (const auto& [s, o_goal] : surfaces_) {

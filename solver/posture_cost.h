@@ -22,6 +22,9 @@ class PostureCost {
   void Gradient(const NlpPoint& at, Eigen::Ref<Eigen::VectorXd> grad) const;
 
  private:
+  // x - target, with each quaternion measured to the goal's nearer sign (dOffset/dx = I).
+  Eigen::VectorXd Offset(const NlpPoint& at) const;
+
   const RobotSystem& system_;
   const NlpLayout& layout_;
   Eigen::VectorXd target_;  // per variable, where the quadratic term pulls

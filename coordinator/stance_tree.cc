@@ -1,0 +1,71 @@
+#include "coordinator/stance_tree.h"
+
+#include "coordinator/best_first_stance_planner.h"
+
+namespace mcsp {
+
+int StanceTree::Add(StanceTreeNode node) {
+  nodes_.push_back(std::move(node));
+  return size() - 1;
+}
+
+Plan StanceTree::Extract(int id, PlanStatus status) const {
+  Plan plan;
+  plan.status = status;
+  for (int i = id; i >= 0; i = node(i).parent) plan.steps.insert(plan.steps.begin(), node(i).step);
+  plan.best_cost = node(id).cost;
+  return plan;
+}
+
+bool SolveStart(const Scenario& sc, Evaluator* evaluator, PlanStatistics* stats, PlanStep* start,
+                std::string* message) {
+  InverseStanceQuery q;
+  q.type = QueryType::kType1;
+  q.stance = sc.start_stance;
+  q.warm_start = sc.start_configuration;
+  q.goal = sc.start_configuration;
+  q.weights = sc.options.weights;
+  q.persistent = sc.persistent;
+  for (int r = 0; r < sc.system.num_robots(); ++r) {
+    if (sc.system.robot(r).kind() != RobotKind::kEnvironment) q.component.push_back(r);
+  }
+  const InverseStanceResult r = evaluator->Evaluate({q}).front();
+  ++stats->solves_type1;
+  stats->solve_time_s += r.solve_time_s;
+  if (!r.solved()) {
+    *message = std::string("start stance: ") + ToString(r.status) + " " + r.message;
+    return false;
+  }
+  ++stats->solved;
+  start->stance = sc.start_stance;
+  start->geometry = r.geometry;
+  start->force_stance = r.force_stance;
+  start->forces = r.forces;
+  start->q = r.q;
+  start->change = "start";
+  return true;
+}
+
+Plan FinishRun(Plan plan, const RobotSystem& system, const SolverOptions& solver_options,
+               const StanceTree& tree, PlanStatistics stats, const char* planner,
+               std::chrono::steady_clock::time_point started) {
+  if (plan.status == PlanStatus::kSolved) {
+    const double margin = solver_options.collisions == CollisionAvoidance::kEnforced
+                              ? solver_options.collision_margin
+                              : -1.0;
+    const std::string bad = ValidatePlan(system, plan, margin);
+    if (!bad.empty()) {
+      plan.status = PlanStatus::kInvalid;
+      plan.message = bad;
+    }
+  }
+  stats.tree_size = tree.size();
+  stats.steps = plan.steps.empty() ? 0 : static_cast<int>(plan.steps.size()) - 1;
+  stats.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  plan.stats = stats;
+  plan.planner = planner;
+  return plan;
+}
+
+}  // namespace mcsp

@@ -1,0 +1,48 @@
+// What both planners share: the tree (V, E) of stances with their transition steps, the start
+// (a type 1 query for every robot at once, near the start guess), and the end of a run (the
+// path extracted, every step through the validator, the statistics filled in).
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "coordinator/evaluator.h"
+#include "core/plan.h"
+#include "core/scenario.h"
+#include "solver/solver_options.h"
+
+namespace mcsp {
+
+struct StanceTreeNode {
+  PlanStep step;
+  int parent = -1;
+  double cost = 0.0;
+};
+
+class StanceTree {
+ public:
+  int Add(StanceTreeNode node);
+  const StanceTreeNode& node(int id) const { return nodes_.at(static_cast<size_t>(id)); }
+  const std::vector<StanceTreeNode>& nodes() const { return nodes_; }
+  int size() const { return static_cast<int>(nodes_.size()); }
+  void Clear() { nodes_.clear(); }
+  // The steps from the root to node id.
+  Plan Extract(int id, PlanStatus status) const;
+
+ private:
+  std::vector<StanceTreeNode> nodes_;
+};
+
+// Solves the start stance (type 1) and returns its step; counts the solve in *stats. On
+// failure returns false with the reason in *message.
+bool SolveStart(const Scenario& scenario, Evaluator* evaluator, PlanStatistics* stats,
+                PlanStep* start, std::string* message);
+
+// A run ends: fills the statistics; a solved plan is checked step by step with the validator
+// (the solver's collision margin, if collisions are enforced) and marked invalid on failure.
+Plan FinishRun(Plan plan, const RobotSystem& system, const SolverOptions& solver_options,
+               const StanceTree& tree, PlanStatistics stats, const char* planner,
+               std::chrono::steady_clock::time_point started);
+
+}  // namespace mcsp
