@@ -125,6 +125,29 @@ struct BestFirstStancePlanner::Impl {
     return DistanceToPolygon(sys, p.s2, q, o1) <= reach;
   }
 
+  // A surface already in contact has its plane fixed by its partner: it can take a second
+  // contact only on a coplanar surface. Decided exactly when both partners are environment
+  // surfaces (fixed planes); otherwise the NLP decides.
+  bool PlanesAgree(const SurfacePair& p, const Stance& stance, const SystemConfiguration& q) const {
+    const RobotSystem& sys = sc.system;
+    auto fixed = [&](int s) {
+      return sys.robot(sys.surface(s).robot).kind() == RobotKind::kEnvironment;
+    };
+    for (const Contact& c : stance.contacts()) {
+      for (const auto& [x, y] :
+           {std::pair<int, int>{p.s1, p.s2}, std::pair<int, int>{p.s2, p.s1}}) {
+        int z = -1;
+        if (c.pair.s1 == x) z = c.pair.s2;
+        if (c.pair.s2 == x) z = c.pair.s1;
+        if (z < 0 || z == y || !fixed(z) || !fixed(y)) continue;
+        const SurfaceFrame fz = sys.ComputeSurfaceFrameAt(z, q);
+        const SurfaceFrame fy = sys.ComputeSurfaceFrameAt(y, q);
+        if (fz.z.dot(fy.z) < 1.0 - 1e-9 || std::abs((fy.o - fz.o).dot(fz.z)) > 1e-6) return false;
+      }
+    }
+    return true;
+  }
+
   std::vector<int> ComponentFor(const Stance& stance, const SurfacePair& p) const {
     std::vector<int> comp = ComponentOf(sc.system, stance, p.r1);
     return comp;
@@ -229,7 +252,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       changed.push_back(c);
     }
     for (const SurfacePair& p : im.adjacency.AdditionClasses(node.step.stance)) {
-      if (!im.Reachable(p, node.step.q)) {
+      if (!im.Reachable(p, node.step.q) || !im.PlanesAgree(p, node.step.stance, node.step.q)) {
         ++stats.screened;
         continue;
       }
