@@ -55,9 +55,13 @@ PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
         for (const Contact& c : sc.goal.stance.contacts()) {
           for (int s : {c.pair.s1, c.pair.s2}) {
             if (sys.surface(s).robot != r) continue;
-            const int other = s == c.pair.s1 ? c.pair.s2 : c.pair.s1;
-            // Where the goal contact puts this surface, approximately: on the other surface.
-            shift += sys.ComputeSurfaceFrameAt(other, sc.start_configuration).o -
+            // Where the goal contact puts this surface's origin: on its partner, at the
+            // placement (seen from whichever side this surface is on).
+            const bool first = s == c.pair.s1;
+            const int other = first ? c.pair.s2 : c.pair.s1;
+            const Placement p = first ? c.placement : SwappedPlacement(c.placement);
+            const SurfaceFrame f = sys.ComputeSurfaceFrameAt(other, sc.start_configuration);
+            shift += f.o + p.x * f.x + p.y * f.y -
                      sys.ComputeSurfaceFrameAt(s, sc.start_configuration).o;
             ++n;
           }

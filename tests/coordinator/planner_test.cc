@@ -10,6 +10,7 @@
 #include "coordinator/stance_distance.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
+#include "io/urdf_loader.h"
 
 namespace mcsp {
 namespace {
@@ -75,6 +76,48 @@ TEST(BestFirstStancePlanner, BipedTerrainPlansAndValidates) {
   EXPECT_EQ(last_patch, 7);
   std::printf("biped_terrain: %d steps, tree %d, %d solves, %.1f s\n", plan.stats.steps,
               plan.stats.tree_size, plan.stats.solves(), plan.stats.wall_time_s);
+}
+
+// The goal given as target frames instead of a configuration: the waist 0.6 m ahead.
+TEST(BestFirstStancePlanner, FramesGoalIsReached) {
+  const std::string path = std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt";
+  std::string text = ReadTextFile(path);
+  const size_t from = text.find("goal {");
+  const size_t to = text.find("planner {");
+  text.replace(from, to - from,
+               "goal { frames { target { robot: \"hrp2\" body: \"BODY\" "
+               "position { x: 0.6 y: 0 z: 0.6487 } position_tolerance: 0.05 } } }\n");
+  const std::string dir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
+  const Scenario sc = LoadScenarioText(text, "frames_goal.pbtxt", [&](const std::string& u) {
+                        return ReadTextFile(dir + u);
+                      }).scenario;
+  const Plan plan = PlanIt(sc);
+  ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
+  const Eigen::VectorXd& q = plan.steps.back().q[1];
+  EXPECT_LT((q.head<3>() - Vector3(0.6, 0, 0.6487)).norm(), 0.05);
+}
+
+// The goal given as a stance: both feet 0.5 m ahead.
+TEST(BestFirstStancePlanner, StanceGoalIsReached) {
+  const std::string path = std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt";
+  std::string text = ReadTextFile(path);
+  const size_t from = text.find("goal {");
+  const size_t to = text.find("planner {");
+  text.replace(
+      from, to - from,
+      "goal { stance {\n"
+      "  contact { surface1: \"hrp2/r_sole\" surface2: \"ground/top\" x: 0.51 y: 0.095 theta: 0 }\n"
+      "  contact { surface1: \"hrp2/l_sole\" surface2: \"ground/top\" x: 0.51 y: -0.095 theta: 0 "
+      "}\n"
+      "} }\n");
+  const std::string dir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
+  const Scenario sc = LoadScenarioText(text, "stance_goal.pbtxt", [&](const std::string& u) {
+                        return ReadTextFile(dir + u);
+                      }).scenario;
+  const Plan plan = PlanIt(sc);
+  ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
+  EXPECT_LT(StanceDistance(sc.goal.stance, plan.steps.back().stance, sc.options.rotation_scale),
+            sc.options.delta);
 }
 
 TEST(BestFirstStancePlanner, SameScenarioSamePlan) {
