@@ -46,9 +46,10 @@ int main(int argc, char** argv) {
     } else if (a == "--time-limit" && i + 1 < argc) {
       time_limit = std::atof(argv[++i]);
     } else if (a == "-h" || a == "--help") {
-      std::printf("usage: mcsp-bench-plans [SCENARIO...] [--planner continuous|discrete|both] "
-                  "[--time-limit S]\n  default scenarios: scenarios/biped_flat.pbtxt "
-                  "scenarios/biped_terrain.pbtxt\n");
+      std::printf(
+          "usage: mcsp-bench-plans [SCENARIO...] [--planner continuous|discrete|both] "
+          "[--time-limit S]\n  default scenarios: scenarios/biped_flat.pbtxt "
+          "scenarios/biped_terrain.pbtxt\n");
       return 0;
     } else {
       scenarios.push_back(a);

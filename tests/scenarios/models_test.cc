@@ -28,9 +28,8 @@ TEST(Hrp2Like, ThirtyJointsFiftyEightKilograms) {
 }
 
 TEST(Hrp2Like, HalfSittingPutsSolesOnTheFloorAndCoMOverThem) {
-  const Scenario sc = LoadScenarioFile(std::string(MCSP_SOURCE_DIR) +
-                                       "/scenarios/biped_flat.pbtxt")
-                          .scenario;
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt").scenario;
   const RobotModel& m = sc.system.robot(*sc.system.FindRobot("hrp2"));
   RobotData d = m.MakeData();
   ForwardKinematics(m, sc.start_configuration[1], &d);
@@ -65,8 +64,8 @@ TEST(Objects, MassesOfTheScenarios) {
               1e-9);
   EXPECT_NEAR(LoadUrdfModel(Model("table.urdf"), "t", RobotKind::kRigidObject).total_mass(), 10.0,
               1e-9);
-  for (const char* env : {"flat_ground.urdf", "hill_terrain.urdf", "monkey_bars.urdf",
-                          "stands.urdf"}) {
+  for (const char* env :
+       {"flat_ground.urdf", "hill_terrain.urdf", "monkey_bars.urdf", "stands.urdf"}) {
     const RobotModel m = LoadUrdfModel(Model(env), "env", RobotKind::kEnvironment);
     EXPECT_EQ(m.nq(), 0) << env;
     EXPECT_FALSE(m.body(0).geometries.empty()) << env;
