@@ -108,18 +108,21 @@ void BM_SolveCoupled(benchmark::State& state, const char* scenario, QueryType ty
   RunSolves(state, sc.system, CoupledQuery(sc, type));
 }
 
-#define MCSP_SOLVE_BENCHMARK(fn, label, ...) \
-  BENCHMARK_CAPTURE(fn, label, __VA_ARGS__)->Name("BM_Solve/" #label)->Unit(benchmark::kMillisecond)
+// Named BM_Solve/<system>/<query type>, e.g. BM_Solve/humanoid/type3.
+#define MCSP_SOLVE_BENCHMARK(fn, system, type, ...)   \
+  BENCHMARK_CAPTURE(fn, system##_##type, __VA_ARGS__) \
+      ->Name("BM_Solve/" #system "/" #type)           \
+      ->Unit(benchmark::kMillisecond)
 
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid / type1, QueryType::kType1);
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid / type2, QueryType::kType2);
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid / type3, QueryType::kType3);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table / type1, "table_carry.pbtxt", QueryType::kType1);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table / type2, "table_carry.pbtxt", QueryType::kType2);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table / type3, "table_carry.pbtxt", QueryType::kType3);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball / type1, "dexterous_ball.pbtxt", QueryType::kType1);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball / type2, "dexterous_ball.pbtxt", QueryType::kType2);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball / type3, "dexterous_ball.pbtxt", QueryType::kType3);
+MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type1, QueryType::kType1);
+MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type2, QueryType::kType2);
+MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type3, QueryType::kType3);
+MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type1, "table_carry.pbtxt", QueryType::kType1);
+MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type2, "table_carry.pbtxt", QueryType::kType2);
+MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type3, "table_carry.pbtxt", QueryType::kType3);
+MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball, type1, "dexterous_ball.pbtxt", QueryType::kType1);
+MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball, type2, "dexterous_ball.pbtxt", QueryType::kType2);
+MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball, type3, "dexterous_ball.pbtxt", QueryType::kType3);
 
 }  // namespace
 }  // namespace mcsp
