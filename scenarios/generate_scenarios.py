@@ -192,11 +192,21 @@ robot {
         k = max(range(len(dirs)), key=lambda i: sum(dirs[i][j] * want[j] for j in range(3)))
         out.append('start_stance { surface1: "%s/tip" surface2: "ball/patch%02d" x: 0 y: 0 theta: 0 }\n'
                    % (name, k))
-    out.append('start_configuration {\n  robot: "ball"\n  base { position { z: 0.2 } }\n}\n')
-    for name, _ in fingers:
-        out.append('start_configuration {\n  robot: "%s"\n'
-                   '  joint { name: "finger_shoulder_pitch" value: -0.3 }\n'
-                   '  joint { name: "finger_elbow" value: -1.2 }\n}\n' % name)
+    # A guess close to a held posture (found once by a type 1 solve from bent fingers), so
+    # that the start query converges within the solver's default iteration limit.
+    out.append('start_configuration {\n  robot: "ball"\n'
+               '  base { position { x: -0.04669 y: -0.032894 z: 0.162404 }'
+               ' quaternion { x: 0.016953 y: 0.019331 z: -0.030025 w: 0.999218 } }\n}\n')
+    held = [[-0.203067, 1.220752, -0.909379, -2.206146, -0.425476, 0.845940],
+            [0.174075, 0.006056, -0.811042, -1.692839, -1.743911, 1.109144],
+            [1.170656, 0.073717, -0.351804, -2.4, -1.772936, 0.222524],
+            [0.479316, -0.010446, 1.044931, -1.779533, -1.174945, -1.439376]]
+    joints = ["finger_shoulder_pitch", "finger_shoulder_roll", "finger_shoulder_yaw",
+              "finger_elbow", "finger_wrist_yaw", "finger_wrist_pitch"]
+    for (name, _), values in zip(fingers, held):
+        out.append('start_configuration {\n  robot: "%s"\n%s}\n'
+                   % (name, "".join('  joint { name: "%s" value: %s }\n' % (j, fmt(v))
+                                    for j, v in zip(joints, values))))
     out.append("""
 # Goal: the ball turned upside down (half a turn about x), its centre where it started.
 goal {

@@ -61,9 +61,7 @@ TEST(DexterousBall, FourFingersHoldTheBallAgainstGravity) {
   q.goal = sc.start_configuration;
   q.weights = sc.options.weights;
   q.component = components[0];
-  SolverOptions opts;
-  opts.max_iterations = 3000;
-  InverseStanceSolver solver(sc.system, opts);
+  InverseStanceSolver solver(sc.system);
   const InverseStanceResult r = solver.Solve(q);
   ASSERT_TRUE(r.solved()) << ToString(r.status) << " ipopt " << r.ipopt_status << " " << r.message;
   // The fingertips push the ball up with its weight, 3 kg g, in total.
