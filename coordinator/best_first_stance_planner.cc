@@ -199,10 +199,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   Impl& im = *impl_;
   const Scenario& sc = im.sc;
   const auto start = Clock::now();
-  const double time_limit =
-      options.time_limit_s > 0 ? options.time_limit_s : sc.options.time_limit_s;
-  const int max_expansions =
-      options.max_expansions > 0 ? options.max_expansions : sc.options.max_expansions;
+  const RunLimits limits = ResolveLimits(sc, options);
   PlanStatistics stats;
   im.tree.Clear();
   auto finish = [&](Plan plan) {
@@ -210,13 +207,8 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
                      start);
   };
   StanceTreeNode root;
-  std::string why;
-  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &why)) {
-    Plan p;
-    p.status = PlanStatus::kStartInfeasible;
-    p.message = why;
-    return finish(p);
-  }
+  Plan failed;
+  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &failed)) return finish(failed);
   root.cost = im.goal.Cost(root.step.q);
   im.tree.Add(root);
 
@@ -229,8 +221,9 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
 
   while (reached < 0) {
     if (queue.empty()) return finish(im.tree.Extract(0, PlanStatus::kExhausted));
-    if (Seconds(start) > time_limit) return finish(im.tree.Extract(0, PlanStatus::kTimeLimit));
-    if (stats.expansions >= max_expansions)
+    if (Seconds(start) > limits.time_limit_s)
+      return finish(im.tree.Extract(0, PlanStatus::kTimeLimit));
+    if (stats.expansions >= limits.max_expansions)
       return finish(im.tree.Extract(0, PlanStatus::kExpansionLimit));
     const int id = queue.top().second;
     queue.pop();

@@ -13,27 +13,13 @@
 
 #include "coordinator/evaluator.h"
 #include "coordinator/planning_goal.h"
+#include "coordinator/stance_tree.h"
 #include "core/plan.h"
 #include "core/scenario.h"
 #include "core/validator.h"
 #include "solver/solver_options.h"
 
 namespace mcsp {
-
-struct PlanProgress {
-  int expansions = 0;
-  int tree_size = 0;
-  int queue_size = 0;
-  double best_cost = 0.0;
-  int solves = 0;
-  double elapsed_s = 0.0;
-};
-
-struct PlannerRunOptions {
-  double time_limit_s = 0.0;                              // 0: the scenario's
-  int max_expansions = 0;                                 // 0: the scenario's
-  std::function<void(const PlanProgress&)> on_expansion;  // progress reports, may be empty
-};
 
 class BestFirstStancePlanner {
  public:

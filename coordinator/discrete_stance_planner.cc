@@ -155,10 +155,7 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   Impl& im = *impl_;
   const Scenario& sc = im.sc;
   const auto start = Clock::now();
-  const double time_limit =
-      options.time_limit_s > 0 ? options.time_limit_s : sc.options.time_limit_s;
-  const int max_expansions =
-      options.max_expansions > 0 ? options.max_expansions : sc.options.max_expansions;
+  const RunLimits limits = ResolveLimits(sc, options);
   PlanStatistics stats;
   im.tree.Clear();
   auto finish = [&](Plan plan) {
@@ -166,13 +163,8 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
                      start);
   };
   StanceTreeNode root;
-  std::string why;
-  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &why)) {
-    Plan p;
-    p.status = PlanStatus::kStartInfeasible;
-    p.message = why;
-    return finish(p);
-  }
+  Plan failed;
+  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &failed)) return finish(failed);
   im.tree.Add(root);
 
   struct Transition {
@@ -215,8 +207,9 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   int goal_id = reached(sc.start_stance) ? 0 : -1;
   while (goal_id < 0) {
     if (queue.empty()) return finish(im.tree.Extract(0, PlanStatus::kExhausted));
-    if (Seconds(start) > time_limit) return finish(im.tree.Extract(0, PlanStatus::kTimeLimit));
-    if (stats.expansions >= max_expansions)
+    if (Seconds(start) > limits.time_limit_s)
+      return finish(im.tree.Extract(0, PlanStatus::kTimeLimit));
+    if (stats.expansions >= limits.max_expansions)
       return finish(im.tree.Extract(0, PlanStatus::kExpansionLimit));
     Transition t = queue.top();
     queue.pop();

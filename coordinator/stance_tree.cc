@@ -17,8 +17,16 @@ Plan StanceTree::Extract(int id, PlanStatus status) const {
   return plan;
 }
 
+RunLimits ResolveLimits(const Scenario& sc, const PlannerRunOptions& options) {
+  RunLimits l;
+  l.time_limit_s = options.time_limit_s > 0 ? options.time_limit_s : sc.options.time_limit_s;
+  l.max_expansions =
+      options.max_expansions > 0 ? options.max_expansions : sc.options.max_expansions;
+  return l;
+}
+
 bool SolveStart(const Scenario& sc, Evaluator* evaluator, PlanStatistics* stats, PlanStep* start,
-                std::string* message) {
+                Plan* failure) {
   InverseStanceQuery q;
   q.type = QueryType::kType1;
   q.stance = sc.start_stance;
@@ -33,7 +41,8 @@ bool SolveStart(const Scenario& sc, Evaluator* evaluator, PlanStatistics* stats,
   ++stats->solves_type1;
   stats->solve_time_s += r.solve_time_s;
   if (!r.solved()) {
-    *message = std::string("start stance: ") + ToString(r.status) + " " + r.message;
+    failure->status = PlanStatus::kStartInfeasible;
+    failure->message = std::string("start stance: ") + ToString(r.status) + " " + r.message;
     return false;
   }
   ++stats->solved;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,28 @@
 #include "solver/solver_options.h"
 
 namespace mcsp {
+
+struct PlanProgress {
+  int expansions = 0;
+  int tree_size = 0;
+  int queue_size = 0;
+  double best_cost = 0.0;
+  int solves = 0;
+  double elapsed_s = 0.0;
+};
+
+struct PlannerRunOptions {
+  double time_limit_s = 0.0;                              // 0: the scenario's
+  int max_expansions = 0;                                 // 0: the scenario's
+  std::function<void(const PlanProgress&)> on_expansion;  // progress reports, may be empty
+};
+
+struct RunLimits {
+  double time_limit_s = 0.0;
+  int max_expansions = 0;
+};
+// The run's limits: the options' where given, else the scenario's.
+RunLimits ResolveLimits(const Scenario& scenario, const PlannerRunOptions& options);
 
 struct StanceTreeNode {
   PlanStep step;
@@ -34,10 +57,10 @@ class StanceTree {
   std::vector<StanceTreeNode> nodes_;
 };
 
-// Solves the start stance (type 1) and returns its step; counts the solve in *stats. On
-// failure returns false with the reason in *message.
+// Solves the start stance (type 1) into *start and counts the solve in *stats. On failure
+// returns false and fills *failure (status kStartInfeasible, with the reason).
 bool SolveStart(const Scenario& scenario, Evaluator* evaluator, PlanStatistics* stats,
-                PlanStep* start, std::string* message);
+                PlanStep* start, Plan* failure);
 
 // A run ends: fills the statistics; a solved plan is checked step by step with the validator
 // (the solver's collision margin, if collisions are enforced) and marked invalid on failure.
