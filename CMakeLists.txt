@@ -21,6 +21,7 @@ find_package(Protobuf REQUIRED)  # CMake's FindProtobuf: CONFIG mode fails on De
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(fcl 0.7 REQUIRED)
+find_package(CycloneDDS 0.10 REQUIRED)
 
 set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -30,7 +31,9 @@ add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(solver)
+add_subdirectory(transport)
 add_subdirectory(coordinator)
+add_subdirectory(agents)
 add_subdirectory(bench)
 
 if(MCSP_BUILD_TESTS)

@@ -1,5 +1,6 @@
 # mcsp::planner — the stance search (Algorithm 2), the Evaluator seam and its in-process
-# implementation; mcsp-plan.
+# implementation. mcsp::fleet_coordinator — the DDS evaluator and the local fleet launcher.
+# Programs: mcsp-plan, mcsp-coordinator, mcsp-validate.
 add_library(mcsp_planner STATIC
   best_first_stance_planner.cc
   discrete_stance_planner.cc
@@ -12,9 +13,18 @@ add_library(mcsp::planner ALIAS mcsp_planner)
 target_link_libraries(mcsp_planner PUBLIC mcsp::core mcsp::solver)
 target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 
+add_library(mcsp_plan_command STATIC plan_command.cc dds_evaluator.cc local_fleet.cc)
+target_link_libraries(mcsp_plan_command PUBLIC mcsp::planner mcsp::io mcsp::transport)
+target_compile_options(mcsp_plan_command PRIVATE ${MCSP_WARNINGS})
+
 add_executable(mcsp-plan mcsp_plan.cc)
-target_link_libraries(mcsp-plan PRIVATE mcsp::planner mcsp::io)
+target_link_libraries(mcsp-plan PRIVATE mcsp_plan_command)
 target_compile_options(mcsp-plan PRIVATE ${MCSP_WARNINGS})
+target_compile_definitions(mcsp-plan PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(mcsp-coordinator mcsp_coordinator.cc)
+target_link_libraries(mcsp-coordinator PRIVATE mcsp_plan_command)
+target_compile_options(mcsp-coordinator PRIVATE ${MCSP_WARNINGS})
 
 add_executable(mcsp-validate mcsp_validate.cc)
 target_link_libraries(mcsp-validate PRIVATE mcsp::planner mcsp::io)

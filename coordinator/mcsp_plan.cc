@@ -1,139 +1,94 @@
 // mcsp-plan SCENARIO: plans a stance sequence from the scenario's start to its goal and writes
-// the plan. Exit status: 0 plan found, 1 no plan within the limits, 2 bad input.
+// the plan — by default through a DDS fleet it starts on this machine (coordinator, one agent
+// per robot, N joint solver workers), or in this one process with --in-process.
+#include <unistd.h>
+
+#include <climits>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <random>
 #include <string>
 
-#include "coordinator/best_first_stance_planner.h"
-#include "coordinator/discrete_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
+#include "coordinator/local_fleet.h"
+#include "coordinator/plan_command.h"
 #include "core/error.h"
-#include "io/plan_io.h"
-#include "io/scenario_loader.h"
+#include "transport/process_lifetime.h"
 
 namespace {
 
-void PrintUsage(std::ostream& os) {
-  os << "usage: mcsp-plan SCENARIO [--in-process] [--out PLAN.pb|PLAN.pbtxt] [--json PLAN.json]\n"
-        "                 [--time-limit S] [--max-expansions N] [--planner continuous|discrete]\n"
-        "                 [--quiet]\n"
-        "  Plans a feasible sequence of stances (Algorithm 2 of Bouyarmane & Kheddar 2011).\n"
-        "  --in-process   solve in this process (the only mode until the DDS fleet lands)\n"
-        "  --planner P    continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)\n"
-        "  --out FILE     write the plan, binary (.pb) or text (.pbtxt)\n"
-        "  --json FILE    write the plan as JSON (viewer, scripts)\n"
-        "  --time-limit S / --max-expansions N   override the scenario's limits\n"
-        "  --quiet        no progress line on stderr\n"
-        "  Exit 0: plan found and validated; 1: no plan within the limits; 2: bad input.\n";
+std::string ExecutableDir() {
+  char buf[PATH_MAX] = {0};
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  std::string p = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string(".");
+  const size_t slash = p.rfind('/');
+  return slash == std::string::npos ? "." : p.substr(0, slash);
 }
 
-struct Args {
-  std::string scenario, out, json, planner = "continuous";
-  double time_limit = 0.0;
-  int max_expansions = 0;
-  bool quiet = false;
-};
+std::string FreshTag() {
+  std::random_device rd;
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "mcsp-%d-%08x", static_cast<int>(getpid()), rd());
+  return buf;
+}
 
-bool ParseArgs(int argc, char** argv, Args* a) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc)
-        throw mcsp::InputError(std::string("mcsp-plan: ") + name + " needs a value");
-      return argv[++i];
-    };
-    if (s == "-h" || s == "--help") {
-      PrintUsage(std::cout);
-      std::exit(0);
-    } else if (s == "--in-process") {
-    } else if (s == "--out") {
-      a->out = value("--out");
-    } else if (s == "--json") {
-      a->json = value("--json");
-    } else if (s == "--time-limit") {
-      const std::string v = value("--time-limit");
-      char* end = nullptr;
-      a->time_limit = std::strtod(v.c_str(), &end);
-      if (*end != '\0' || !(a->time_limit > 0))
-        throw mcsp::InputError("mcsp-plan: --time-limit wants seconds > 0, got '" + v + "'");
-    } else if (s == "--max-expansions") {
-      const std::string v = value("--max-expansions");
-      char* end = nullptr;
-      a->max_expansions = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-      if (*end != '\0' || a->max_expansions <= 0)
-        throw mcsp::InputError("mcsp-plan: --max-expansions wants a count > 0, got '" + v + "'");
-    } else if (s == "--planner") {
-      a->planner = value("--planner");
-      if (a->planner != "continuous" && a->planner != "discrete") {
-        throw mcsp::InputError("mcsp-plan: --planner wants continuous or discrete, got '" +
-                               a->planner + "'");
-      }
-    } else if (s == "--quiet") {
-      a->quiet = true;
-    } else if (!s.empty() && s[0] == '-') {
-      throw mcsp::InputError("mcsp-plan: unknown option " + s);
-    } else if (a->scenario.empty()) {
-      a->scenario = s;
-    } else {
-      throw mcsp::InputError("mcsp-plan: one scenario at a time");
-    }
-  }
-  return !a->scenario.empty();
+std::string DefaultProfile() {
+  const std::string installed = MCSP_SOURCE_DIR "/deploy/cyclonedds/loopback.xml";
+  if (access(installed.c_str(), R_OK) == 0) return "file://" + installed;
+  return "";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Args args;
+  mcsp::PlanCommandArgs args;
   try {
-    if (!ParseArgs(argc, argv, &args)) {
-      PrintUsage(std::cerr);
+    if (!mcsp::ParsePlanArgs(argc, argv, mcsp::PlanCommand::kPlan, &args)) {
+      mcsp::PrintPlanUsage(std::cerr, mcsp::PlanCommand::kPlan);
       return 2;
     }
-    const auto ends_with = [](const std::string& s, const std::string& x) {
-      return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
-    };
-    if (!args.out.empty() && !ends_with(args.out, ".pb") && !ends_with(args.out, ".pbtxt")) {
-      throw mcsp::InputError(args.out + ": plan files end in .pb (binary) or .pbtxt (text)");
-    }
+    // Bad input is reported here, before any process starts.
     const mcsp::LoadedScenario loaded = mcsp::LoadScenarioFile(args.scenario);
     const mcsp::Scenario& sc = loaded.scenario;
-    const mcsp::SolverOptions solver_options;
-    mcsp::InProcessEvaluator evaluator(sc.system, solver_options);
-    mcsp::PlannerRunOptions run;
-    run.time_limit_s = args.time_limit;
-    run.max_expansions = args.max_expansions;
-    if (!args.quiet) {
-      run.on_expansion = [](const mcsp::PlanProgress& p) {
-        std::fprintf(stderr,
-                     "\rexpansions %d  tree %d  queue %d  best cost %.3f  solves %d (%.1f/s)  "
-                     "elapsed %.1f s   ",
-                     p.expansions, p.tree_size, p.queue_size, p.best_cost, p.solves,
-                     p.elapsed_s > 0 ? p.solves / p.elapsed_s : 0.0, p.elapsed_s);
-      };
+    if (args.in_process) {
+      mcsp::InProcessEvaluator evaluator(sc.system, mcsp::SolverOptions());
+      return mcsp::RunPlanCommand(args, sc, &evaluator, nullptr);
     }
-    mcsp::Plan plan;
-    if (args.planner == "discrete") {
-      mcsp::DiscreteStancePlanner planner(sc, &evaluator, solver_options);
-      plan = planner.Run(run);
+    mcsp::LocalFleetOptions fleet;
+    fleet.bin_dir = ExecutableDir();
+    for (const mcsp::RobotModel& r : sc.system.robots()) {
+      if (r.kind() == mcsp::RobotKind::kFreeBase || r.kind() == mcsp::RobotKind::kFixedBase)
+        fleet.agent_robots.push_back(r.name());
+    }
+    fleet.workers = args.workers;
+    if (fleet.agent_robots.empty() && fleet.workers == 0)
+      throw mcsp::InputError("mcsp-plan: no robot to give an agent; --workers must be > 0");
+    fleet.domain = args.domain;
+    fleet.tag = args.tag.empty() ? FreshTag() : args.tag;
+    if (!args.profile.empty()) {
+      fleet.profile_uri = args.profile.find("://") == std::string::npos && args.profile[0] != '<'
+                              ? "file://" + args.profile
+                              : args.profile;
+    } else if (const char* uri = std::getenv("CYCLONEDDS_URI"); uri && *uri) {
+      fleet.profile_uri = uri;
     } else {
-      mcsp::BestFirstStancePlanner planner(sc, &evaluator, solver_options);
-      plan = planner.Run(run);
+      fleet.profile_uri = DefaultProfile();
     }
-    if (!args.quiet) std::fprintf(stderr, "\n");
-    const mcsp::PlanStatistics& st = plan.stats;
-    std::printf(
-        "%s: %s, %d steps, tree %d, %d expansions, %d solves (type 1/2/3: %d/%d/%d), "
-        "%d screened, solve time %.2f s, wall time %.2f s\n",
-        sc.name.c_str(), mcsp::ToString(plan.status), st.steps, st.tree_size, st.expansions,
-        st.solves(), st.solves_type1, st.solves_type2, st.solves_type3, st.screened,
-        st.solve_time_s, st.wall_time_s);
-    if (!plan.message.empty()) std::printf("%s\n", plan.message.c_str());
-    if (plan.status != mcsp::PlanStatus::kSolved) return 1;
-    if (!args.out.empty()) mcsp::WritePlanFile(args.out, sc, plan);
-    if (!args.json.empty()) mcsp::WriteTextFile(args.json, mcsp::PlanToJson(sc, plan));
-    return 0;
+    fleet.verbose_workers = args.verbose_workers;
+    std::vector<std::string>& ca = fleet.coordinator_args;
+    ca = {args.scenario, "--planner", args.planner};
+    if (!args.out.empty()) ca.insert(ca.end(), {"--out", args.out});
+    if (!args.json.empty()) ca.insert(ca.end(), {"--json", args.json});
+    if (args.time_limit > 0) ca.insert(ca.end(), {"--time-limit", std::to_string(args.time_limit)});
+    if (args.max_expansions > 0)
+      ca.insert(ca.end(), {"--max-expansions", std::to_string(args.max_expansions)});
+    ca.insert(ca.end(), {"--request-timeout", std::to_string(args.request_timeout)});
+    ca.insert(ca.end(), {"--worker-wait", std::to_string(args.worker_wait)});
+    if (args.quiet) ca.push_back("--quiet");
+    mcsp::transport::StopSignalOptions so;
+    so.shutdown_bound_s = 15;  // longer than the children's own bound: they go first
+    const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals(so);
+    return mcsp::RunLocalFleet(fleet, stop);
   } catch (const mcsp::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

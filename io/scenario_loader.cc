@@ -528,11 +528,17 @@ LoadedScenario LoadScenarioText(const std::string& text, const std::string& sour
   return builder.Build(source);
 }
 
-LoadedScenario LoadScenarioFile(const std::string& path) {
+LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* sources) {
   const std::string text = ReadTextFile(path);
   const std::string dir = Dirname(path);
-  return LoadScenarioText(text, path, [&dir](const std::string& urdf) {
-    return ReadTextFile(!urdf.empty() && urdf[0] == '/' ? urdf : dir + "/" + urdf);
+  if (sources) {
+    sources->text = text;
+    sources->urdfs.clear();
+  }
+  return LoadScenarioText(text, path, [&](const std::string& urdf) {
+    std::string urdf_text = ReadTextFile(!urdf.empty() && urdf[0] == '/' ? urdf : dir + "/" + urdf);
+    if (sources) sources->urdfs.emplace_back(urdf, urdf_text);
+    return urdf_text;
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/scenario.h"
@@ -24,8 +25,16 @@ struct LoadedScenario {
 // Reads a URDF given the path written in the scenario (relative to the scenario's folder).
 using UrdfReader = std::function<std::string(const std::string& urdf_path)>;
 
-// Loads a scenario file; URDF paths are resolved relative to its folder.
-LoadedScenario LoadScenarioFile(const std::string& path);
+// The texts a scenario was built from: the file's text and every URDF it read, by the path
+// written in the scenario. Enough to build the same scenario on another host.
+struct ScenarioSources {
+  std::string text;
+  std::vector<std::pair<std::string, std::string>> urdfs;  // (path as written, text)
+};
+
+// Loads a scenario file; URDF paths are resolved relative to its folder. If sources is given,
+// the texts read are recorded there.
+LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* sources = nullptr);
 
 // Loads scenario text. source names it in messages; URDFs come from read_urdf (for instance
 // from text carried inside a DDS message, so remote hosts need no files).

@@ -1,0 +1,220 @@
+#include "agents/worker_loop.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <map>
+#include <memory>
+#include <random>
+
+#include "core/error.h"
+#include "io/scenario_loader.h"
+#include "solver/inverse_stance_solver.h"
+#include "transport/message_checks.h"
+
+namespace mcsp {
+namespace {
+
+using transport::InstanceState;
+using transport::SolveRequestMessage;
+
+std::string HostName() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
+  return buf;
+}
+
+// Different for every start of a worker, also under the same id.
+uint64_t NewIncarnation() {
+  std::random_device rd;
+  const uint64_t t =
+      static_cast<uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+  return (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ t ^ static_cast<uint64_t>(getpid());
+}
+
+// One plan's problem as this worker sees it.
+struct PlanContext {
+  std::unique_ptr<LoadedScenario> loaded;
+  std::unique_ptr<InverseStanceSolver> solver;
+};
+
+class Worker {
+ public:
+  Worker(const WorkerOptions& options, const std::atomic<bool>* stop)
+      : options_(options),
+        stop_(stop),
+        id_(options.worker_id.empty() ? DefaultWorkerId(options) : options.worker_id),
+        participant_(options.domain, transport::FleetEndpoints::Worker()) {
+    participant_.SetRejectHandler([this](const std::string& s) { Log(s); });
+    status_.worker_id = id_;
+    status_.role = options.role;
+    status_.robot = options.robot;
+    status_.capacity = 1;
+    status_.incarnation = NewIncarnation();
+    status_.host = HostName();
+    status_.pid = static_cast<int32_t>(getpid());
+  }
+
+  int Run() {
+    participant_.Write(status_);
+    Log("ready (incarnation " + std::to_string(status_.incarnation) + ")");
+    while (!stop_->load()) {
+      participant_.Wait(queue_.empty() ? 0.2 : 0.0);
+      ReadScenarios();
+      ReadRequests();
+      SolveNext();
+    }
+    Log("stopping");
+    participant_.DisposeStatus(id_);
+    participant_.Flush(1.0);
+    return 0;
+  }
+
+ private:
+  void Log(const std::string& s) const {
+    std::fprintf(stderr, "[%s %s] %s\n", transport::ToString(options_.role), id_.c_str(),
+                 s.c_str());
+  }
+
+  void ReadScenarios() {
+    for (auto& r : participant_.TakeScenarios()) {
+      const std::string& plan_id = r.value.plan_id;
+      if (r.state != InstanceState::kAlive) {
+        if (plans_.erase(plan_id) > 0) Log("plan " + plan_id + " ended");
+        DropQueued([&](const SolveRequestMessage& m) { return m.plan_id == plan_id; });
+        continue;
+      }
+      if (!r.valid_data || plans_.count(plan_id) > 0) continue;
+      std::map<std::string, std::string> urdfs;
+      for (const auto& u : r.value.urdfs) urdfs[u.path] = u.text;
+      try {
+        auto ctx = std::make_unique<PlanContext>();
+        ctx->loaded = std::make_unique<LoadedScenario>(
+            LoadScenarioText(r.value.text, r.value.source, [&](const std::string& path) {
+              auto it = urdfs.find(path);
+              if (it == urdfs.end())
+                throw InputError(r.value.source + ": URDF '" + path + "' is not in the message");
+              return it->second;
+            }));
+        const RobotSystem& system = ctx->loaded->scenario.system;
+        if (options_.role == transport::WorkerRole::kAgent && !options_.robot.empty()) {
+          bool found = false;
+          for (const RobotModel& m : system.robots()) found = found || m.name() == options_.robot;
+          if (!found)
+            Log("plan " + plan_id + " has no robot " + options_.robot + "; overflow only");
+        }
+        ctx->solver = std::make_unique<InverseStanceSolver>(system);
+        plans_[plan_id] = std::move(ctx);
+        Log("plan " + plan_id + " loaded: " + r.value.source);
+      } catch (const InputError& e) {
+        Log("plan " + plan_id + " rejected: " + e.what());
+      }
+    }
+  }
+
+  template <class Pred>
+  void DropQueued(Pred pred) {
+    for (auto it = queue_.begin(); it != queue_.end();) {
+      it = pred(*it) ? queue_.erase(it) : it + 1;
+    }
+  }
+
+  void ReadRequests() {
+    for (auto& r : participant_.TakeRequests()) {
+      SolveRequestMessage& m = r.value;
+      const auto same = [&](const SolveRequestMessage& q) {
+        return q.plan_id == m.plan_id && q.request_id == m.request_id;
+      };
+      if (r.state != InstanceState::kAlive || !r.valid_data) {
+        // The coordinator has its answer (or is gone): forget the request and our result.
+        DropQueued(same);
+        if (r.state == InstanceState::kDisposed)
+          participant_.UnregisterResult(m.plan_id, m.request_id);
+        continue;
+      }
+      if (m.worker_id != id_) {
+        DropQueued(same);  // reassigned to another worker
+        continue;
+      }
+      DropQueued(same);  // a new attempt replaces the old one
+      queue_.push_back(std::move(m));
+    }
+  }
+
+  void SolveNext() {
+    // Requests wait for their plan's scenario, which may arrive after them.
+    for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+      auto plan = plans_.find(it->plan_id);
+      if (plan == plans_.end()) continue;
+      SolveRequestMessage m = std::move(*it);
+      queue_.erase(it);
+      Solve(m, *plan->second);
+      return;
+    }
+  }
+
+  void Solve(const SolveRequestMessage& m, PlanContext& ctx) {
+    const RobotSystem& system = ctx.loaded->scenario.system;
+    const std::string bad = transport::CheckQueryShape(system, m.query);
+    if (!bad.empty()) {
+      Log("rejected request " + std::to_string(m.request_id) + " of plan " + m.plan_id + ": " +
+          bad);
+      return;
+    }
+    status_.in_flight = 1;
+    participant_.Write(status_);
+    transport::SolveResultMessage out;
+    out.plan_id = m.plan_id;
+    out.request_id = m.request_id;
+    out.attempt = m.attempt;
+    out.worker_id = id_;
+    out.incarnation = status_.incarnation;
+    try {
+      out.result = ctx.solver->Solve(m.query);
+    } catch (const InputError& e) {
+      out.result = InverseStanceResult{};
+      out.result.status = InverseStanceStatus::kNumericalTrouble;
+      out.result.message = std::string("malformed query: ") + e.what();
+      Log("request " + std::to_string(m.request_id) + ": " + out.result.message);
+    }
+    participant_.Write(out);
+    ++status_.solved;
+    status_.in_flight = 0;
+    participant_.Write(status_);
+    if (options_.verbose) {
+      Log("request " + std::to_string(m.request_id) + " attempt " + std::to_string(m.attempt) +
+          ": " + ToString(out.result.status) + " in " + std::to_string(out.result.solve_time_s) +
+          " s");
+    }
+  }
+
+  const WorkerOptions& options_;
+  const std::atomic<bool>* stop_;
+  std::string id_;
+  transport::FleetParticipant participant_;
+  transport::WorkerStatusMessage status_;
+  std::map<std::string, std::unique_ptr<PlanContext>> plans_;
+  std::deque<SolveRequestMessage> queue_;
+};
+
+}  // namespace
+
+std::string DefaultWorkerId(const WorkerOptions& options) {
+  std::string id = transport::ToString(options.role);
+  if (!options.robot.empty()) id += "-" + options.robot;
+  return id + "-" + HostName() + "-" + std::to_string(getpid());
+}
+
+int RunWorker(const WorkerOptions& options, const std::atomic<bool>* stop) {
+  try {
+    Worker w(options, stop);
+    return w.Run();
+  } catch (const transport::TransportError& e) {
+    std::fprintf(stderr, "[%s] DDS error: %s\n", transport::ToString(options.role), e.what());
+    return 3;
+  }
+}
+
+}  // namespace mcsp

@@ -1,0 +1,59 @@
+// The Evaluator seam over DDS: one expansion's queries become solve requests, each assigned to
+// a worker that can serve it — a single-robot component to that robot's agent, a coupled one
+// to a joint solver worker, any free worker as overflow — with at most `capacity` requests in
+// flight per worker, and only to a worker whose request reader is matched. A request is
+// reassigned when its worker's lease is lost, when the worker restarts (a new incarnation), or
+// when it is not answered within the request timeout. The first valid result per request id
+// wins; results are returned in query order, so the search is the same as in-process.
+// A result is valid when it comes from the participant the request was assigned to (by its DDS
+// identity, not by what the sample says), answers a request of this plan, and fits the robot
+// system (transport/message_checks.h); anything else is logged and dropped.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "coordinator/evaluator.h"
+#include "transport/fleet_participant.h"
+
+namespace mcsp {
+
+struct DdsEvaluatorOptions {
+  std::string plan_id;
+  double request_timeout_s = 60.0;  // an unanswered request moves to another worker
+  double worker_wait_s = 30.0;      // how long to wait for any worker before giving up
+  std::function<bool()> stop;       // polled; true aborts with EvaluationInterrupted
+  std::function<void(const std::string&)> log;
+};
+
+class EvaluationInterrupted : public std::runtime_error {
+ public:
+  explicit EvaluationInterrupted(const std::string& what) : std::runtime_error(what) {}
+};
+
+struct DdsEvaluatorStats {
+  int requests = 0;
+  int reassigned = 0;
+  int rejected = 0;    // results dropped as invalid
+  int duplicates = 0;  // valid results for a request already answered
+};
+
+class DdsEvaluator : public Evaluator {
+ public:
+  DdsEvaluator(transport::FleetParticipant* participant, const RobotSystem& system,
+               DdsEvaluatorOptions options);
+  ~DdsEvaluator() override;
+  std::vector<InverseStanceResult> Evaluate(
+      const std::vector<InverseStanceQuery>& queries) override;
+  // Waits until at least `count` workers are known and matched, or the timeout; returns
+  // whether they are.
+  bool WaitForWorkers(int count, double timeout_s);
+  const DdsEvaluatorStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mcsp

@@ -1,0 +1,130 @@
+#include "coordinator/local_fleet.h"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <thread>
+
+#include "core/error.h"
+
+namespace mcsp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+pid_t Spawn(const std::string& exe, const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw InputError("mcsp-plan: fork failed");
+  if (pid == 0) {
+    // If mcsp-plan dies, the kernel sends us SIGTERM; check it is not already gone.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(1);
+    execv(exe.c_str(), argv.data());
+    std::fprintf(stderr, "mcsp-plan: cannot run %s\n", exe.c_str());
+    _exit(127);
+  }
+  return pid;
+}
+
+int ExitCodeOf(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 1;
+}
+
+}  // namespace
+
+int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
+  for (const char* exe : {"mcsp-coordinator", "mcsp-agent", "mcsp-solver"}) {
+    const std::string path = o.bin_dir + "/" + exe;
+    if (access(path.c_str(), X_OK) != 0)
+      throw InputError("mcsp-plan: " + path + " not found; build the fleet's programs");
+  }
+  setenv("CYCLONEDDS_URI", o.profile_uri.c_str(), 1);
+  const std::vector<std::string> dds = {"--domain", std::to_string(o.domain), "--tag", o.tag};
+  std::map<pid_t, std::string> children;  // pid -> what it is
+  auto worker_args = [&](std::vector<std::string> a) {
+    a.insert(a.end(), dds.begin(), dds.end());
+    if (o.verbose_workers) a.push_back("--verbose");
+    return a;
+  };
+  try {
+    for (const std::string& robot : o.agent_robots)
+      children[Spawn(o.bin_dir + "/mcsp-agent",
+                     worker_args({"--robot", robot, "--id", "agent-" + robot}))] = "agent " + robot;
+    for (int i = 0; i < o.workers; ++i)
+      children[Spawn(o.bin_dir + "/mcsp-solver",
+                     worker_args({"--id", "solver-" + std::to_string(i + 1)}))] =
+          "solver " + std::to_string(i + 1);
+  } catch (...) {
+    for (auto& [pid, what] : children) kill(pid, SIGKILL);
+    for (auto& [pid, what] : children) waitpid(pid, nullptr, 0);
+    throw;
+  }
+  std::vector<std::string> ca = o.coordinator_args;
+  ca.insert(ca.end(), dds.begin(), dds.end());
+  ca.push_back("--expect-workers");
+  ca.push_back(std::to_string(o.agent_robots.size() + static_cast<size_t>(o.workers)));
+  const pid_t coordinator = Spawn(o.bin_dir + "/mcsp-coordinator", ca);
+  children[coordinator] = "coordinator";
+
+  int rc = 1;
+  bool stopping = false;
+  for (;;) {
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, WNOHANG);
+    if (done > 0) {
+      const std::string what = children[done];
+      children.erase(done);
+      if (done == coordinator) {
+        rc = ExitCodeOf(status);
+        break;
+      }
+      if (!stopping)
+        std::fprintf(stderr, "mcsp-plan: %s (pid %d) ended with status %d\n", what.c_str(),
+                     static_cast<int>(done), ExitCodeOf(status));
+      continue;
+    }
+    if (stop->load() && !stopping) {
+      stopping = true;
+      for (auto& [pid, what] : children) kill(pid, SIGTERM);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // The coordinator is done: stop the workers, politely first.
+  for (auto& [pid, what] : children) kill(pid, SIGTERM);
+  const Clock::time_point t0 = Clock::now();
+  while (!children.empty()) {
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, WNOHANG);
+    if (done > 0) {
+      children.erase(done);
+      continue;
+    }
+    if (std::chrono::duration<double>(Clock::now() - t0).count() > o.stop_grace_s) {
+      for (auto& [pid, what] : children) {
+        std::fprintf(stderr, "mcsp-plan: %s (pid %d) did not stop; killing it\n", what.c_str(),
+                     static_cast<int>(pid));
+        kill(pid, SIGKILL);
+        waitpid(pid, nullptr, 0);
+      }
+      children.clear();
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return rc;
+}
+
+}  // namespace mcsp

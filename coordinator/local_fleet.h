@@ -1,0 +1,29 @@
+// The whole fleet on this machine, as child processes of mcsp-plan: N joint solver workers, one
+// agent per robot, and the coordinator, all on loopback with one Discovery/Tag. The children
+// are stopped when the coordinator ends, when mcsp-plan gets SIGINT/SIGTERM, and — through
+// PR_SET_PDEATHSIG — when mcsp-plan dies without a chance to stop them. No orphan survives.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace mcsp {
+
+struct LocalFleetOptions {
+  std::string bin_dir;                    // where mcsp-coordinator, -agent and -solver live
+  std::vector<std::string> agent_robots;  // one mcsp-agent each
+  int workers = 1;                        // mcsp-solver processes
+  int domain = 0;
+  std::string tag;
+  std::string profile_uri;  // CYCLONEDDS_URI given to every child
+  bool verbose_workers = false;
+  std::vector<std::string> coordinator_args;  // SCENARIO and the planning options
+  double stop_grace_s = 5.0;                  // SIGTERM, then SIGKILL after this
+};
+
+// Runs the fleet until the coordinator exits; returns its exit status (128 + signal if it was
+// killed). *stop (set by a signal handler) stops everything early.
+int RunLocalFleet(const LocalFleetOptions& options, const std::atomic<bool>* stop);
+
+}  // namespace mcsp

@@ -1,0 +1,175 @@
+#include "coordinator/plan_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "coordinator/best_first_stance_planner.h"
+#include "coordinator/discrete_stance_planner.h"
+#include "core/error.h"
+#include "io/plan_io.h"
+
+namespace mcsp {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& x) {
+  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+}
+
+double PositiveSeconds(const std::string& name, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (*end != '\0' || !(d > 0)) throw InputError(name + " wants seconds > 0, got '" + v + "'");
+  return d;
+}
+
+int Count(const std::string& name, const std::string& v, int min, int max) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || n < min || n > max)
+    throw InputError(name + " wants a number in " + std::to_string(min) + ".." +
+                     std::to_string(max) + ", got '" + v + "'");
+  return static_cast<int>(n);
+}
+
+}  // namespace
+
+void PrintPlanUsage(std::ostream& os, PlanCommand command) {
+  if (command == PlanCommand::kPlan) {
+    os << "usage: mcsp-plan SCENARIO [--in-process | --workers N [--tag T] [--domain D]]\n"
+          "                 [--out PLAN.pb|PLAN.pbtxt] [--json PLAN.json] [--time-limit S]\n"
+          "                 [--max-expansions N] [--planner continuous|discrete] [--quiet]\n"
+          "  Plans a feasible sequence of stances (Algorithm 2 of Bouyarmane & Kheddar 2011).\n"
+          "  By default it starts the DDS fleet on this machine — mcsp-coordinator, one\n"
+          "  mcsp-agent per robot and N mcsp-solver workers — and stops it at the end.\n"
+          "  --in-process   solve in this process instead, no DDS\n"
+          "  --workers N    joint solver workers to start (default 1; 0: the agents alone)\n"
+          "  --tag T        Discovery/Tag of the fleet (default: a fresh one), e.g. for a "
+          "recorder\n"
+          "  --domain D     DDS domain id (default 0)\n"
+          "  --profile URI  CYCLONEDDS_URI for the fleet (default deploy/cyclonedds/loopback.xml)\n"
+          "  --verbose-workers   a log line per solve from every worker\n";
+  } else {
+    os << "usage: mcsp-coordinator SCENARIO [--out PLAN.pb|PLAN.pbtxt] [--json PLAN.json]\n"
+          "                 [--domain D] [--tag T] [--plan-id ID] [--expect-workers N]\n"
+          "                 [--request-timeout S] [--worker-wait S] [--time-limit S]\n"
+          "                 [--max-expansions N] [--planner continuous|discrete] [--quiet]\n"
+          "  Runs the stance search and sends its posture solves to the agents and joint solver\n"
+          "  workers of the DDS domain (started separately, on any host).\n"
+          "  --domain D, --tag T   DDS domain id and Discovery/Tag (CYCLONEDDS_URI: profile)\n"
+          "  --plan-id ID          the plan's id on the wire (default <host>-<pid>-<time>)\n"
+          "  --expect-workers N    start searching once N workers are ready (default 1)\n"
+          "  --request-timeout S   reassign a request not answered in S s (default 60)\n"
+          "  --worker-wait S       give up when no worker is there for S s (default 30)\n";
+  }
+  os << "  --planner P    continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)\n"
+        "  --out FILE     write the plan, binary (.pb) or text (.pbtxt)\n"
+        "  --json FILE    write the plan as JSON (viewer, scripts)\n"
+        "  --time-limit S / --max-expansions N   override the scenario's limits\n"
+        "  --quiet        no progress line on stderr\n"
+        "  Exit 0: plan found and validated; 1: no plan within the limits; 2: bad input;\n"
+        "  3: fleet failure (no workers, DDS error); 130: interrupted.\n";
+}
+
+bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* a) {
+  const bool plan = command == PlanCommand::kPlan;
+  const std::string me = plan ? "mcsp-plan: " : "mcsp-coordinator: ";
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw InputError(me + s + " needs a value");
+      return argv[++i];
+    };
+    if (s == "-h" || s == "--help") {
+      PrintPlanUsage(std::cout, command);
+      std::exit(0);
+    } else if (s == "--out") {
+      a->out = value();
+    } else if (s == "--json") {
+      a->json = value();
+    } else if (s == "--time-limit") {
+      a->time_limit = PositiveSeconds(me + "--time-limit", value());
+    } else if (s == "--max-expansions") {
+      a->max_expansions = Count(me + "--max-expansions", value(), 1, 1 << 30);
+    } else if (s == "--planner") {
+      a->planner = value();
+      if (a->planner != "continuous" && a->planner != "discrete")
+        throw InputError(me + "--planner wants continuous or discrete, got '" + a->planner + "'");
+    } else if (s == "--quiet") {
+      a->quiet = true;
+    } else if (s == "--domain") {
+      a->domain = Count(me + "--domain", value(), 0, 232);
+    } else if (s == "--tag") {
+      a->tag = value();
+    } else if (plan && s == "--in-process") {
+      a->in_process = true;
+    } else if (plan && s == "--workers") {
+      a->workers = Count(me + "--workers", value(), 0, 64);
+    } else if (plan && s == "--profile") {
+      a->profile = value();
+    } else if (plan && s == "--verbose-workers") {
+      a->verbose_workers = true;
+    } else if (!plan && s == "--plan-id") {
+      a->plan_id = value();
+    } else if (!plan && s == "--expect-workers") {
+      a->expect_workers = Count(me + "--expect-workers", value(), 0, 1000);
+    } else if (s == "--request-timeout") {
+      a->request_timeout = PositiveSeconds(me + "--request-timeout", value());
+    } else if (s == "--worker-wait") {
+      a->worker_wait = PositiveSeconds(me + "--worker-wait", value());
+    } else if (!s.empty() && s[0] == '-') {
+      throw InputError(me + "unknown option " + s);
+    } else if (a->scenario.empty()) {
+      a->scenario = s;
+    } else {
+      throw InputError(me + "one scenario at a time");
+    }
+  }
+  if (!a->out.empty() && !EndsWith(a->out, ".pb") && !EndsWith(a->out, ".pbtxt"))
+    throw InputError(a->out + ": plan files end in .pb (binary) or .pbtxt (text)");
+  return !a->scenario.empty();
+}
+
+int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* evaluator,
+                   const std::function<void(const PlanProgress&)>& on_progress, Plan* plan_out) {
+  const SolverOptions solver_options;
+  PlannerRunOptions run;
+  run.time_limit_s = args.time_limit;
+  run.max_expansions = args.max_expansions;
+  const bool quiet = args.quiet;
+  run.on_expansion = [quiet, on_progress](const PlanProgress& p) {
+    if (!quiet) {
+      std::fprintf(stderr,
+                   "\rexpansions %d  tree %d  queue %d  best cost %.3f  solves %d (%.1f/s)  "
+                   "elapsed %.1f s   ",
+                   p.expansions, p.tree_size, p.queue_size, p.best_cost, p.solves,
+                   p.elapsed_s > 0 ? p.solves / p.elapsed_s : 0.0, p.elapsed_s);
+    }
+    if (on_progress) on_progress(p);
+  };
+  Plan plan;
+  if (args.planner == "discrete") {
+    DiscreteStancePlanner planner(sc, evaluator, solver_options);
+    plan = planner.Run(run);
+  } else {
+    BestFirstStancePlanner planner(sc, evaluator, solver_options);
+    plan = planner.Run(run);
+  }
+  if (!quiet) std::fprintf(stderr, "\n");
+  const PlanStatistics& st = plan.stats;
+  std::printf(
+      "%s: %s, %d steps, tree %d, %d expansions, %d solves (type 1/2/3: %d/%d/%d), "
+      "%d screened, solve time %.2f s, wall time %.2f s\n",
+      sc.name.c_str(), ToString(plan.status), st.steps, st.tree_size, st.expansions, st.solves(),
+      st.solves_type1, st.solves_type2, st.solves_type3, st.screened, st.solve_time_s,
+      st.wall_time_s);
+  if (!plan.message.empty()) std::printf("%s\n", plan.message.c_str());
+  std::fflush(stdout);
+  if (plan_out) *plan_out = plan;
+  if (plan.status != PlanStatus::kSolved) return 1;
+  if (!args.out.empty()) WritePlanFile(args.out, sc, plan);
+  if (!args.json.empty()) WriteTextFile(args.json, PlanToJson(sc, plan));
+  return 0;
+}
+
+}  // namespace mcsp

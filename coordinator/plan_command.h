@@ -1,0 +1,48 @@
+// What mcsp-plan and mcsp-coordinator share: their command line, and one planning run through
+// whatever Evaluator they were given (in-process or DDS) — progress on stderr, the summary line
+// on stdout, the plan written as asked. Exit status: 0 plan found and validated, 1 no plan
+// within the limits, 2 bad input, 3 fleet failure (no workers, DDS error), 130 interrupted.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "coordinator/evaluator.h"
+#include "coordinator/stance_tree.h"
+#include "core/plan.h"
+#include "io/scenario_loader.h"
+
+namespace mcsp {
+
+struct PlanCommandArgs {
+  std::string scenario, out, json, planner = "continuous";
+  double time_limit = 0.0;
+  int max_expansions = 0;
+  bool quiet = false;
+  // The fleet.
+  bool in_process = false;
+  int workers = 1;  // joint solver workers mcsp-plan starts (besides one agent per robot)
+  int domain = 0;
+  std::string tag;      // empty: a fresh one per run
+  std::string plan_id;  // empty: derived from host, pid and time
+  std::string profile;  // CYCLONEDDS_URI for the local fleet; empty: deploy/cyclonedds/loopback.xml
+  double request_timeout = 60.0;
+  double worker_wait = 30.0;
+  int expect_workers = 1;  // the coordinator starts when this many workers are matched
+  bool verbose_workers = false;
+};
+
+enum class PlanCommand { kPlan, kCoordinator };
+
+// Parses argv into *args; prints usage and exits 0 on --help; throws InputError on bad
+// arguments. Returns false if no scenario was given.
+bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* args);
+void PrintPlanUsage(std::ostream& os, PlanCommand command);
+
+// Plans, prints, writes. on_progress (may be empty) sees every expansion as well.
+int RunPlanCommand(const PlanCommandArgs& args, const Scenario& scenario, Evaluator* evaluator,
+                   const std::function<void(const PlanProgress&)>& on_progress,
+                   Plan* plan_out = nullptr);
+
+}  // namespace mcsp

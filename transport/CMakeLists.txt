@@ -1,0 +1,19 @@
+# mcsp::transport — the only code that sees Cyclone DDS: the fleet participant (topics, QoS,
+# waitset), the conversion between wire and domain types, and the shape checks of samples.
+# idlc writes fleet.c/fleet.h into this binary folder; the INTERFACE target carries the .c
+# file, so exactly one library (this one) links it.
+idlc_generate(TARGET mcsp_fleet_idl FILES ${PROJECT_SOURCE_DIR}/idl/fleet.idl
+              WARNINGS no-implicit-extensibility)
+
+add_library(mcsp_transport STATIC
+  fleet_participant.cc
+  process_lifetime.cc
+  message_checks.cc
+  wire_conversion.cc
+)
+add_library(mcsp::transport ALIAS mcsp_transport)
+target_link_libraries(mcsp_transport
+  PUBLIC mcsp::core mcsp::solver
+  PRIVATE mcsp_fleet_idl CycloneDDS::ddsc)
+target_include_directories(mcsp_transport PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(mcsp_transport PRIVATE ${MCSP_WARNINGS})
