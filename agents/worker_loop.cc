@@ -117,7 +117,12 @@ class Worker {
   template <class Pred>
   void DropQueued(Pred pred) {
     for (auto it = queue_.begin(); it != queue_.end();) {
-      it = pred(*it) ? queue_.erase(it) : it + 1;
+      if (pred(*it)) {
+        arrived_.erase({it->plan_id, it->request_id});
+        it = queue_.erase(it);
+      } else {
+        ++it;
+      }
     }
   }
 
@@ -139,15 +144,30 @@ class Worker {
         continue;
       }
       DropQueued(same);  // a new attempt replaces the old one
+      arrived_[{m.plan_id, m.request_id}] = std::chrono::steady_clock::now();
       queue_.push_back(std::move(m));
     }
   }
 
   void SolveNext() {
-    // Requests wait for their plan's scenario, which may arrive after them.
+    // Requests wait for their plan's scenario, which may arrive after them, but not forever:
+    // a request for a plan nobody publishes is dropped.
+    const auto now = std::chrono::steady_clock::now();
+    for (auto it = queue_.begin(); it != queue_.end();) {
+      const auto key = std::make_pair(it->plan_id, it->request_id);
+      if (plans_.count(it->plan_id) == 0 && now - arrived_[key] > kScenarioWait) {
+        Log("dropped request " + std::to_string(it->request_id) + ": no scenario for plan " +
+            it->plan_id);
+        arrived_.erase(key);
+        it = queue_.erase(it);
+      } else {
+        ++it;
+      }
+    }
     for (auto it = queue_.begin(); it != queue_.end(); ++it) {
       auto plan = plans_.find(it->plan_id);
       if (plan == plans_.end()) continue;
+      arrived_.erase({it->plan_id, it->request_id});
       SolveRequestMessage m = std::move(*it);
       queue_.erase(it);
       Solve(m, *plan->second);
@@ -197,6 +217,8 @@ class Worker {
   transport::WorkerStatusMessage status_;
   std::map<std::string, std::unique_ptr<PlanContext>> plans_;
   std::deque<SolveRequestMessage> queue_;
+  std::map<std::pair<std::string, uint64_t>, std::chrono::steady_clock::time_point> arrived_;
+  static constexpr std::chrono::seconds kScenarioWait{30};
 };
 
 }  // namespace

@@ -1,0 +1,9 @@
+mcsp_add_test(wire_conversion_test SOURCES wire_conversion_test.cc
+              DEPS mcsp::transport mcsp::io CycloneDDS::ddsc)
+target_include_directories(wire_conversion_test PRIVATE ${PROJECT_BINARY_DIR}/transport)
+
+# Multi-process tests: they start the fleet's programs, so those must be built first.
+mcsp_add_test(fleet_test SOURCES fleet_test.cc fleet_harness.cc
+              DEPS mcsp::planner mcsp::io mcsp::transport)
+target_include_directories(fleet_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(fleet_test mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver)

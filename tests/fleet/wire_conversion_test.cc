@@ -1,0 +1,257 @@
+// Wire <-> domain conversion: every message survives a round trip exactly, and malformed wire
+// samples are refused with a reason. Shape checks against a robot system catch what the wire
+// format cannot (sizes, indices).
+#include "transport/wire_conversion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "io/scenario_loader.h"
+#include "transport/message_checks.h"
+
+namespace mcsp::transport {
+namespace {
+
+Stance SomeStance() {
+  return Stance({{{2, 5, 0, 0}, {0.125, -0.25, 0.5}}, {{2, 6, 0, 1}, {1.0 / 3.0, 2.0, -3.0}}});
+}
+
+SystemConfiguration SomeConfiguration() {
+  Eigen::VectorXd a(3), b(2);
+  a << 0.1, -1e-300, 3.14159265358979;
+  b << 7.0, 1.0 / 7.0;
+  return {Eigen::VectorXd(), a, b};
+}
+
+template <class M, class W>
+M RoundTrip(const M& m, const dds_topic_descriptor_t* desc) {
+  WireSample<W> w(desc);
+  ToWire(m, w.get());
+  return FromWire(*w);
+}
+
+void ExpectSameStance(const Stance& a, const Stance& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.contacts()[i].pair, b.contacts()[i].pair);
+    EXPECT_EQ(a.contacts()[i].placement.x, b.contacts()[i].placement.x);
+    EXPECT_EQ(a.contacts()[i].placement.y, b.contacts()[i].placement.y);
+    EXPECT_EQ(a.contacts()[i].placement.theta, b.contacts()[i].placement.theta);
+  }
+}
+
+void ExpectSameConfiguration(const SystemConfiguration& a, const SystemConfiguration& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t r = 0; r < a.size(); ++r) {
+    ASSERT_EQ(a[r].size(), b[r].size());
+    for (Eigen::Index i = 0; i < a[r].size(); ++i) EXPECT_EQ(a[r][i], b[r][i]);
+  }
+}
+
+TEST(WireConversion, ScenarioRoundTrip) {
+  ScenarioMessage m{"plan-1", "a.pbtxt", "name: \"a\"", {{"m/x.urdf", "<robot/>"}, {"y", ""}}};
+  const ScenarioMessage b =
+      RoundTrip<ScenarioMessage, mcsp_wire_Scenario>(m, &mcsp_wire_Scenario_desc);
+  EXPECT_EQ(b.plan_id, m.plan_id);
+  EXPECT_EQ(b.source, m.source);
+  EXPECT_EQ(b.text, m.text);
+  ASSERT_EQ(b.urdfs.size(), 2u);
+  EXPECT_EQ(b.urdfs[0].path, "m/x.urdf");
+  EXPECT_EQ(b.urdfs[0].text, "<robot/>");
+}
+
+TEST(WireConversion, RequestRoundTrip) {
+  SolveRequestMessage m;
+  m.plan_id = "p";
+  m.request_id = 1ULL << 40;
+  m.attempt = 3;
+  m.worker_id = "agent-hrp2";
+  m.query.type = QueryType::kType3;
+  m.query.stance = SomeStance();
+  m.query.removed = {2, 5, 0, 0};
+  m.query.added = {2, 7, 1, 2};
+  m.query.persistent = {{2, 6, 0, 1}};
+  m.query.component = {1, 2};
+  m.query.warm_start = SomeConfiguration();
+  m.query.goal = SomeConfiguration();
+  m.query.weights = {1.5, 0.25, 0.125, 10.0};
+  const SolveRequestMessage b =
+      RoundTrip<SolveRequestMessage, mcsp_wire_SolveRequest>(m, &mcsp_wire_SolveRequest_desc);
+  EXPECT_EQ(b.plan_id, "p");
+  EXPECT_EQ(b.request_id, m.request_id);
+  EXPECT_EQ(b.attempt, 3u);
+  EXPECT_EQ(b.worker_id, "agent-hrp2");
+  EXPECT_EQ(b.query.type, QueryType::kType3);
+  ExpectSameStance(b.query.stance, m.query.stance);
+  EXPECT_EQ(b.query.removed, m.query.removed);
+  EXPECT_EQ(b.query.added, m.query.added);
+  ASSERT_EQ(b.query.persistent.size(), 1u);
+  EXPECT_EQ(b.query.persistent[0], m.query.persistent[0]);
+  EXPECT_EQ(b.query.component, m.query.component);
+  ExpectSameConfiguration(b.query.warm_start, m.query.warm_start);
+  ExpectSameConfiguration(b.query.goal, m.query.goal);
+  EXPECT_EQ(b.query.weights.base_orientation, 0.125);
+}
+
+TEST(WireConversion, ResultRoundTrip) {
+  SolveResultMessage m;
+  m.plan_id = "p";
+  m.request_id = 9;
+  m.attempt = 2;
+  m.worker_id = "solver-1";
+  m.incarnation = 0xfedcba9876543210ULL;
+  InverseStanceResult& r = m.result;
+  r.status = InverseStanceStatus::kSolved;
+  r.q = SomeConfiguration();
+  r.geometry = SomeStance();
+  r.force_stance = Stance({SomeStance().contacts()[0]});
+  ContactForce f;
+  f.vertex_forces = {{1, 2, 3}, {4, 5, 6.5}};
+  f.wrench << 1, 2, 3, 4, 5, 6;
+  r.forces = {f};
+  r.added_placement = {0.5, 0.25, -1.0};
+  r.cost = 0.75;
+  r.iterations = 27;
+  r.ipopt_status = 1;
+  r.solve_time_s = 0.08;
+  r.message = "ok";
+  const SolveResultMessage b =
+      RoundTrip<SolveResultMessage, mcsp_wire_SolveResult>(m, &mcsp_wire_SolveResult_desc);
+  EXPECT_EQ(b.incarnation, m.incarnation);
+  EXPECT_EQ(b.attempt, 2u);
+  EXPECT_EQ(b.result.status, InverseStanceStatus::kSolved);
+  ExpectSameConfiguration(b.result.q, r.q);
+  ExpectSameStance(b.result.geometry, r.geometry);
+  ExpectSameStance(b.result.force_stance, r.force_stance);
+  ASSERT_EQ(b.result.forces.size(), 1u);
+  ASSERT_EQ(b.result.forces[0].vertex_forces.size(), 2u);
+  EXPECT_EQ(b.result.forces[0].vertex_forces[1], Vector3(4, 5, 6.5));
+  EXPECT_EQ(b.result.forces[0].wrench, f.wrench);
+  EXPECT_EQ(b.result.added_placement.theta, -1.0);
+  EXPECT_EQ(b.result.cost, 0.75);
+  EXPECT_EQ(b.result.iterations, 27);
+  EXPECT_EQ(b.result.message, "ok");
+}
+
+TEST(WireConversion, StatusProgressAndPlanRoundTrip) {
+  WorkerStatusMessage s{"agent-a", WorkerRole::kAgent, "a", 1, 1, 42, "host", 123, 7};
+  const WorkerStatusMessage s2 =
+      RoundTrip<WorkerStatusMessage, mcsp_wire_WorkerStatus>(s, &mcsp_wire_WorkerStatus_desc);
+  EXPECT_EQ(s2.role, WorkerRole::kAgent);
+  EXPECT_EQ(s2.robot, "a");
+  EXPECT_EQ(s2.incarnation, 42u);
+  EXPECT_EQ(s2.pid, 123);
+  EXPECT_EQ(s2.solved, 7u);
+
+  PlanProgressMessage p{"p", 3, 10, 4, 0.5, 20, 1.25};
+  const PlanProgressMessage p2 =
+      RoundTrip<PlanProgressMessage, mcsp_wire_PlanProgress>(p, &mcsp_wire_PlanProgress_desc);
+  EXPECT_EQ(p2.tree_size, 10);
+  EXPECT_EQ(p2.elapsed_s, 1.25);
+
+  PlanMessage pm;
+  pm.plan_id = "p";
+  pm.plan.status = PlanStatus::kSolved;
+  pm.plan.planner = "continuous";
+  PlanStep step;
+  step.change = "add x";
+  step.stance = SomeStance();
+  step.q = SomeConfiguration();
+  pm.plan.steps = {step, step};
+  pm.plan.stats.tree_size = 12;
+  const PlanMessage pm2 = RoundTrip<PlanMessage, mcsp_wire_Plan>(pm, &mcsp_wire_Plan_desc);
+  EXPECT_EQ(pm2.plan.status, PlanStatus::kSolved);
+  ASSERT_EQ(pm2.plan.steps.size(), 2u);
+  EXPECT_EQ(pm2.plan.steps[1].change, "add x");
+  ExpectSameStance(pm2.plan.steps[1].stance, step.stance);
+  ExpectSameConfiguration(pm2.plan.steps[1].q, step.q);
+  EXPECT_EQ(pm2.plan.stats.tree_size, 12);
+}
+
+TEST(WireConversion, MalformedSamplesAreRefusedWithAReason) {
+  SolveRequestMessage m;
+  m.plan_id = "p";
+  m.query.stance = SomeStance();
+  m.query.warm_start = SomeConfiguration();
+  {
+    WireSample<mcsp_wire_SolveRequest> w(&mcsp_wire_SolveRequest_desc);
+    ToWire(m, w.get());
+    w.get()->query_type = 9;
+    EXPECT_THROW(FromWire(*w), WireError);
+  }
+  {
+    m.query.warm_start[1][0] = std::numeric_limits<double>::quiet_NaN();
+    WireSample<mcsp_wire_SolveRequest> w(&mcsp_wire_SolveRequest_desc);
+    ToWire(m, w.get());
+    try {
+      FromWire(*w);
+      FAIL() << "NaN accepted";
+    } catch (const WireError& e) {
+      EXPECT_NE(std::string(e.what()).find("warm_start"), std::string::npos) << e.what();
+    }
+  }
+  {
+    SolveResultMessage r;
+    r.result.status = InverseStanceStatus::kSolved;
+    ContactForce f;
+    f.vertex_forces = {{1, 2, 3}};
+    r.result.forces = {f};
+    WireSample<mcsp_wire_SolveResult> w(&mcsp_wire_SolveResult_desc);
+    ToWire(r, w.get());
+    w.get()->forces._buffer[0].vertex_forces._length = 2;  // not a list of 3-vectors
+    EXPECT_THROW(FromWire(*w), WireError);
+    w.get()->forces._buffer[0].vertex_forces._length = 3;
+    w.get()->status = 200;
+    EXPECT_THROW(FromWire(*w), WireError);
+  }
+  {
+    // The same surface pair twice is not a stance.
+    SolveRequestMessage d = m;
+    d.query.warm_start = SomeConfiguration();
+    WireSample<mcsp_wire_SolveRequest> w(&mcsp_wire_SolveRequest_desc);
+    ToWire(d, w.get());
+    w.get()->stance._buffer[1].pair = w.get()->stance._buffer[0].pair;
+    EXPECT_THROW(FromWire(*w), WireError);
+  }
+}
+
+TEST(MessageChecks, SizesAndIndicesAgainstTheSystem) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt").scenario;
+  const RobotSystem& system = sc.system;
+  InverseStanceQuery q;
+  q.type = QueryType::kType1;
+  q.stance = sc.start_stance;
+  q.component = {1};
+  q.warm_start = sc.start_configuration;
+  EXPECT_EQ(CheckQueryShape(system, q), "");
+  InverseStanceQuery bad = q;
+  bad.warm_start.pop_back();
+  EXPECT_NE(CheckQueryShape(system, bad).find("warm_start"), std::string::npos);
+  bad = q;
+  bad.warm_start.back().conservativeResize(3);
+  EXPECT_NE(CheckQueryShape(system, bad).find("coordinates"), std::string::npos);
+  bad = q;
+  bad.component = {99};
+  EXPECT_NE(CheckQueryShape(system, bad), "");
+  bad = q;
+  bad.stance = Stance(std::vector<Contact>{Contact{{1, 999, 0, 0}, {}}});
+  EXPECT_NE(CheckQueryShape(system, bad).find("surface index"), std::string::npos);
+
+  InverseStanceResult r;
+  r.status = InverseStanceStatus::kSolved;
+  r.q = sc.start_configuration;
+  r.geometry = q.stance;
+  r.force_stance = q.stance;
+  r.forces.resize(q.stance.size());
+  EXPECT_EQ(CheckResultShape(system, q, r), "");
+  r.forces.pop_back();
+  EXPECT_NE(CheckResultShape(system, q, r).find("forces"), std::string::npos);
+  r.status = InverseStanceStatus::kInfeasible;
+  EXPECT_EQ(CheckResultShape(system, q, r), "") << "a failure carries nothing to check";
+}
+
+}  // namespace
+}  // namespace mcsp::transport
