@@ -7,3 +7,9 @@ mcsp_add_test(fleet_test SOURCES fleet_test.cc fleet_harness.cc
               DEPS mcsp::planner mcsp::io mcsp::transport)
 target_include_directories(fleet_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(fleet_test mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver)
+
+# Two hosts in network namespaces (root only; skipped elsewhere with exit code 77).
+add_test(NAME fleet_netns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_fleet_test.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(fleet_netns PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
