@@ -169,6 +169,38 @@ struct BestFirstStancePlanner::Impl {
     q.persistent = sc.persistent;
     return q;
   }
+  // One query per removable contact (type 2) and per candidate surface pair not in contact
+  // (type 3), after screening. stats and changed may be null (a look-ahead for the evaluator).
+  std::vector<InverseStanceQuery> ExpansionQueries(const StanceTreeNode& node,
+                                                   PlanStatistics* stats,
+                                                   std::vector<SurfacePair>* changed) const {
+    std::vector<InverseStanceQuery> queries;
+    for (const SurfacePair& c : adjacency.RemovableContacts(node.step.stance)) {
+      if (!Supported(node.step.stance.Without(c))) {
+        if (stats) ++stats->screened;
+        continue;
+      }
+      InverseStanceQuery q = BaseQuery(node);
+      q.type = QueryType::kType2;
+      q.removed = c;
+      q.component = ComponentFor(node.step.stance, c);
+      queries.push_back(q);
+      if (changed) changed->push_back(c);
+    }
+    for (const SurfacePair& p : adjacency.AdditionClasses(node.step.stance)) {
+      if (!Reachable(p, node.step.q) || !PlanesAgree(p, node.step.stance, node.step.q)) {
+        if (stats) ++stats->screened;
+        continue;
+      }
+      InverseStanceQuery q = BaseQuery(node);
+      q.type = QueryType::kType3;
+      q.added = p;
+      q.component = ComponentFor(node.step.stance.With(Contact{p, {}}), p);
+      queries.push_back(q);
+      if (changed) changed->push_back(p);
+    }
+    return queries;
+  }
 };
 
 BestFirstStancePlanner::BestFirstStancePlanner(const Scenario& scenario, Evaluator* evaluator,
@@ -212,33 +244,20 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     ++stats.expansions;
     const StanceTreeNode node = im.tree.node(id);
 
-    std::vector<InverseStanceQuery> queries;
     std::vector<SurfacePair> changed;
-    for (const SurfacePair& c : im.adjacency.RemovableContacts(node.step.stance)) {
-      if (!im.Supported(node.step.stance.Without(c))) {
-        ++stats.screened;
-        continue;
-      }
-      InverseStanceQuery q = im.BaseQuery(node);
-      q.type = QueryType::kType2;
-      q.removed = c;
-      q.component = im.ComponentFor(node.step.stance, c);
-      queries.push_back(q);
-      changed.push_back(c);
-    }
-    for (const SurfacePair& p : im.adjacency.AdditionClasses(node.step.stance)) {
-      if (!im.Reachable(p, node.step.q) || !im.PlanesAgree(p, node.step.stance, node.step.q)) {
-        ++stats.screened;
-        continue;
-      }
-      InverseStanceQuery q = im.BaseQuery(node);
-      q.type = QueryType::kType3;
-      q.added = p;
-      q.component = im.ComponentFor(node.step.stance.With(Contact{p, {}}), p);
-      queries.push_back(q);
-      changed.push_back(p);
-    }
-    const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries);
+    const std::vector<InverseStanceQuery> queries = im.ExpansionQueries(node, &stats, &changed);
+    // The stances these queries may produce are expanded the same way: an evaluator with idle
+    // workers can start on them before this expansion is merged.
+    EvaluationHints hints;
+    hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
+      StanceTreeNode child;
+      child.step.stance = queries[i].type == QueryType::kType2
+                              ? node.step.stance.Without(queries[i].removed)
+                              : r.geometry;
+      child.step.q = r.q;
+      return im.ExpansionQueries(child, nullptr, nullptr);
+    };
+    const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries, hints);
     for (size_t i = 0; i < results.size() && reached < 0; ++i) {
       const InverseStanceResult& r = results[i];
       (queries[i].type == QueryType::kType2 ? stats.solves_type2 : stats.solves_type3)++;

@@ -1,9 +1,11 @@
 #include "coordinator/dds_evaluator.h"
 
 #include <chrono>
+#include <deque>
 #include <map>
 #include <set>
 
+#include "coordinator/query_fingerprint.h"
 #include "transport/message_checks.h"
 
 namespace mcsp {
@@ -24,15 +26,19 @@ struct WorkerEntry {
   std::set<uint64_t> requests;  // ours, assigned and unanswered
 };
 
-struct PendingRequest {
-  size_t index = 0;  // into the queries of this batch
-  uint64_t request_id = 0;
+// One solve request, from creation until its answer leaves the cache.
+struct Request {
+  uint64_t id = 0;
+  InverseStanceQuery query;
+  std::string fingerprint;
+  long batch_index = -1;  // its place in the expansion being evaluated; -1: look-ahead only
   uint32_t attempt = 0;
   std::string worker;               // current assignment; empty when unassigned
   std::set<PeerKey> sent_to;        // every participant it went to: any may answer
   std::set<std::string> timed_out;  // workers that let it pass its deadline
   Clock::time_point deadline;
   bool done = false;
+  InverseStanceResult result;
 };
 
 }  // namespace
@@ -46,10 +52,12 @@ struct DdsEvaluator::Impl {
   std::set<std::string> foreign_plans;  // plan ids of results not ours, logged once
   uint64_t next_request_id = 1;
 
-  // The batch being evaluated.
-  const std::vector<InverseStanceQuery>* queries = nullptr;
-  std::vector<PendingRequest> pending;
-  std::map<uint64_t, size_t> by_id;
+  std::map<uint64_t, Request> requests;  // by id: outstanding, and answered ones kept as cache
+  std::map<std::string, uint64_t> by_fingerprint;
+  std::deque<uint64_t> answered;  // ids of answered requests, oldest first
+
+  // The expansion being evaluated.
+  const EvaluationHints* hints = nullptr;
   std::vector<InverseStanceResult> results;
   size_t remaining = 0;
 
@@ -60,21 +68,19 @@ struct DdsEvaluator::Impl {
 
   void Log(const std::string& s) { options.log(s); }
 
-  void Unassign(PendingRequest& r) {
+  void Unassign(Request& r) {
     auto w = workers.find(r.worker);
-    if (w != workers.end()) w->second.requests.erase(r.request_id);
+    if (w != workers.end()) w->second.requests.erase(r.id);
     r.worker.clear();
   }
 
   void Requeue(WorkerEntry& w, const std::string& why) {
     for (uint64_t id : std::set<uint64_t>(w.requests)) {
-      auto it = by_id.find(id);
-      if (it == by_id.end()) continue;
-      PendingRequest& r = pending[it->second];
-      if (r.done) continue;
+      auto it = requests.find(id);
+      if (it == requests.end() || it->second.done) continue;
       Log("request " + std::to_string(id) + " moves off " + w.status.worker_id + ": " + why);
       ++stats.reassigned;
-      Unassign(r);
+      Unassign(it->second);
     }
     w.requests.clear();
   }
@@ -107,65 +113,92 @@ struct DdsEvaluator::Impl {
     }
   }
 
+  // Look-ahead: the follow-ups of an answer to the expansion, solved by idle workers.
+  void Speculate(size_t index, const InverseStanceResult& result) {
+    if (options.max_speculative <= 0 || !hints || !hints->follow_up || !result.solved()) return;
+    for (InverseStanceQuery& q : hints->follow_up(index, result)) {
+      int outstanding = 0;
+      for (const auto& [id, r] : requests) outstanding += !r.done && r.batch_index < 0 ? 1 : 0;
+      if (outstanding >= options.max_speculative) return;
+      std::string fp = QueryFingerprint(q);
+      if (by_fingerprint.count(fp) > 0) continue;
+      Request r;
+      r.id = next_request_id++;
+      r.query = std::move(q);
+      r.fingerprint = fp;
+      by_fingerprint[fp] = r.id;
+      requests.emplace(r.id, std::move(r));
+    }
+  }
+
+  void Answered(Request& r, const InverseStanceResult& result) {
+    r.done = true;
+    r.result = result;
+    Unassign(r);
+    participant->DisposeRequest(options.plan_id, r.id);
+    answered.push_back(r.id);
+    if (r.batch_index >= 0) {
+      results[static_cast<size_t>(r.batch_index)] = result;
+      --remaining;
+      Speculate(static_cast<size_t>(r.batch_index), result);
+    }
+  }
+
   void ReadResults() {
-    for (auto& r : participant->TakeResults()) {
-      if (r.state != InstanceState::kAlive || !r.valid_data) continue;
-      const transport::SolveResultMessage& m = r.value;
+    for (auto& rec : participant->TakeResults()) {
+      if (rec.state != InstanceState::kAlive || !rec.valid_data) continue;
+      const transport::SolveResultMessage& m = rec.value;
       if (m.plan_id != options.plan_id) {
         if (foreign_plans.insert(m.plan_id).second)
           Log("ignoring results of plan '" + m.plan_id + "': not this plan");
         continue;
       }
-      auto it = by_id.find(m.request_id);
-      if (it == by_id.end()) {
+      auto it = requests.find(m.request_id);
+      if (it == requests.end()) {
         if (m.request_id >= next_request_id) {
           ++stats.rejected;
           Log("rejected a result for request " + std::to_string(m.request_id) +
               ", never sent (from worker '" + m.worker_id + "')");
         }
-        continue;  // else: a late answer to an earlier batch
+        continue;  // else: a late answer to a request long forgotten
       }
-      PendingRequest& p = pending[it->second];
-      if (p.sent_to.count(r.publisher) == 0) {
+      Request& r = it->second;
+      if (r.sent_to.count(rec.publisher) == 0) {
         ++stats.rejected;
         Log("rejected a result for request " + std::to_string(m.request_id) +
             " from a participant it was not sent to (claims worker '" + m.worker_id + "')");
         continue;
       }
-      const InverseStanceQuery& q = (*queries)[p.index];
-      const std::string bad = transport::CheckResultShape(system, q, m.result);
+      const std::string bad = transport::CheckResultShape(system, r.query, m.result);
       if (!bad.empty()) {
         ++stats.rejected;
         Log("rejected the result of request " + std::to_string(m.request_id) + " from " +
             m.worker_id + ": " + bad);
         continue;
       }
-      if (p.done) {
+      if (r.done) {
         ++stats.duplicates;
         continue;
       }
-      results[p.index] = m.result;
-      p.done = true;
-      --remaining;
-      Unassign(p);
+      Answered(r, m.result);
     }
   }
 
   void CheckDeadlines() {
     const Clock::time_point now = Clock::now();
-    for (PendingRequest& p : pending) {
-      if (p.done || p.worker.empty() || now < p.deadline) continue;
-      Log("request " + std::to_string(p.request_id) + " unanswered by " + p.worker + " after " +
+    for (auto& [id, r] : requests) {
+      if (r.done || r.worker.empty() || now < r.deadline) continue;
+      Log("request " + std::to_string(id) + " unanswered by " + r.worker + " after " +
           std::to_string(options.request_timeout_s) + " s: reassigning");
       ++stats.reassigned;
-      p.timed_out.insert(p.worker);
-      Unassign(p);
+      r.timed_out.insert(r.worker);
+      Unassign(r);
     }
   }
 
   // The worker a request should go to now, or null if every able worker is full.
-  WorkerEntry* Choose(const PendingRequest& p) {
-    const InverseStanceQuery& q = (*queries)[p.index];
+  WorkerEntry* Choose(const Request& r) {
+    const InverseStanceQuery& q = r.query;
     const std::string own_robot =
         q.component.size() == 1 ? system.robot(q.component[0]).name() : std::string();
     WorkerEntry* best = nullptr;
@@ -179,7 +212,7 @@ struct DdsEvaluator::Impl {
       } else {
         rank = w.status.role == WorkerRole::kSolver ? 0 : 2;
       }
-      if (p.timed_out.count(id) > 0) rank += 4;  // only if nothing else is free
+      if (r.timed_out.count(id) > 0) rank += 4;  // only if nothing else is free
       rank = rank * 1000 + static_cast<int>(w.requests.size());
       if (rank < best_rank) {  // ties: the first id in order
         best_rank = rank;
@@ -189,23 +222,41 @@ struct DdsEvaluator::Impl {
     return best;
   }
 
+  void Send(Request& r, WorkerEntry& w) {
+    transport::SolveRequestMessage m;
+    m.plan_id = options.plan_id;
+    m.request_id = r.id;
+    m.attempt = ++r.attempt;
+    m.worker_id = w.status.worker_id;
+    m.query = r.query;
+    participant->Write(m);
+    r.worker = w.status.worker_id;
+    r.sent_to.insert(w.key);
+    r.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(options.request_timeout_s));
+    w.requests.insert(r.id);
+    if (r.batch_index < 0 && r.attempt == 1) ++stats.speculative;
+  }
+
+  // The expansion's own requests first, in candidate order; then look-ahead, oldest first.
   void Assign() {
-    for (PendingRequest& p : pending) {
-      if (p.done || !p.worker.empty()) continue;
-      WorkerEntry* w = Choose(p);
-      if (!w) continue;
-      transport::SolveRequestMessage m;
-      m.plan_id = options.plan_id;
-      m.request_id = p.request_id;
-      m.attempt = ++p.attempt;
-      m.worker_id = w->status.worker_id;
-      m.query = (*queries)[p.index];
-      participant->Write(m);
-      p.worker = w->status.worker_id;
-      p.sent_to.insert(w->key);
-      p.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(options.request_timeout_s));
-      w->requests.insert(p.request_id);
+    for (bool own : {true, false}) {
+      for (auto& [id, r] : requests) {
+        if (r.done || !r.worker.empty() || (r.batch_index >= 0) != own) continue;
+        WorkerEntry* w = Choose(r);
+        if (w) Send(r, *w);
+      }
+    }
+  }
+
+  // Answers beyond the cache's size are forgotten, oldest first.
+  void TrimCache() {
+    while (answered.size() > options.cache_entries) {
+      auto it = requests.find(answered.front());
+      answered.pop_front();
+      if (it == requests.end()) continue;
+      by_fingerprint.erase(it->second.fingerprint);
+      requests.erase(it);
     }
   }
 };
@@ -233,19 +284,47 @@ bool DdsEvaluator::WaitForWorkers(int count, double timeout_s) {
 }
 
 std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
-    const std::vector<InverseStanceQuery>& queries) {
+    const std::vector<InverseStanceQuery>& queries, const EvaluationHints& hints) {
   Impl& m = *impl_;
-  m.queries = &queries;
-  m.pending.assign(queries.size(), PendingRequest{});
-  m.by_id.clear();
+  m.hints = &hints;
   m.results.assign(queries.size(), InverseStanceResult{});
   m.remaining = queries.size();
-  for (size_t i = 0; i < queries.size(); ++i) {
-    m.pending[i].index = i;
-    m.pending[i].request_id = m.next_request_id++;
-    m.by_id[m.pending[i].request_id] = i;
-  }
   m.stats.requests += static_cast<int>(queries.size());
+  std::vector<size_t> known;  // queries answered ahead of time
+  for (size_t i = 0; i < queries.size(); ++i) {
+    std::string fp = QueryFingerprint(queries[i]);
+    auto f = m.by_fingerprint.find(fp);
+    if (f != m.by_fingerprint.end()) {
+      Request& r = m.requests.at(f->second);
+      ++m.stats.speculative_hits;
+      if (r.done) {
+        m.results[i] = r.result;
+        --m.remaining;
+        known.push_back(i);
+      } else {
+        r.batch_index = static_cast<long>(i);  // already under way: wait for it
+      }
+      continue;
+    }
+    Request r;
+    r.id = m.next_request_id++;
+    r.query = queries[i];
+    r.fingerprint = std::move(fp);
+    r.batch_index = static_cast<long>(i);
+    m.by_fingerprint[r.fingerprint] = r.id;
+    m.requests.emplace(r.id, std::move(r));
+  }
+  // Look-ahead not yet started belongs to guesses this expansion has overtaken.
+  for (auto it = m.requests.begin(); it != m.requests.end();) {
+    const Request& r = it->second;
+    if (!r.done && r.batch_index < 0 && r.worker.empty()) {
+      m.by_fingerprint.erase(r.fingerprint);
+      it = m.requests.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (size_t i : known) m.Speculate(i, m.results[i]);
   Clock::time_point no_worker_since = Clock::now();
   while (m.remaining > 0) {
     if (m.options.stop && m.options.stop()) throw EvaluationInterrupted("interrupted");
@@ -262,12 +341,12 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
     }
     m.participant->Wait(0.1);
   }
-  // Every answer is in: end the requests' instances, so workers drop any queued duplicate and
-  // DDS caches stay bounded.
-  for (const PendingRequest& p : m.pending)
-    m.participant->DisposeRequest(m.options.plan_id, p.request_id);
-  for (auto& [id, w] : m.workers) w.requests.clear();
-  m.queries = nullptr;
+  // This expansion's requests are answered; they stay as cache entries only.
+  for (auto& [id, r] : m.requests) r.batch_index = -1;
+  m.TrimCache();
+  m.hints = nullptr;
+  // Idle workers start on the look-ahead while the planner merges.
+  m.Assign();
   return std::move(m.results);
 }
 

@@ -5,6 +5,11 @@
 // reassigned when its worker's lease is lost, when the worker restarts (a new incarnation), or
 // when it is not answered within the request timeout. The first valid result per request id
 // wins; results are returned in query order, so the search is the same as in-process.
+// Workers left idle by a small expansion solve ahead: the follow-up queries of each result as
+// it arrives (EvaluationHints), at lower priority than the expansion's own. Their answers are
+// kept by query fingerprint; when the planner asks one of them, it is answered from there, or
+// waits for the solve already under way. The plan does not change: a result depends on its
+// query alone.
 // A result is valid when it comes from the participant the request was assigned to (by its DDS
 // identity, not by what the sample says), answers a request of this plan, and fits the robot
 // system (transport/message_checks.h); anything else is logged and dropped.
@@ -25,6 +30,8 @@ struct DdsEvaluatorOptions {
   double worker_wait_s = 30.0;      // how long to wait for any worker before giving up
   std::function<bool()> stop;       // polled; true aborts with EvaluationInterrupted
   std::function<void(const std::string&)> log;
+  int max_speculative = 8;     // look-ahead solves outstanding at once; 0 turns look-ahead off
+  size_t cache_entries = 512;  // answers kept for queries asked again or solved ahead
 };
 
 class EvaluationInterrupted : public std::runtime_error {
@@ -35,8 +42,10 @@ class EvaluationInterrupted : public std::runtime_error {
 struct DdsEvaluatorStats {
   int requests = 0;
   int reassigned = 0;
-  int rejected = 0;    // results dropped as invalid
-  int duplicates = 0;  // valid results for a request already answered
+  int rejected = 0;          // results dropped as invalid
+  int duplicates = 0;        // valid results for a request already answered
+  int speculative = 0;       // look-ahead requests sent
+  int speculative_hits = 0;  // queries answered by (or waiting on) a look-ahead solve
 };
 
 class DdsEvaluator : public Evaluator {
@@ -44,8 +53,9 @@ class DdsEvaluator : public Evaluator {
   DdsEvaluator(transport::FleetParticipant* participant, const RobotSystem& system,
                DdsEvaluatorOptions options);
   ~DdsEvaluator() override;
-  std::vector<InverseStanceResult> Evaluate(
-      const std::vector<InverseStanceQuery>& queries) override;
+  using Evaluator::Evaluate;
+  std::vector<InverseStanceResult> Evaluate(const std::vector<InverseStanceQuery>& queries,
+                                            const EvaluationHints& hints) override;
   // Waits until at least `count` workers are known and matched, or the timeout; returns
   // whether they are.
   bool WaitForWorkers(int count, double timeout_s);

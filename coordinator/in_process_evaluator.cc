@@ -6,7 +6,7 @@ InProcessEvaluator::InProcessEvaluator(const RobotSystem& system, const SolverOp
     : solver_(system, options) {}
 
 std::vector<InverseStanceResult> InProcessEvaluator::Evaluate(
-    const std::vector<InverseStanceQuery>& queries) {
+    const std::vector<InverseStanceQuery>& queries, const EvaluationHints&) {
   std::vector<InverseStanceResult> out;
   out.reserve(queries.size());
   for (const InverseStanceQuery& q : queries) out.push_back(solver_.Solve(q));

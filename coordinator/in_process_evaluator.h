@@ -10,8 +10,10 @@ namespace mcsp {
 class InProcessEvaluator : public Evaluator {
  public:
   InProcessEvaluator(const RobotSystem& system, const SolverOptions& options);
-  std::vector<InverseStanceResult> Evaluate(
-      const std::vector<InverseStanceQuery>& queries) override;
+  using Evaluator::Evaluate;
+  // Solves every query in order; hints are ignored (one process has no idle workers).
+  std::vector<InverseStanceResult> Evaluate(const std::vector<InverseStanceQuery>& queries,
+                                            const EvaluationHints& hints) override;
 
  private:
   InverseStanceSolver solver_;

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     eo.worker_wait_s = args.worker_wait;
     eo.stop = [stop] { return stop->load(); };
     eo.log = log;
+    eo.max_speculative = args.look_ahead;
     mcsp::DdsEvaluator evaluator(&participant, sc.system, eo);
     if (!evaluator.WaitForWorkers(args.expect_workers, args.worker_wait)) {
       log("fewer than " + std::to_string(args.expect_workers) + " workers joined within " +
@@ -85,7 +86,8 @@ int main(int argc, char** argv) {
     const mcsp::DdsEvaluatorStats& st = evaluator.stats();
     log("requests " + std::to_string(st.requests) + ", reassigned " +
         std::to_string(st.reassigned) + ", rejected " + std::to_string(st.rejected) +
-        ", duplicates " + std::to_string(st.duplicates));
+        ", duplicates " + std::to_string(st.duplicates) + ", look-ahead " +
+        std::to_string(st.speculative) + " (" + std::to_string(st.speculative_hits) + " used)");
     participant.DisposeScenario(plan_id);
     participant.Flush(1.0);
     return rc;

@@ -48,7 +48,8 @@ void PrintPlanUsage(std::ostream& os, PlanCommand command) {
           "recorder\n"
           "  --domain D     DDS domain id (default 0)\n"
           "  --profile URI  CYCLONEDDS_URI for the fleet (default deploy/cyclonedds/loopback.xml)\n"
-          "  --verbose-workers   a log line per solve from every worker\n";
+          "  --verbose-workers   a log line per solve from every worker\n"
+          "  --look-ahead N      idle workers solve up to N follow-up queries ahead (default 8)\n";
   } else {
     os << "usage: mcsp-coordinator SCENARIO [--out PLAN.pb|PLAN.pbtxt] [--json PLAN.json]\n"
           "                 [--domain D] [--tag T] [--plan-id ID] [--expect-workers N]\n"
@@ -60,7 +61,9 @@ void PrintPlanUsage(std::ostream& os, PlanCommand command) {
           "  --plan-id ID          the plan's id on the wire (default <host>-<pid>-<time>)\n"
           "  --expect-workers N    start searching once N workers are ready (default 1)\n"
           "  --request-timeout S   reassign a request not answered in S s (default 60)\n"
-          "  --worker-wait S       give up when no worker is there for S s (default 30)\n";
+          "  --worker-wait S       give up when no worker is there for S s (default 30)\n"
+          "  --look-ahead N        idle workers solve up to N follow-up queries ahead (default 8,\n"
+          "                        0: none); the plan is the same either way\n";
   }
   os << "  --planner P    continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)\n"
         "  --out FILE     write the plan, binary (.pb) or text (.pbtxt)\n"
@@ -113,6 +116,8 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
       a->plan_id = value();
     } else if (!plan && s == "--expect-workers") {
       a->expect_workers = Count(me + "--expect-workers", value(), 0, 1000);
+    } else if (s == "--look-ahead") {
+      a->look_ahead = Count(me + "--look-ahead", value(), 0, 1000);
     } else if (s == "--request-timeout") {
       a->request_timeout = PositiveSeconds(me + "--request-timeout", value());
     } else if (s == "--worker-wait") {

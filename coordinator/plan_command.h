@@ -30,6 +30,7 @@ struct PlanCommandArgs {
   double request_timeout = 60.0;
   double worker_wait = 30.0;
   int expect_workers = 1;  // the coordinator starts when this many workers are matched
+  int look_ahead = 8;      // look-ahead solves outstanding at once (0: none)
   bool verbose_workers = false;
 };
 

@@ -7,3 +7,5 @@ add_test(NAME mcsp_plan_cli
 add_test(NAME mcsp_validate_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli_test.sh $<TARGET_FILE:mcsp-plan>
                  $<TARGET_FILE:mcsp-validate> ${PROJECT_SOURCE_DIR})
+
+mcsp_add_test(query_fingerprint_test SOURCES query_fingerprint_test.cc DEPS mcsp_plan_command)

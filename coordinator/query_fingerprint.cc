@@ -1,0 +1,52 @@
+#include "coordinator/query_fingerprint.h"
+
+#include <cstring>
+
+namespace mcsp {
+namespace {
+
+template <class T>
+void Put(std::string* out, const T& v) {
+  char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  out->append(b, sizeof(T));
+}
+
+void PutPair(std::string* out, const SurfacePair& p) {
+  for (int v : {p.r1, p.s1, p.r2, p.s2}) Put(out, v);
+}
+
+void PutConfiguration(std::string* out, const SystemConfiguration& q) {
+  Put(out, q.size());
+  for (const Eigen::VectorXd& v : q) {
+    Put(out, v.size());
+    out->append(reinterpret_cast<const char*>(v.data()),
+                static_cast<size_t>(v.size()) * sizeof(double));
+  }
+}
+
+}  // namespace
+
+std::string QueryFingerprint(const InverseStanceQuery& q) {
+  std::string out;
+  Put(&out, static_cast<int>(q.type));
+  Put(&out, q.stance.size());
+  for (const Contact& c : q.stance.contacts()) {
+    PutPair(&out, c.pair);
+    for (double v : {c.placement.x, c.placement.y, c.placement.theta}) Put(&out, v);
+  }
+  PutPair(&out, q.removed);
+  PutPair(&out, q.added);
+  Put(&out, q.persistent.size());
+  for (const SurfacePair& p : q.persistent) PutPair(&out, p);
+  Put(&out, q.component.size());
+  for (int r : q.component) Put(&out, r);
+  PutConfiguration(&out, q.warm_start);
+  PutConfiguration(&out, q.goal);
+  for (double v : {q.weights.joint, q.weights.base_position, q.weights.base_orientation,
+                   q.weights.surface_position})
+    Put(&out, v);
+  return out;
+}
+
+}  // namespace mcsp
