@@ -12,7 +12,7 @@ namespace {
 InverseStanceQuery SomeQuery() {
   InverseStanceQuery q;
   q.type = QueryType::kType3;
-  q.stance = Stance({{{1, 2, 0, 0}, {0.1, 0.2, 0.3}}});
+  q.stance = Stance(std::vector<Contact>{Contact{{1, 2, 0, 0}, {0.1, 0.2, 0.3}}});
   q.added = {1, 3, 0, 0};
   q.component = {1};
   Eigen::VectorXd a(3);
@@ -34,7 +34,7 @@ TEST(QueryFingerprint, EqualQueriesAgreeAndAnyDifferenceShows) {
   d.added = {1, 4, 0, 0};
   EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
   d = q;
-  d.stance = Stance({{{1, 2, 0, 0}, {0.1, 0.2, -0.3}}});
+  d.stance = Stance(std::vector<Contact>{Contact{{1, 2, 0, 0}, {0.1, 0.2, -0.3}}});
   EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
   d = q;
   d.weights.joint = 2.0;
