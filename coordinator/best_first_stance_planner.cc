@@ -58,24 +58,6 @@ double DistanceToPolygon(const RobotSystem& system, int surface, const SystemCon
 
 }  // namespace
 
-const char* ToString(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::kSolved:
-      return "solved";
-    case PlanStatus::kTimeLimit:
-      return "time limit";
-    case PlanStatus::kExpansionLimit:
-      return "expansion limit";
-    case PlanStatus::kExhausted:
-      return "exhausted";
-    case PlanStatus::kStartInfeasible:
-      return "start infeasible";
-    case PlanStatus::kInvalid:
-      return "invalid";
-  }
-  return "?";
-}
-
 struct BestFirstStancePlanner::Impl {
   const Scenario& sc;
   Evaluator* evaluator;

@@ -9,6 +9,7 @@ add_library(mcsp_core STATIC
   contact_patch.cc
   curved_surface.cc
   kinematics.cc
+  plan.cc
   robot_kind.cc
   robot_model.cc
   robot_system.cc
