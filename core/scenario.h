@@ -51,10 +51,19 @@ struct PlannerOptions {
   CostWeights weights;
 };
 
+// Where a robot's model came from. The viewer draws robots from the URDF itself, so plan JSON
+// carries the text and a plan file can be viewed without the scenario's folder.
+struct RobotSource {
+  std::string urdf;       // path as written in the scenario (relative to its folder)
+  std::string urdf_text;  // the URDF text the model was built from
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;  // the scenario file it came from
   RobotSystem system{{}, {}};
+  // Indexed like system.robots(); empty for a scenario built in code without files.
+  std::vector<RobotSource> robot_sources;
   Stance start_stance;
   SystemConfiguration start_configuration;  // a guess for the type 1 query
   std::vector<SurfacePair> persistent;      // contacts that must never be removed

@@ -79,17 +79,35 @@ void FillConfiguration(const RobotSystem& sys, const SystemConfiguration& q,
   }
 }
 
-// World points of a contact's bearer vertices at q.
+// Body poses of every robot at q, computed once per step: contacts, forces and centres of mass
+// of one step all read them.
+std::vector<RobotData> PosesAt(const RobotSystem& sys, const SystemConfiguration& q) {
+  std::vector<RobotData> out;
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    const RobotModel& m = sys.robot(r);
+    out.push_back(m.MakeData());
+    ForwardKinematics(m, q[static_cast<size_t>(r)], &out.back());
+  }
+  return out;
+}
+
+const Isometry3& BodyPose(const RobotSystem& sys, const std::vector<RobotData>& poses, int s) {
+  const Surface& surf = sys.surface(s);
+  return poses[static_cast<size_t>(surf.robot)].X_WB[static_cast<size_t>(surf.body)];
+}
+
+// World points of a contact's bearer vertices.
+std::vector<Vector3> VertexPoints(const RobotSystem& sys, const ContactPatch& patch,
+                                  const std::vector<RobotData>& poses) {
+  const Isometry3& X_WB = BodyPose(sys, poses, patch.bearer);
+  std::vector<Vector3> out;
+  for (const Vector3& p : patch.p_bearer) out.push_back(X_WB * p);
+  return out;
+}
+
 std::vector<Vector3> VertexPoints(const RobotSystem& sys, const Contact& c,
                                   const SystemConfiguration& q) {
-  const ContactPatch patch = MakeContactPatch(sys, c);
-  const Surface& s = sys.surface(patch.bearer);
-  const RobotModel& m = sys.robot(s.robot);
-  RobotData d = m.MakeData();
-  ForwardKinematics(m, q[static_cast<size_t>(s.robot)], &d);
-  std::vector<Vector3> out;
-  for (const Vector3& p : patch.p_bearer) out.push_back(d.X_WB[static_cast<size_t>(s.body)] * p);
-  return out;
+  return VertexPoints(sys, MakeContactPatch(sys, c), PosesAt(sys, q));
 }
 
 proto::Plan ToProto(const Scenario& sc, const Plan& plan) {
@@ -143,11 +161,35 @@ class Json {
     s_ << t;
     return *this;
   }
+  // URDF text inlined in the plan has newlines and tabs: JSON wants every control character
+  // escaped. Bytes >= 0x80 (UTF-8) pass through unchanged.
   Json& str(const std::string& t) {
     s_ << '"';
     for (char c : t) {
-      if (c == '"' || c == '\\') s_ << '\\';
-      s_ << c;
+      switch (c) {
+        case '"':
+          s_ << "\\\"";
+          break;
+        case '\\':
+          s_ << "\\\\";
+          break;
+        case '\n':
+          s_ << "\\n";
+          break;
+        case '\r':
+          s_ << "\\r";
+          break;
+        case '\t':
+          s_ << "\\t";
+          break;
+        default:
+          if (static_cast<unsigned char>(c) < 0x20) {
+            static const char* kHex = "0123456789abcdef";
+            s_ << "\\u00" << kHex[(c >> 4) & 0xf] << kHex[c & 0xf];
+          } else {
+            s_ << c;
+          }
+      }
     }
     s_ << '"';
     return *this;
@@ -162,6 +204,14 @@ class Json {
   }
   Json& vec(const Vector3& v) {
     raw("[").num(v.x()).raw(", ").num(v.y()).raw(", ").num(v.z()).raw("]");
+    return *this;
+  }
+  // A pose as {"position": [x, y, z], "quaternion": [x, y, z, w]}, the order of the plan's
+  // free-flyer bases (and of three.js).
+  Json& pose(const Isometry3& X) {
+    const Eigen::Quaterniond q(X.linear());
+    raw("{\"position\": ").vec(X.translation()).raw(", \"quaternion\": [").num(q.x());
+    raw(", ").num(q.y()).raw(", ").num(q.z()).raw(", ").num(q.w()).raw("]}");
     return *this;
   }
 
@@ -293,10 +343,82 @@ Plan ReadPlanFile(const std::string& path, const Scenario& sc) {
   return plan;
 }
 
+namespace {
+
+const char* ContactTypeName(ContactType t) {
+  return t == ContactType::kBilateral ? "bilateral" : "unilateral";
+}
+
+// One contact of a step: the pair by name, the placement, and where its patch lies in world at
+// the step's configuration (the bearer's vertices, where its forces act).
+void ContactJson(const RobotSystem& sys, const Contact& c, const std::vector<RobotData>& poses,
+                 Json* j) {
+  const ContactPatch patch = MakeContactPatch(sys, c);
+  j->raw("{\"robot1\": ").str(sys.robot(c.pair.r1).name());
+  j->raw(", \"surface1\": ").str(sys.surface(c.pair.s1).name);
+  j->raw(", \"robot2\": ").str(sys.robot(c.pair.r2).name());
+  j->raw(", \"surface2\": ").str(sys.surface(c.pair.s2).name);
+  j->raw(", \"x\": ").num(c.placement.x).raw(", \"y\": ").num(c.placement.y);
+  j->raw(", \"theta\": ").num(c.placement.theta);
+  j->raw(", \"type\": ").str(ContactTypeName(patch.type)).raw(", \"friction\": ");
+  j->num(patch.friction).raw(", \"bearer\": ").str(sys.SurfaceName(patch.bearer));
+  j->raw(", \"points\": [");
+  const std::vector<Vector3> pts = VertexPoints(sys, patch, poses);
+  for (size_t v = 0; v < pts.size(); ++v) j->raw(v ? ", " : "").vec(pts[v]);
+  j->raw("]}");
+}
+
+// What the viewer needs to draw the system without the scenario's folder: each robot with its
+// URDF text and where fixed roots sit, and every surface in its body frame.
+void SystemJson(const Scenario& sc, Json* j) {
+  const RobotSystem& sys = sc.system;
+  j->raw(",\n  \"robots\": [");
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    const RobotModel& m = sys.robot(r);
+    j->raw(r ? ",\n    {" : "\n    {").raw("\"name\": ").str(m.name());
+    j->raw(", \"kind\": ").str(std::string(ToString(m.kind())));
+    j->raw(", \"root_body\": ").str(m.body(0).name).raw(", \"mass\": ").num(m.total_mass());
+    if (!HasFreeFlyer(m.kind())) j->raw(", \"base_placement\": ").pose(m.base_placement());
+    const bool has_source = static_cast<size_t>(r) < sc.robot_sources.size();
+    j->raw(", \"urdf\": ");
+    if (has_source) {
+      j->str(sc.robot_sources[static_cast<size_t>(r)].urdf);
+    } else {
+      j->raw("null");
+    }
+    j->raw(",\n     \"urdf_text\": ");
+    if (has_source) {
+      j->str(sc.robot_sources[static_cast<size_t>(r)].urdf_text);
+    } else {
+      j->raw("null");
+    }
+    j->raw("}");
+  }
+  j->raw("\n  ],\n  \"surfaces\": [");
+  for (int k = 0; k < sys.num_surfaces(); ++k) {
+    const Surface& s = sys.surface(k);
+    const RobotModel& m = sys.robot(s.robot);
+    j->raw(k ? ",\n    {" : "\n    {").raw("\"robot\": ").str(m.name());
+    j->raw(", \"name\": ").str(s.name).raw(", \"body\": ").str(m.body(s.body).name);
+    j->raw(", \"type\": ").str(ContactTypeName(s.type)).raw(", \"friction\": ").num(s.friction);
+    if (s.sphere_radius > 0) j->raw(", \"sphere_radius\": ").num(s.sphere_radius);
+    j->raw(", \"frame\": ").pose(s.X_BS).raw(", \"polygon\": [");
+    for (size_t v = 0; v < s.polygon.size(); ++v) {
+      j->raw(v ? ", [" : "[").num(s.polygon[v].x()).raw(", ").num(s.polygon[v].y()).raw("]");
+    }
+    j->raw("]}");
+  }
+  j->raw("\n  ]");
+}
+
+}  // namespace
+
 std::string PlanToJson(const Scenario& sc, const Plan& plan) {
   const RobotSystem& sys = sc.system;
   Json j;
-  j.raw("{\n  \"scenario\": ").str(sc.name).raw(",\n  \"status\": ").str(ToString(plan.status));
+  // version 2 added robots, surfaces, contact patches in world, released contacts and CoMs.
+  j.raw("{\n  \"version\": 2");
+  j.raw(",\n  \"scenario\": ").str(sc.name).raw(",\n  \"status\": ").str(ToString(plan.status));
   j.raw(",\n  \"planner\": ").str(plan.planner);
   if (!plan.message.empty()) j.raw(",\n  \"message\": ").str(plan.message);
   const PlanStatistics& st = plan.stats;
@@ -308,21 +430,29 @@ std::string PlanToJson(const Scenario& sc, const Plan& plan) {
       .num(st.solves_type2);
   j.raw(", \"solves_type3\": ").num(st.solves_type3).raw(", \"screened\": ").num(st.screened);
   j.raw(", \"solve_time_s\": ").num(st.solve_time_s).raw(", \"wall_time_s\": ").num(st.wall_time_s);
-  j.raw("},\n  \"steps\": [");
+  j.raw("}");
+  SystemJson(sc, &j);
+  j.raw(",\n  \"steps\": [");
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     const PlanStep& s = plan.steps[i];
+    const std::vector<RobotData> poses = PosesAt(sys, s.q);
     j.raw(i ? ",\n    {" : "\n    {").raw("\"change\": ").str(s.change).raw(", \"contacts\": [");
     for (size_t k = 0; k < s.stance.size(); ++k) {
-      const Contact& c = s.stance.contacts()[k];
-      j.raw(k ? ", {" : "{").raw("\"robot1\": ").str(sys.robot(c.pair.r1).name());
-      j.raw(", \"surface1\": ").str(sys.surface(c.pair.s1).name);
-      j.raw(", \"robot2\": ").str(sys.robot(c.pair.r2).name());
-      j.raw(", \"surface2\": ").str(sys.surface(c.pair.s2).name);
-      j.raw(", \"x\": ").num(c.placement.x).raw(", \"y\": ").num(c.placement.y);
-      j.raw(", \"theta\": ").num(c.placement.theta).raw("}");
+      j.raw(k ? ", " : "");
+      ContactJson(sys, s.stance.contacts()[k], poses, &j);
+    }
+    // Contacts still closed at the transition configuration but gone from sigma_i: the one a
+    // "remove" step lifts (sigma_{i-1} ∪ sigma_i minus sigma_i).
+    j.raw("],\n     \"released\": [");
+    bool first = true;
+    for (const Contact& c : s.geometry.contacts()) {
+      if (s.stance.Contains(c.pair)) continue;
+      j.raw(first ? "" : ", ");
+      first = false;
+      ContactJson(sys, c, poses, &j);
     }
     j.raw("],\n     \"configuration\": {");
-    bool first = true;
+    first = true;
     for (int r = 0; r < sys.num_robots(); ++r) {
       const RobotModel& m = sys.robot(r);
       if (m.num_joint_dofs() == 0) continue;
@@ -352,22 +482,43 @@ std::string PlanToJson(const Scenario& sc, const Plan& plan) {
           .raw("]}");
       first = false;
     }
+    // Centres of mass in world of every robot with mass: the viewer projects them onto the
+    // support polygon.
+    j.raw("},\n     \"com\": {");
+    first = true;
+    for (int r = 0; r < sys.num_robots(); ++r) {
+      const RobotModel& m = sys.robot(r);
+      if (m.kind() == RobotKind::kEnvironment || !(m.total_mass() > 0)) continue;
+      j.raw(first ? "" : ", ").str(m.name()).raw(": ");
+      j.vec(CenterOfMass(m, poses[static_cast<size_t>(r)]));
+      first = false;
+    }
     j.raw("},\n     \"forces\": [");
     for (size_t k = 0; k < s.force_stance.size(); ++k) {
       const Contact& c = s.force_stance.contacts()[k];
       const ContactForce& f = s.forces[k];
+      const ContactPatch patch = MakeContactPatch(sys, c);
       j.raw(k ? ", {" : "{").raw("\"robot1\": ").str(sys.robot(c.pair.r1).name());
       j.raw(", \"surface1\": ").str(sys.surface(c.pair.s1).name);
       j.raw(", \"robot2\": ").str(sys.robot(c.pair.r2).name());
       j.raw(", \"surface2\": ").str(sys.surface(c.pair.s2).name);
+      // Forces act on the bearer's body; the other body gets the opposite.
+      j.raw(", \"type\": ").str(ContactTypeName(patch.type));
+      j.raw(", \"bearer\": ").str(sys.SurfaceName(patch.bearer));
       if (f.vertex_forces.empty()) {
         j.raw(", \"wrench\": {\"force\": ")
             .vec(f.wrench.head<3>())
             .raw(", \"torque\": ")
             .vec(f.wrench.tail<3>())
+            .raw(", \"origin\": ")
+            .vec(BodyPose(sys, poses, patch.bearer) * patch.origin_bearer)
             .raw("}");
       } else {
-        const std::vector<Vector3> pts = VertexPoints(sys, c, s.q);
+        const std::vector<Vector3> pts = VertexPoints(sys, patch, poses);
+        MCSP_THROW_UNLESS(pts.size() == f.vertex_forces.size(),
+                          "plan JSON: step " + std::to_string(i) + ": " +
+                              std::to_string(f.vertex_forces.size()) + " vertex forces for " +
+                              std::to_string(pts.size()) + " patch vertices");
         j.raw(", \"points\": [");
         for (size_t v = 0; v < pts.size(); ++v) {
           j.raw(v ? ", {" : "{")

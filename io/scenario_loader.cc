@@ -143,6 +143,7 @@ class Builder {
     BuildRobots();
     BuildSurfaces();
     out.scenario.system = RobotSystem(std::move(robots_), std::move(surfaces_));
+    out.scenario.robot_sources = std::move(sources_);
     for (size_t i = 0; i < self_contact_.size(); ++i) {
       if (self_contact_[i])
         out.scenario.system.SetSelfContact(static_cast<int>(i), SelfContact::kAllowed);
@@ -182,8 +183,10 @@ class Builder {
         if (r.urdf().empty())
           throw site.Error("urdf", -1, "robot '" + r.name() + "' needs a urdf file");
         UrdfBodies parsed;
+        std::string urdf_text;
         try {
-          parsed = ParseUrdf(read_urdf_(r.urdf()), r.urdf());
+          urdf_text = read_urdf_(r.urdf());
+          parsed = ParseUrdf(urdf_text, r.urdf());
         } catch (const InputError& e) {
           throw site.Error("urdf", -1, e.what());
         }
@@ -204,6 +207,7 @@ class Builder {
           throw site.Error("urdf", -1, e.what());
         }
         self_contact_.push_back(r.self_contact());
+        sources_.push_back(RobotSource{r.urdf(), std::move(urdf_text)});
       }
     }
   }
@@ -494,6 +498,7 @@ class Builder {
   const UrdfReader& read_urdf_;
   std::vector<RobotModel> robots_;
   std::vector<bool> self_contact_;
+  std::vector<RobotSource> sources_;  // parallel to robots_
   std::vector<Surface> surfaces_;
   const RobotSystem* system_ = nullptr;
   std::vector<std::string> notes_;
