@@ -32,6 +32,7 @@ add_subdirectory(io)
 add_subdirectory(solver)
 add_subdirectory(coordinator)
 add_subdirectory(bench)
+add_subdirectory(viewer)
 
 if(MCSP_BUILD_TESTS)
   enable_testing()
