@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every package mcsp needs to build, test and run on a fresh Debian 12 machine.
+# Installs every package mcsp needs to build, test and run on a fresh Debian 12 machine, and the
+# viewer's npm packages (block at the end).
 # Safe to run again: apt-get skips what is already installed. Needs root (or sudo).
 set -euo pipefail
 
@@ -36,3 +37,39 @@ if [ "${#missing[@]}" -gt 0 ]; then
 else
   echo "mcsp setup: all Debian packages present"
 fi
+
+# ---- viewer (viewer/, mcsp-view): Node.js + npm, Debian's Chromium, the page's npm packages ----
+# Node.js may come from Debian or from NodeSource; NodeSource's nodejs bundles npm and conflicts
+# with Debian's npm package, so npm is asked for only when no npm command is there.
+viewer_missing=()
+if ! command -v node >/dev/null 2>&1 &&
+  ! dpkg-query -W -f='${Status}' nodejs 2>/dev/null | grep -q "install ok installed"; then
+  viewer_missing+=(nodejs)
+fi
+if ! command -v npm >/dev/null 2>&1; then viewer_missing+=(npm); fi
+# Debian's chromium for mcsp-view --png and the browser tests (playwright-core never downloads
+# a browser of its own).
+if ! dpkg-query -W -f='${Status}' chromium 2>/dev/null | grep -q "install ok installed"; then
+  viewer_missing+=(chromium)
+fi
+if [ "${#viewer_missing[@]}" -gt 0 ]; then
+  echo "mcsp setup: installing ${viewer_missing[*]} for the viewer"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${viewer_missing[@]}"
+fi
+node_major=$(node -p 'process.versions.node.split(".")[0]')
+if [ "$node_major" -lt 20 ]; then
+  echo "mcsp setup: warning: node $(node --version) is older than 20, which playwright-core needs" >&2
+fi
+viewer_dir="$(cd "$(dirname "$0")/.." && pwd)/viewer"
+# npm ci installs exactly package-lock.json; skipped when node_modules already matches it (npm
+# writes node_modules/.package-lock.json on install), so a second set-up needs no registry.
+# --ignore-scripts: the only install script is esbuild's, which checks the binary that its
+# platform package already brings, and would try a download if that were missing.
+if [ ! -f "$viewer_dir/node_modules/.package-lock.json" ] ||
+  [ "$viewer_dir/package-lock.json" -nt "$viewer_dir/node_modules/.package-lock.json" ]; then
+  echo "mcsp setup: npm ci in viewer/"
+  (cd "$viewer_dir" && npm ci --no-audit --no-fund --ignore-scripts)
+fi
+(cd "$viewer_dir" && npm run --silent build)
+# ---- end of viewer ----
