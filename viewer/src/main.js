@@ -85,7 +85,8 @@ class Viewer {
     $('title').textContent = p.scenario || '(unnamed scenario)';
     const st = p.stats ?? {};
     $('summary').textContent =
-      `${p.status ?? 'unknown'} · ${p.planner ?? ''} planner · ${p.steps.length} steps` +
+      `${p.status ?? 'unknown'} · ${p.planner ?? ''} planner · ` +
+      `${p.steps.length} stance${p.steps.length === 1 ? '' : 's'}, ${p.steps.length - 1} step${p.steps.length === 2 ? '' : 's'}` +
       (st.wall_time_s !== undefined ? ` · planned in ${fmt(st.wall_time_s, 1)} s` : '');
     if (p.message) $('summary').append(el('div', { class: 'message' }, p.message));
     const slider = $('slider');
@@ -114,6 +115,7 @@ class Viewer {
       item(COLOURS.bilateral, 'bilateral contact (grasp)'),
       item(COLOURS.released, 'contact being released'),
       item(COLOURS.force, 'contact force on the bearer'),
+      item(COLOURS.wrench, 'grasp force (bilateral wrench)'),
       item(COLOURS.com, 'centre of mass'),
       item(COLOURS.support, 'support polygon'),
     );
