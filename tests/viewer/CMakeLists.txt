@@ -15,9 +15,10 @@ set(viewer_dir ${PROJECT_SOURCE_DIR}/viewer)
 set(plans ${CMAKE_CURRENT_BINARY_DIR})
 set(mcsp_view ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mcsp-view)
 
+# --in-process: the viewer tests need a plan, not the DDS fleet.
 add_test(NAME viewer_plan_biped_flat
          COMMAND $<TARGET_FILE:mcsp-plan> ${PROJECT_SOURCE_DIR}/scenarios/biped_flat.pbtxt
-                 --quiet --json ${plans}/biped_flat.json)
+                 --in-process --quiet --json ${plans}/biped_flat.json)
 set_tests_properties(viewer_plan_biped_flat PROPERTIES
   FIXTURES_SETUP viewer_biped_flat LABELS viewer TIMEOUT 300)
 set(viewed_plans biped_flat)
