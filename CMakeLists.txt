@@ -35,6 +35,7 @@ add_subdirectory(transport)
 add_subdirectory(coordinator)
 add_subdirectory(agents)
 add_subdirectory(bench)
+add_subdirectory(viewer)
 
 if(MCSP_BUILD_TESTS)
   enable_testing()
