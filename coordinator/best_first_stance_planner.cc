@@ -249,13 +249,14 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     // The stances these queries may produce are expanded the same way: an evaluator with idle
     // workers can start on them before this expansion is merged.
     EvaluationHints hints;
+    hints.next_cost = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top().first;
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
       StanceTreeNode child;
       child.step.stance = queries[i].type == QueryType::kType2
                               ? node.step.stance.Without(queries[i].removed)
                               : r.geometry;
       child.step.q = r.q;
-      return im.ExpansionQueries(child, nullptr, nullptr);
+      return FollowUp{im.goal.Cost(r.q), im.ExpansionQueries(child, nullptr, nullptr)};
     };
     const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries, hints);
     for (size_t i = 0; i < results.size() && reached < 0; ++i) {

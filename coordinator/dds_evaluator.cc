@@ -1,7 +1,9 @@
 #include "coordinator/dds_evaluator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -32,6 +34,7 @@ struct Request {
   InverseStanceQuery query;
   std::string fingerprint;
   long batch_index = -1;  // its place in the expansion being evaluated; -1: look-ahead only
+  double priority = 0.0;  // look-ahead: the queue cost of the stance it would expand
   uint32_t attempt = 0;
   std::string worker;               // current assignment; empty when unassigned
   std::set<PeerKey> sent_to;        // every participant it went to: any may answer
@@ -58,6 +61,7 @@ struct DdsEvaluator::Impl {
 
   // The expansion being evaluated.
   const EvaluationHints* hints = nullptr;
+  double batch_best_cost = 0.0;  // the cheapest follow-up stance of this expansion so far
   std::vector<InverseStanceResult> results;
   size_t remaining = 0;
 
@@ -113,10 +117,27 @@ struct DdsEvaluator::Impl {
     }
   }
 
-  // Look-ahead: the follow-ups of an answer to the expansion, solved by idle workers.
+  // Look-ahead: the follow-ups of an answer to the expansion, for idle workers. Only a stance
+  // cheaper than the queue's best can be expanded next, and it takes two workers: with one,
+  // a wrong guess would hold up the next expansion.
   void Speculate(size_t index, const InverseStanceResult& result) {
     if (options.max_speculative <= 0 || !hints || !hints->follow_up || !result.solved()) return;
-    for (InverseStanceQuery& q : hints->follow_up(index, result)) {
+    if (workers.size() < 2) return;
+    FollowUp f = hints->follow_up(index, result);
+    // Only the cheapest stance of the expansion (if cheaper than the queue) is expanded next:
+    // look ahead for it alone, and drop what has not started for a dearer one.
+    if (!(f.cost < hints->next_cost) || !(f.cost < batch_best_cost)) return;
+    batch_best_cost = f.cost;
+    for (auto it = requests.begin(); it != requests.end();) {
+      const Request& r = it->second;
+      if (!r.done && r.batch_index < 0 && r.worker.empty()) {
+        by_fingerprint.erase(r.fingerprint);
+        it = requests.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    for (InverseStanceQuery& q : f.queries) {
       int outstanding = 0;
       for (const auto& [id, r] : requests) outstanding += !r.done && r.batch_index < 0 ? 1 : 0;
       if (outstanding >= options.max_speculative) return;
@@ -126,6 +147,7 @@ struct DdsEvaluator::Impl {
       r.id = next_request_id++;
       r.query = std::move(q);
       r.fingerprint = fp;
+      r.priority = f.cost;
       by_fingerprint[fp] = r.id;
       requests.emplace(r.id, std::move(r));
     }
@@ -238,15 +260,20 @@ struct DdsEvaluator::Impl {
     if (r.batch_index < 0 && r.attempt == 1) ++stats.speculative;
   }
 
-  // The expansion's own requests first, in candidate order; then look-ahead, oldest first.
+  // The expansion's own requests first, in candidate order; then look-ahead, the cheapest
+  // stance's first (ties: oldest first).
   void Assign() {
-    for (bool own : {true, false}) {
-      for (auto& [id, r] : requests) {
-        if (r.done || !r.worker.empty() || (r.batch_index >= 0) != own) continue;
-        WorkerEntry* w = Choose(r);
-        if (w) Send(r, *w);
-      }
+    for (auto& [id, r] : requests) {
+      if (r.done || !r.worker.empty() || r.batch_index < 0) continue;
+      if (WorkerEntry* w = Choose(r)) Send(r, *w);
     }
+    std::vector<Request*> ahead;
+    for (auto& [id, r] : requests)
+      if (!r.done && r.worker.empty() && r.batch_index < 0) ahead.push_back(&r);
+    std::stable_sort(ahead.begin(), ahead.end(),
+                     [](const Request* a, const Request* b) { return a->priority < b->priority; });
+    for (Request* r : ahead)
+      if (WorkerEntry* w = Choose(*r)) Send(*r, *w);
   }
 
   // Answers beyond the cache's size are forgotten, oldest first.
@@ -287,6 +314,7 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
     const std::vector<InverseStanceQuery>& queries, const EvaluationHints& hints) {
   Impl& m = *impl_;
   m.hints = &hints;
+  m.batch_best_cost = std::numeric_limits<double>::infinity();
   m.results.assign(queries.size(), InverseStanceResult{});
   m.remaining = queries.size();
   m.stats.requests += static_cast<int>(queries.size());

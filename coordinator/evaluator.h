@@ -11,13 +11,19 @@
 
 namespace mcsp {
 
-// What the planner may ask next. follow_up(i, result) returns the queries the planner would
-// send if it expanded the stance that the solved result of query i produces. An evaluator with
-// idle workers may solve them ahead of time: a result is a pure function of its query, so an
-// answer computed early is the answer, and the plan does not change.
+// What the planner may ask next. follow_up(i, result) gives the queries the planner would send
+// if it expanded the stance that the solved result of query i produces, with that stance's
+// queue cost; the planner expands next the cheapest of those stances and of its queue, whose
+// best cost is next_cost. An evaluator with idle workers may solve follow-ups ahead of time,
+// cheapest first: a result is a pure function of its query, so an answer computed early is the
+// answer, and the plan does not change.
+struct FollowUp {
+  double cost = 0.0;
+  std::vector<InverseStanceQuery> queries;
+};
 struct EvaluationHints {
-  std::function<std::vector<InverseStanceQuery>(size_t index, const InverseStanceResult& result)>
-      follow_up;
+  std::function<FollowUp(size_t index, const InverseStanceResult& result)> follow_up;
+  double next_cost = 0.0;  // the queue's best cost before this expansion's results
 };
 
 class Evaluator {
