@@ -1,5 +1,6 @@
 #include "coordinator/best_first_stance_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -30,6 +31,30 @@ double ChainLength(const RobotSystem& system, int surface) {
   double len = s.X_BS.translation().norm();
   for (int b = s.body; b > 0; b = m.body(b).parent)
     len += m.body(b).joint.X_PJ.translation().norm();
+  return len;
+}
+
+// Length of the kinematic chain between two surfaces of one robot, through their deepest
+// common body: a bound on how far apart the two can get.
+double PathLength(const RobotSystem& system, int surface_a, int surface_b) {
+  const Surface& a = system.surface(surface_a);
+  const Surface& b = system.surface(surface_b);
+  const RobotModel& m = system.robot(a.robot);
+  std::vector<int> up_a;  // a's body and its ancestors, to the root
+  for (int x = a.body; x >= 0; x = m.body(x).parent) up_a.push_back(x);
+  int lca = 0;
+  double len = a.X_BS.translation().norm() + b.X_BS.translation().norm();
+  for (int x = b.body; x >= 0; x = m.body(x).parent) {
+    if (std::find(up_a.begin(), up_a.end(), x) != up_a.end()) {
+      lca = x;
+      break;
+    }
+    len += m.body(x).joint.X_PJ.translation().norm();
+  }
+  for (int x : up_a) {
+    if (x == lca) break;
+    len += m.body(x).joint.X_PJ.translation().norm();
+  }
   return len;
 }
 
@@ -105,6 +130,22 @@ struct BestFirstStancePlanner::Impl {
     }
     const Vector3 o1 = sys.ComputeSurfaceFrameAt(p.s1, q).o;
     return DistanceToPolygon(sys, p.s2, q, o1) <= reach;
+  }
+
+  // A new contact of a robot with the environment, while the robot keeps other contacts with
+  // the environment: those stay where they are during the transition, so the new surface can
+  // get no farther from each of them than the chain between the two.
+  bool ReachableFromAnchors(const SurfacePair& p, const Stance& stance,
+                            const SystemConfiguration& q) const {
+    const RobotSystem& sys = sc.system;
+    if (sys.robot(p.r2).kind() != RobotKind::kEnvironment) return true;
+    if (sys.robot(p.r1).kind() == RobotKind::kRigidObject) return true;
+    for (const Contact& c : stance.contacts()) {
+      if (c.pair.r1 != p.r1 || sys.robot(c.pair.r2).kind() != RobotKind::kEnvironment) continue;
+      const Vector3 anchor = sys.ComputeSurfaceFrameAt(c.pair.s1, q).o;
+      if (DistanceToPolygon(sys, p.s2, q, anchor) > PathLength(sys, c.pair.s1, p.s1)) return false;
+    }
+    return true;
   }
 
   // A surface already in contact has its plane fixed by its partner: it can take a second
@@ -188,7 +229,8 @@ struct BestFirstStancePlanner::Impl {
       if (changed) changed->push_back(c);
     }
     for (const SurfacePair& p : adjacency.AdditionClasses(node.step.stance)) {
-      if (!Reachable(p, node.step.q) || !PlanesAgree(p, node.step.stance, node.step.q)) {
+      if (!Reachable(p, node.step.q) || !ReachableFromAnchors(p, node.step.stance, node.step.q) ||
+          !PlanesAgree(p, node.step.stance, node.step.q)) {
         if (stats) ++stats->screened;
         continue;
       }
