@@ -1,5 +1,6 @@
 # mcsp::solver — inverse stance problems (Ipopt), collision distances (FCL). Never sees DDS.
 add_library(mcsp_solver STATIC
+  candidate_screen.cc
   collision_constraint.cc
   collision_model.cc
   constraint_term.cc

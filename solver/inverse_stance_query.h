@@ -40,6 +40,7 @@ enum class InverseStanceStatus {
   kTimeLimit,
   kNumericalTrouble,  // restoration failure, NaN, or any other Ipopt failure
   kInvalid,           // converged, but the validator rejected the result
+  kScreened,          // shown infeasible before any NLP (solver/candidate_screen.h)
 };
 const char* ToString(InverseStanceStatus s);
 

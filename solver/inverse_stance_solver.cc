@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "solver/candidate_screen.h"
 #include "solver/collision_model.h"
 #include "solver/fcl_collision_checker.h"
 #include "solver/internal/ipopt_adapter.h"
@@ -23,6 +24,8 @@ const char* ToString(InverseStanceStatus s) {
       return "time limit";
     case InverseStanceStatus::kNumericalTrouble:
       return "numerical trouble";
+    case InverseStanceStatus::kScreened:
+      return "screened";
     case InverseStanceStatus::kInvalid:
       return "invalid";
   }
@@ -43,6 +46,12 @@ InverseStanceSolver::~InverseStanceSolver() = default;
 
 InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) {
   const auto start = std::chrono::steady_clock::now();
+  if (std::string why = ScreenQuery(system_, query); !why.empty()) {
+    InverseStanceResult screened;
+    screened.status = InverseStanceStatus::kScreened;
+    screened.message = std::move(why);
+    return screened;
+  }
   // Active set: every torque bound; collision pairs close at the warm start. After each solve
   // every pair is checked, and pairs found too close join the constrained set for another
   // round from the last answer.

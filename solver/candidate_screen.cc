@@ -1,0 +1,159 @@
+#include "solver/candidate_screen.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/contact_component.h"
+#include "core/contact_patch.h"
+
+namespace mcsp {
+namespace {
+
+// Length of the kinematic chain from a surface to its robot's root: a bound on how far the
+// surface can move while the root stays put.
+double ChainLength(const RobotSystem& system, int surface) {
+  const Surface& s = system.surface(surface);
+  const RobotModel& m = system.robot(s.robot);
+  double len = s.X_BS.translation().norm();
+  for (int b = s.body; b > 0; b = m.body(b).parent)
+    len += m.body(b).joint.X_PJ.translation().norm();
+  return len;
+}
+
+// Length of the kinematic chain between two surfaces of one robot, through their deepest
+// common body: a bound on how far apart the two can get.
+double PathLength(const RobotSystem& system, int surface_a, int surface_b) {
+  const Surface& a = system.surface(surface_a);
+  const Surface& b = system.surface(surface_b);
+  const RobotModel& m = system.robot(a.robot);
+  std::vector<int> up_a;  // a's body and its ancestors, to the root
+  for (int x = a.body; x >= 0; x = m.body(x).parent) up_a.push_back(x);
+  int lca = 0;
+  double len = a.X_BS.translation().norm() + b.X_BS.translation().norm();
+  for (int x = b.body; x >= 0; x = m.body(x).parent) {
+    if (std::find(up_a.begin(), up_a.end(), x) != up_a.end()) {
+      lca = x;
+      break;
+    }
+    len += m.body(x).joint.X_PJ.translation().norm();
+  }
+  for (int x : up_a) {
+    if (x == lca) break;
+    len += m.body(x).joint.X_PJ.translation().norm();
+  }
+  return len;
+}
+
+// Distance from a world point to a surface's polygon.
+double DistanceToPolygon(const RobotSystem& system, int surface, const SystemConfiguration& q,
+                         const Vector3& p_W) {
+  const Surface& s = system.surface(surface);
+  const SurfaceFrame f = system.ComputeSurfaceFrameAt(surface, q);
+  const Vector3 d = p_W - f.o;
+  const Eigen::Vector2d p(d.dot(f.x), d.dot(f.y));
+  const double normal = std::abs(d.dot(f.z));
+  double in_plane = 0.0;
+  const auto margins = PolygonInclusionMargins(s.polygon, {p});
+  bool inside = true;
+  for (double m : margins) inside = inside && m >= 0.0;
+  if (!inside) {
+    in_plane = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < s.polygon.size(); ++i) {
+      const Eigen::Vector2d a = s.polygon[i], b = s.polygon[(i + 1) % s.polygon.size()];
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      in_plane = std::min(in_plane, (p - (a + t * (b - a))).norm());
+    }
+  }
+  return std::hypot(normal, in_plane);
+}
+
+// Every free-flying robot with mass must keep a force-bearing path to the environment or a
+// fixed base: otherwise no posture can hold it, and no NLP is needed to say so.
+bool Supported(const RobotSystem& sys, const Stance& forces) {
+  for (const std::vector<int>& comp : ContactComponents(sys, forces)) {
+    bool needs = false, anchored = false;
+    for (int r : comp) {
+      const RobotModel& m = sys.robot(r);
+      if (HasFreeFlyer(m.kind()) && m.total_mass() > 0) needs = true;
+      if (m.kind() == RobotKind::kFixedBase) anchored = true;
+    }
+    for (const Contact& c : forces.contacts()) {
+      const bool in = std::find(comp.begin(), comp.end(), c.pair.r1) != comp.end();
+      if (in && sys.robot(c.pair.r2).kind() == RobotKind::kEnvironment) anchored = true;
+    }
+    if (needs && !anchored) return false;
+  }
+  return true;
+}
+
+// A new contact whose surfaces are farther apart than their chains can bring them.
+bool Reachable(const RobotSystem& sys, const SurfacePair& p, const SystemConfiguration& q) {
+  double reach = 0.0;
+  for (int s : {p.s1, p.s2}) {
+    const RobotModel& m = sys.robot(sys.surface(s).robot);
+    if (m.kind() == RobotKind::kRigidObject) return true;  // carried objects: no bound
+    if (m.kind() == RobotKind::kFreeBase) reach += 2.0 * ChainLength(sys, s);
+    if (m.kind() == RobotKind::kFixedBase) reach += ChainLength(sys, s);
+  }
+  const Vector3 o1 = sys.ComputeSurfaceFrameAt(p.s1, q).o;
+  return DistanceToPolygon(sys, p.s2, q, o1) <= reach;
+}
+
+// A new contact of a robot with the environment, while the robot keeps other contacts with
+// the environment: those stay where they are during the transition, so the new surface can
+// get no farther from each of them than the chain between the two.
+bool ReachableFromAnchors(const RobotSystem& sys, const SurfacePair& p, const Stance& stance,
+                          const SystemConfiguration& q) {
+  if (sys.robot(p.r2).kind() != RobotKind::kEnvironment) return true;
+  if (sys.robot(p.r1).kind() == RobotKind::kRigidObject) return true;
+  for (const Contact& c : stance.contacts()) {
+    if (c.pair.r1 != p.r1 || sys.robot(c.pair.r2).kind() != RobotKind::kEnvironment) continue;
+    const Vector3 anchor = sys.ComputeSurfaceFrameAt(c.pair.s1, q).o;
+    if (DistanceToPolygon(sys, p.s2, q, anchor) > PathLength(sys, c.pair.s1, p.s1)) return false;
+  }
+  return true;
+}
+
+// A surface already in contact has its plane fixed by its partner: it can take a second
+// contact only on a coplanar surface. Decided exactly when both partners are environment
+// surfaces (fixed planes); otherwise the NLP decides.
+bool PlanesAgree(const RobotSystem& sys, const SurfacePair& p, const Stance& stance,
+                 const SystemConfiguration& q) {
+  auto fixed = [&](int s) {
+    return sys.robot(sys.surface(s).robot).kind() == RobotKind::kEnvironment;
+  };
+  for (const Contact& c : stance.contacts()) {
+    for (const auto& [x, y] : {std::pair<int, int>{p.s1, p.s2}, std::pair<int, int>{p.s2, p.s1}}) {
+      int z = -1;
+      if (c.pair.s1 == x) z = c.pair.s2;
+      if (c.pair.s2 == x) z = c.pair.s1;
+      if (z < 0 || z == y || !fixed(z) || !fixed(y)) continue;
+      const SurfaceFrame fz = sys.ComputeSurfaceFrameAt(z, q);
+      const SurfaceFrame fy = sys.ComputeSurfaceFrameAt(y, q);
+      if (fz.z.dot(fy.z) < 1.0 - 1e-9 || std::abs((fy.o - fz.o).dot(fz.z)) > 1e-6) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query) {
+  if (query.type == QueryType::kType2) {
+    if (!Supported(system, query.stance.Without(query.removed)))
+      return "screened: without " + system.PairName(query.removed) +
+             " a free-flying body has no force path to the environment";
+  } else if (query.type == QueryType::kType3) {
+    const SurfacePair& p = query.added;
+    const SystemConfiguration& q = query.warm_start;
+    if (!Reachable(system, p, q) || !ReachableFromAnchors(system, p, query.stance, q))
+      return "screened: " + system.PairName(p) + " is out of reach";
+    if (!PlanesAgree(system, p, query.stance, q))
+      return "screened: " + system.PairName(p) +
+             " is not coplanar with a contact the surface keeps";
+  }
+  return {};
+}
+
+}  // namespace mcsp

@@ -1,0 +1,20 @@
+// Candidates screened before any NLP (the paper's agents screen their own chain's contacts):
+// cheap geometric tests that prove a query infeasible. A type 2 query whose removal leaves a
+// free-flying body with mass without a force path to the environment or a fixed base; a type 3
+// query whose new contact is farther than the chains can bring its surfaces (from the robots'
+// roots, and from each environment contact the robot keeps, which stays put); and a new
+// contact for a surface whose plane another environment contact already fixes, on a surface
+// that is not coplanar. Every test is conservative: a screened query has no solution.
+#pragma once
+
+#include <string>
+
+#include "core/robot_system.h"
+#include "solver/inverse_stance_query.h"
+
+namespace mcsp {
+
+// Empty if the query is worth solving, else why it is not.
+std::string ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query);
+
+}  // namespace mcsp

@@ -1,0 +1,54 @@
+// Screening before any NLP, on the hill of biped_terrain: far patches are out of reach of a
+// sole while the other sole stays on the first patch, the next patch is not; lifting the only
+// foot left leaves the humanoid without support; lifting one of two does not.
+#include "solver/candidate_screen.h"
+
+#include <gtest/gtest.h>
+
+#include "io/scenario_loader.h"
+
+namespace mcsp {
+namespace {
+
+class CandidateScreen : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    sc_ =
+        LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_terrain.pbtxt").scenario;
+  }
+  SurfacePair Pair(const std::string& a, const std::string& b) const {
+    const int s1 = *sc_.system.FindSurface(a), s2 = *sc_.system.FindSurface(b);
+    return {sc_.system.surface(s1).robot, s1, sc_.system.surface(s2).robot, s2};
+  }
+  InverseStanceQuery Base() const {
+    InverseStanceQuery q;
+    q.stance = sc_.start_stance;
+    q.warm_start = sc_.start_configuration;
+    q.component = {1};
+    return q;
+  }
+  Scenario sc_;
+};
+
+TEST_F(CandidateScreen, FarPatchesAreOutOfReachTheNextOneIsNot) {
+  InverseStanceQuery q = Base();
+  q.type = QueryType::kType3;
+  // From one foot on p1 (the other lifted), the sole can reach p2 but not p7, 4 m away.
+  q.stance = sc_.start_stance.Without(Pair("hrp2/r_sole", "hill/p1"));
+  q.added = Pair("hrp2/r_sole", "hill/p2");
+  EXPECT_EQ(ScreenQuery(sc_.system, q), "");
+  q.added = Pair("hrp2/r_sole", "hill/p7");
+  EXPECT_NE(ScreenQuery(sc_.system, q).find("out of reach"), std::string::npos);
+}
+
+TEST_F(CandidateScreen, TheLastFootCannotBeLifted) {
+  InverseStanceQuery q = Base();
+  q.type = QueryType::kType2;
+  q.removed = Pair("hrp2/r_sole", "hill/p1");
+  EXPECT_EQ(ScreenQuery(sc_.system, q), "");
+  q.stance = sc_.start_stance.Without(Pair("hrp2/l_sole", "hill/p1"));
+  EXPECT_NE(ScreenQuery(sc_.system, q).find("no force path"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mcsp
