@@ -46,7 +46,8 @@ InverseStanceSolver::~InverseStanceSolver() = default;
 
 InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) {
   const auto start = std::chrono::steady_clock::now();
-  if (std::string why = ScreenQuery(system_, query); !why.empty()) {
+  if (std::string why = options_.screening == Screening::kOn ? ScreenQuery(system_, query) : "";
+      !why.empty()) {
     InverseStanceResult screened;
     screened.status = InverseStanceStatus::kScreened;
     screened.message = std::move(why);

@@ -16,7 +16,12 @@ enum class FrictionCone {
 
 enum class CollisionAvoidance { kEnforced, kIgnored };
 
+// Whether a query is first screened (solver/candidate_screen.h): on in the planner; off where
+// the NLP itself is under test.
+enum class Screening { kOn, kOff };
+
 struct SolverOptions {
+  Screening screening = Screening::kOn;
   FrictionCone friction_cone = FrictionCone::kInscribedPyramid4;
   CollisionAvoidance collisions = CollisionAvoidance::kEnforced;
   double collision_margin = 0.005;     // m, required distance between bodies

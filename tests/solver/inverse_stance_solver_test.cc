@@ -138,7 +138,12 @@ TEST(HumanoidStep, StepOutOfReachIsNotSolved) {
   // The same step surface moved 3 m ahead.
   const Scenario sc =
       LoadData("biped_step.pbtxt", "position { x: 0.4 z: 0.05 }", "position { x: 3.4 z: 0.05 }");
-  InverseStanceSolver solver(sc.system);
+  // Screening proves it at once; the NLP, asked anyway, must not pretend otherwise.
+  InverseStanceSolver screening(sc.system);
+  EXPECT_EQ(screening.Solve(StepQuery(sc, &screening)).status, InverseStanceStatus::kScreened);
+  SolverOptions no_screen;
+  no_screen.screening = Screening::kOff;
+  InverseStanceSolver solver(sc.system, no_screen);
   const InverseStanceResult r = solver.Solve(StepQuery(sc, &solver));
   EXPECT_FALSE(r.solved());
   EXPECT_TRUE(r.status == InverseStanceStatus::kInfeasible ||
