@@ -152,6 +152,8 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     // The stances these queries may produce are expanded the same way: an evaluator with idle
     // workers can start on them before this expansion is merged.
     EvaluationHints hints;
+    hints.deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(limits.time_limit_s));
     hints.next_cost = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top().first;
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
       StanceTreeNode child;

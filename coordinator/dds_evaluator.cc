@@ -356,6 +356,18 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
   Clock::time_point no_worker_since = Clock::now();
   while (m.remaining > 0) {
     if (m.options.stop && m.options.stop()) throw EvaluationInterrupted("interrupted");
+    if (Clock::now() >= hints.deadline) {
+      // The run is over: what is still out comes back as a time limit; workers may finish
+      // those solves, and their answers stay in the cache.
+      for (auto& [id, r] : m.requests) {
+        if (r.done || r.batch_index < 0) continue;
+        m.results[static_cast<size_t>(r.batch_index)].status = InverseStanceStatus::kTimeLimit;
+        m.results[static_cast<size_t>(r.batch_index)].message =
+            "the run's time limit passed before this query was answered";
+      }
+      m.remaining = 0;
+      break;
+    }
     m.ReadStatuses();
     m.ReadResults();
     m.CheckDeadlines();

@@ -4,6 +4,7 @@
 // the query alone, so that every evaluator gives the same plan.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct FollowUp {
 struct EvaluationHints {
   std::function<FollowUp(size_t index, const InverseStanceResult& result)> follow_up;
   double next_cost = 0.0;  // the queue's best cost before this expansion's results
+  // The run's time limit: queries not answered by then come back as kTimeLimit, so that one
+  // expansion cannot overrun the limit by its whole batch.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 class Evaluator {

@@ -178,3 +178,30 @@ TEST(PlanFiles, TextAndBinaryRoundTripAndStillValidate) {
 
 }  // namespace
 }  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+// Once the run's deadline has passed, the evaluator answers without solving: one expansion
+// cannot overrun the time limit by its whole batch.
+TEST(InProcessEvaluator, QueriesPastTheDeadlineComeBackAsTimeLimit) {
+  const Scenario sc = LoadScenario("biped_flat.pbtxt");
+  InProcessEvaluator evaluator(sc.system, SolverOptions());
+  InverseStanceQuery q;
+  q.type = QueryType::kType1;
+  q.stance = sc.start_stance;
+  q.warm_start = sc.start_configuration;
+  q.component = {1};
+  EvaluationHints hints;
+  hints.deadline = std::chrono::steady_clock::now();
+  const std::vector<InverseStanceResult> late = evaluator.Evaluate({q, q}, hints);
+  ASSERT_EQ(late.size(), 2u);
+  for (const InverseStanceResult& r : late) {
+    EXPECT_EQ(r.status, InverseStanceStatus::kTimeLimit);
+    EXPECT_EQ(r.iterations, 0);
+  }
+  EXPECT_TRUE(evaluator.Evaluate({q}).front().solved()) << "no deadline: solved";
+}
+
+}  // namespace
+}  // namespace mcsp
