@@ -191,6 +191,7 @@ TEST(InProcessEvaluator, QueriesPastTheDeadlineComeBackAsTimeLimit) {
   q.type = QueryType::kType1;
   q.stance = sc.start_stance;
   q.warm_start = sc.start_configuration;
+  q.goal = sc.start_configuration;
   q.component = {1};
   EvaluationHints hints;
   hints.deadline = std::chrono::steady_clock::now();
