@@ -204,9 +204,16 @@ class Worker {
     status_.in_flight = 0;
     participant_.Write(status_);
     if (options_.verbose) {
+      const InverseStanceQuery& q = m.query;
+      std::string what = q.type == QueryType::kType1 ? "type 1"
+                         : q.type == QueryType::kType2
+                             ? "type 2 remove " + system.PairName(q.removed)
+                             : "type 3 add " + system.PairName(q.added);
       Log("request " + std::to_string(m.request_id) + " attempt " + std::to_string(m.attempt) +
-          ": " + ToString(out.result.status) + " in " + std::to_string(out.result.solve_time_s) +
-          " s");
+          " (" + what + "): " + ToString(out.result.status) + " after " +
+          std::to_string(out.result.iterations) + " iterations in " +
+          std::to_string(out.result.solve_time_s) + " s" +
+          (out.result.message.empty() ? "" : " — " + out.result.message));
     }
   }
 

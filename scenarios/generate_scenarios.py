@@ -349,18 +349,22 @@ robot {
     for name, x in (("platform_start", -0.4), ("platform_end", 2.4)):
         out.append(env_surface(name, "bars", "monkey_bars", x, 0, 0.35, 0.3, 0.4,
                                extra='  contact_with: "hrp2/?_sole"\n'))
+    # The grasp patch is 0.06 m wide, wider than the 0.04 m bar: the hand's 0.048 m palm patch
+    # must fit inside it (polygon inclusion), and a closed hand wraps around the bar anyway.
     for i in range(6):
-        out.append(env_surface("bar_%d" % i, "bars", "monkey_bars", 0.4 * i, 0, 1.96, 0.02, 0.4,
+        out.append(env_surface("bar_%d" % i, "bars", "monkey_bars", 0.4 * i, 0, 1.96, 0.03, 0.4,
                                down=False,
                                extra='  type: BILATERAL\n  contact_with: "hrp2/?_hand"\n'))
     out.append(humanoid_surfaces("hrp2", ["bars/bar_?"], sole_mates="bars/platform_*"))
-    out.append("\n# Standing on the start platform, half-sitting, facing +x.\n")
+    # Arms raised forward towards the first bar: a guess the start posture stays near, from
+    # which a hand reaches a bar's underside (from arms down, the local solves do not get there).
+    arms_up = [(0, -2.6), (1, -0.17453), (3, -0.3), (6, 0.1)]
+    out.append("\n# Standing on the start platform, legs half-sitting, facing +x, arms raised.\n")
     out.append('start_stance { surface1: "hrp2/r_sole" surface2: "bars/platform_start" }\n')
     out.append('start_stance { surface1: "hrp2/l_sole" surface2: "bars/platform_start" }\n')
-    out.append(humanoid_configuration("hrp2", -0.3, 0.0, 0.0, HALF_SITTING_ARM, z=0.998702))
+    out.append(humanoid_configuration("hrp2", -0.3, 0.0, 0.0, arms_up, z=0.998702))
     out.append("\n# Goal: the same posture on the end platform.\ngoal {\n  configuration {\n")
-    block = humanoid_configuration("hrp2", 2.4, 0.0, 0.0, HALF_SITTING_ARM, block="robot",
-                                   z=0.998702)
+    block = humanoid_configuration("hrp2", 2.4, 0.0, 0.0, arms_up, block="robot", z=0.998702)
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
     out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 900\n}\n")
     return "".join(out)
