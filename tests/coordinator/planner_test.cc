@@ -79,6 +79,26 @@ TEST(BestFirstStancePlanner, BipedTerrainPlansAndValidates) {
 }
 
 // The goal given as target frames instead of a configuration: the waist 0.6 m ahead.
+// The paper's Fig. 9: across six monkey bars hand over hand, feet off the ground between the
+// platforms; a plan that validates step by step.
+TEST(BestFirstStancePlanner, MonkeyBarsPlansAndValidates) {
+  const Scenario sc = LoadScenario("monkey_bars.pbtxt");
+  const Plan plan = PlanIt(sc);
+  ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
+  EXPECT_EQ(ValidatePlan(sc.system, plan, SolverOptions().collision_margin), "");
+  // Some step hangs from the bars alone: no sole in contact.
+  bool hanging = false;
+  for (const PlanStep& step : plan.steps) {
+    bool sole = false;
+    for (const Contact& c : step.stance.contacts())
+      sole = sole || sc.system.PairName(c.pair).find("_sole") != std::string::npos;
+    hanging = hanging || (!sole && !step.stance.empty());
+  }
+  EXPECT_TRUE(hanging) << "the plan never leaves the platforms";
+  std::printf("monkey_bars: %d steps, tree %d, %d solves, %.2f s\n", plan.stats.steps,
+              plan.stats.tree_size, plan.stats.solves(), plan.stats.wall_time_s);
+}
+
 TEST(BestFirstStancePlanner, FramesGoalIsReached) {
   const std::string path = std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt";
   std::string text = ReadTextFile(path);
