@@ -148,6 +148,7 @@ struct DdsEvaluator::Impl {
       r.query = std::move(q);
       r.fingerprint = fp;
       r.priority = f.cost;
+      ++stats.speculative;
       by_fingerprint[fp] = r.id;
       requests.emplace(r.id, std::move(r));
     }
@@ -257,7 +258,6 @@ struct DdsEvaluator::Impl {
     r.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                     std::chrono::duration<double>(options.request_timeout_s));
     w.requests.insert(r.id);
-    if (r.batch_index < 0 && r.attempt == 1) ++stats.speculative;
   }
 
   // The expansion's own requests first, in candidate order; then look-ahead, the cheapest
