@@ -255,18 +255,22 @@ TEST_F(FleetTest, TwoPlansShareOnePool) {
   EXPECT_EQ(PlanDifference(reference, ReadPlan("plan-b", sc)), "") << b.Output();
 }
 
-// mcsp-plan stops its fleet on SIGINT, and its children go when it is killed outright.
-TEST_F(FleetTest, InterruptedPlanStopsItsFleet) {
-  auto observer = Observer();
-  Child plan = Start("mcsp-plan", {ScenarioPath("biped_terrain.pbtxt"), "--quiet"}, "plan");
+// Waits until the plan on the observer's tag has expanded a stance.
+bool WaitForFirstExpansion(FleetParticipant* observer, double timeout_s) {
   int expansions = 0;
-  ASSERT_TRUE(WaitFor(
+  return WaitFor(
       [&] {
         for (auto& p : observer->TakeProgress()) expansions = p.value.expansions;
         return expansions >= 1;
       },
-      60))
-      << plan.Output();
+      timeout_s);
+}
+
+// mcsp-plan stops its fleet on SIGINT, and its children go when it is killed outright.
+TEST_F(FleetTest, InterruptedPlanStopsItsFleet) {
+  auto observer = Observer();
+  Child plan = Start("mcsp-plan", {ScenarioPath("biped_terrain.pbtxt"), "--quiet"}, "plan");
+  ASSERT_TRUE(WaitForFirstExpansion(observer.get(), 60)) << plan.Output();
   EXPECT_EQ(ProcessesWith(tag_).size(), 4u) << "mcsp-plan, coordinator, agent, solver";
   plan.Signal(SIGINT);
   EXPECT_EQ(plan.Wait(20), 130) << plan.Output();
@@ -276,14 +280,7 @@ TEST_F(FleetTest, InterruptedPlanStopsItsFleet) {
 TEST_F(FleetTest, KilledPlanLeavesNoOrphans) {
   auto observer = Observer();
   Child plan = Start("mcsp-plan", {ScenarioPath("biped_terrain.pbtxt"), "--quiet"}, "plan");
-  int expansions = 0;
-  ASSERT_TRUE(WaitFor(
-      [&] {
-        for (auto& p : observer->TakeProgress()) expansions = p.value.expansions;
-        return expansions >= 1;
-      },
-      60))
-      << plan.Output();
+  ASSERT_TRUE(WaitForFirstExpansion(observer.get(), 60)) << plan.Output();
   plan.Signal(SIGKILL);
   ASSERT_EQ(plan.Wait(10), 128 + SIGKILL);
   EXPECT_TRUE(WaitFor([&] { return ProcessesWith(tag_).empty(); }, 10))
