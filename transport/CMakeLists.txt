@@ -17,3 +17,17 @@ target_link_libraries(mcsp_transport
   PRIVATE mcsp_fleet_idl CycloneDDS::ddsc)
 target_include_directories(mcsp_transport PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_options(mcsp_transport PRIVATE ${MCSP_WARNINGS})
+
+# mcsp::mcap — the MCAP file format (transport/mcap/): writer, reader, recovery. Plain C++ with no
+# DDS in it, so the format is unit-tested on its own; the recorder and replayer build on it.
+add_library(mcsp_mcap STATIC
+  mcap/bytes.cc
+  mcap/crc32.cc
+  mcap/private_records.cc
+  mcap/reader.cc
+  mcap/recovery.cc
+  mcap/writer.cc
+)
+add_library(mcsp::mcap ALIAS mcsp_mcap)
+target_include_directories(mcsp_mcap PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mcsp_mcap PRIVATE ${MCSP_WARNINGS})
