@@ -1,11 +1,11 @@
 #include "transport/fleet_participant.h"
 
-#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <map>
 
 #include "dds/dds.h"
+#include "transport/dds_domain.h"
 #include "transport/wire_conversion.h"
 
 namespace mcsp::transport {
@@ -215,20 +215,9 @@ struct FleetParticipant::Impl {
 FleetParticipant::FleetParticipant(const DomainOptions& domain, const FleetEndpoints& e)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  if (!domain.tag.empty()) {
-    // The tag joins the user's profile as one more fragment; later fragments win.
-    std::string config;
-    if (const char* uri = std::getenv("CYCLONEDDS_URI"); uri && *uri) config = uri;
-    if (!config.empty()) config += ",";
-    config += "<Discovery><Tag>" + domain.tag + "</Tag></Discovery>";
-    m.domain = dds_create_domain(domain.domain_id, config.c_str());
-    Check(m.domain, "dds_create_domain");
-  }
-  m.participant = dds_create_participant(domain.domain_id, nullptr, nullptr);
-  if (m.participant < 0) {
-    if (m.domain > 0) dds_delete(m.domain);
-    Check(m.participant, "dds_create_participant (check CYCLONEDDS_URI)");
-  }
+  const DomainParticipant dp = CreateDomainParticipant(domain);
+  m.domain = dp.domain;
+  m.participant = dp.participant;
   try {
     m.waitset = dds_create_waitset(m.participant);
     Check(m.waitset, "dds_create_waitset");
