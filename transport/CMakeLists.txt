@@ -6,7 +6,9 @@ idlc_generate(TARGET mcsp_fleet_idl FILES ${PROJECT_SOURCE_DIR}/idl/fleet.idl
               WARNINGS no-implicit-extensibility)
 
 add_library(mcsp_transport STATIC
+  dds_domain.cc
   fleet_participant.cc
+  fleet_types.cc
   process_lifetime.cc
   message_checks.cc
   wire_conversion.cc
@@ -31,3 +33,36 @@ add_library(mcsp_mcap STATIC
 add_library(mcsp::mcap ALIAS mcsp_mcap)
 target_include_directories(mcsp_mcap PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(mcsp_mcap PRIVATE ${MCSP_WARNINGS})
+
+# mcsp::recording — mcsp-record and mcsp-replay (transport/recording/): DDS discovery and
+# serialized samples on one side, MCAP on the other. mcsp's own IDL is embedded as the omgidl
+# schema text; omgidl readers take no preprocessor directives, so the configuration fails if
+# fleet.idl ever gets one.
+file(READ ${PROJECT_SOURCE_DIR}/idl/fleet.idl MCSP_FLEET_IDL)
+if(MCSP_FLEET_IDL MATCHES "(^|\n)[ \t]*#")
+  message(FATAL_ERROR "idl/fleet.idl has a preprocessor directive: MCAP omgidl schemas cannot")
+endif()
+if(MCSP_FLEET_IDL MATCHES "\\)mcsp_fleet_idl\"")
+  message(FATAL_ERROR "idl/fleet.idl contains the raw string delimiter of its embedding")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/idl/fleet.idl)
+configure_file(recording/fleet_idl_text.cc.in ${CMAKE_CURRENT_BINARY_DIR}/fleet_idl_text.cc @ONLY)
+
+add_library(mcsp_recording STATIC
+  recording/descriptor_codec.cc
+  recording/idl_from_types.cc
+  recording/raw_serdata.cc
+  recording/recorded_qos.cc
+  recording/recorder.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/fleet_idl_text.cc
+)
+add_library(mcsp::recording ALIAS mcsp_recording)
+target_link_libraries(mcsp_recording PUBLIC mcsp::mcap mcsp::transport CycloneDDS::ddsc)
+target_include_directories(mcsp_recording PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mcsp_recording PRIVATE ${MCSP_WARNINGS})
+target_compile_definitions(mcsp_recording PRIVATE MCSP_VERSION="${PROJECT_VERSION}")
+
+add_executable(mcsp-record recording/mcsp_record.cc)
+target_link_libraries(mcsp-record PRIVATE mcsp::recording)
+target_compile_options(mcsp-record PRIVATE ${MCSP_WARNINGS})
+target_compile_definitions(mcsp-record PRIVATE MCSP_VERSION="${PROJECT_VERSION}")
