@@ -27,6 +27,8 @@ add_library(mcsp_mcap STATIC
   mcap/crc32.cc
   mcap/private_records.cc
   mcap/reader.cc
+  mcap/recording_file.cc
+  mcap/recording_info.cc
   mcap/recovery.cc
   mcap/writer.cc
 )
@@ -54,6 +56,7 @@ add_library(mcsp_recording STATIC
   recording/raw_serdata.cc
   recording/recorded_qos.cc
   recording/recorder.cc
+  recording/replayer.cc
   ${CMAKE_CURRENT_BINARY_DIR}/fleet_idl_text.cc
 )
 add_library(mcsp::recording ALIAS mcsp_recording)
@@ -66,3 +69,7 @@ add_executable(mcsp-record recording/mcsp_record.cc)
 target_link_libraries(mcsp-record PRIVATE mcsp::recording)
 target_compile_options(mcsp-record PRIVATE ${MCSP_WARNINGS})
 target_compile_definitions(mcsp-record PRIVATE MCSP_VERSION="${PROJECT_VERSION}")
+
+add_executable(mcsp-replay recording/mcsp_replay.cc)
+target_link_libraries(mcsp-replay PRIVATE mcsp::recording)
+target_compile_options(mcsp-replay PRIVATE ${MCSP_WARNINGS})

@@ -11,6 +11,7 @@ void PutInfo(ByteWriter& w, const SampleInfo& info) {
   w.Raw(std::string_view(reinterpret_cast<const char*>(info.writer_guid.data()), 16));
   w.U8(info.instance_state);
   w.U8(info.dispose_follows ? 1 : 0);
+  w.String(info.key);
 }
 
 SampleInfo GetInfo(ByteReader& r) {
@@ -20,9 +21,11 @@ SampleInfo GetInfo(ByteReader& r) {
   const std::string_view g = r.Bytes(16);
   for (size_t i = 0; i < 16; ++i) info.writer_guid[i] = static_cast<uint8_t>(g[i]);
   info.instance_state = r.U8();
-  if (info.instance_state != 1 && info.instance_state != 2 && info.instance_state != 4)
-    r.Fail("instance state " + std::to_string(info.instance_state) + " is not 1, 2 or 4");
+  if (info.instance_state != 16 && info.instance_state != 32 && info.instance_state != 64)
+    r.Fail("instance state " + std::to_string(info.instance_state) +
+           " is not 16 (alive), 32 (disposed) or 64 (no writers)");
   info.dispose_follows = (r.U8() & 1u) != 0;
+  info.key = r.StringView();
   return info;
 }
 

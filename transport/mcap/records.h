@@ -133,11 +133,15 @@ struct SampleInfo {
   uint16_t channel_id = 0;
   uint32_t sequence = 0;  // the Message's sequence on its channel
   std::array<uint8_t, 16> writer_guid{};
-  // DDS instance state at take time: 1 alive, 2 disposed, 4 no writers (dds_instance_state_t).
-  uint8_t instance_state = 1;
+  // DDS instance state at take time, as Cyclone numbers it (dds_instance_state_t): 16 alive,
+  // 32 disposed, 64 no writers.
+  uint8_t instance_state = 16;
   // Set on the last sample of an instance in one take when the instance was disposed after it
   // and the reader coalesced the dispose into it (no separate key-only sample).
   bool dispose_follows = false;
+  // The serialized key of the sample's instance (as in a key-only sample), for messages; empty
+  // in key samples, whose payload is the key.
+  std::string_view key;
 };
 
 struct KeySample {

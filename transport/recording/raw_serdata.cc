@@ -106,6 +106,17 @@ std::string SerializedBytes(const ddsi_serdata* sample) {
 
 bool IsKeyOnly(const ddsi_serdata* sample) { return sample->kind == SDK_KEY; }
 
+std::string KeyBytes(const ddsi_serdata* sample) {
+  if (sample->kind == SDK_KEY) return SerializedBytes(sample);
+  // The untyped key serdata is what Cyclone keeps per instance and hands out for key-only
+  // samples; its bytes are the key-only sample's payload.
+  ddsi_serdata* key = ddsi_serdata_to_untyped(sample);
+  if (!key) return {};
+  std::string out = SerializedBytes(key);
+  ddsi_serdata_unref(key);
+  return out;
+}
+
 void ReleaseSample(ddsi_serdata* sample) { ddsi_serdata_unref(sample); }
 
 dds_return_t ForwardSerialized(dds_entity_t writer, std::string_view bytes, ForwardKind kind,
@@ -124,10 +135,21 @@ dds_return_t ForwardSerialized(dds_entity_t writer, std::string_view bytes, Forw
   const bool key_only = kind == ForwardKind::kDispose || kind == ForwardKind::kUnregister;
   ddsi_serdata_init(&d->c, RawType(), key_only ? SDK_KEY : SDK_DATA);
   d->c.timestamp.v = source_time_ns;
-  // RTPS status info: 1 = disposed, 2 = unregistered (dds_forwardcdr keeps what it is given).
-  d->c.statusinfo = kind == ForwardKind::kDispose || kind == ForwardKind::kWriteDispose ? 1u
-                    : kind == ForwardKind::kUnregister                                  ? 2u
-                                                                                        : 0u;
+  // RTPS status info: bit 1 disposed, bit 2 unregistered (dds_forwardcdr keeps what it is given).
+  switch (kind) {
+    case ForwardKind::kWrite:
+      d->c.statusinfo = 0;
+      break;
+    case ForwardKind::kWriteDispose:
+      d->c.statusinfo = 1;
+      break;
+    case ForwardKind::kDispose:
+      d->c.statusinfo = 1 | 2;
+      break;
+    case ForwardKind::kUnregister:
+      d->c.statusinfo = 2;
+      break;
+  }
   return dds_forwardcdr(writer, &d->c);  // consumes the reference in all cases
 }
 

@@ -17,9 +17,21 @@ namespace mcsp::transport {
 // header (the MCAP "cdr" encoding). Does not release the sample.
 std::string SerializedBytes(const ddsi_serdata* sample);
 bool IsKeyOnly(const ddsi_serdata* sample);
+// The serialized key of the sample's instance, in the form of a key-only sample.
+std::string KeyBytes(const ddsi_serdata* sample);
+
 void ReleaseSample(ddsi_serdata* sample);
 
-enum class ForwardKind { kWrite, kWriteDispose, kDispose, kUnregister };
+enum class ForwardKind {
+  kWrite,
+  kWriteDispose,  // a sample and a dispose of its instance (dds_writedispose)
+  // A key-only dispose, sent as dispose and unregister together: a reader cannot tell a plain
+  // dispose from the dispose an autodisposing writer sends when it unregisters, and the latter
+  // is what ends an instance on the reader's side (a later dispose by another writer then shows
+  // as a new sample, as it did when recorded).
+  kDispose,
+  kUnregister,
+};
 
 // Publishes `bytes` (a full sample, or only the key for kDispose and kUnregister) on `writer`
 // with `source_time_ns` as its source timestamp. Cyclone converts the bytes to the writer's

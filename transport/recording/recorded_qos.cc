@@ -188,7 +188,7 @@ mcap::StringMap QosToMetadata(const dds_qos_t* q) {
     uint32_t n = 0;
     char** ps = nullptr;
     if (dds_qget_partition(q, &n, &ps)) {
-      put("partition", JoinNames(n, ps));
+      if (n > 0) put("partition", JoinNames(n, ps));  // none: the default partition
       for (uint32_t i = 0; i < n; ++i) dds_free(ps[i]);
       dds_free(ps);
     }

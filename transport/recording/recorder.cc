@@ -73,7 +73,12 @@ struct Recorder::Impl {
   struct Topic {
     std::string name, type_name;
     dds_entity_t topic = 0;
-    uint16_t schema_id = 0;  // 0: no IDL text could be made
+    // Schema and descriptor go into the file with the topic's first writer, so that topics
+    // subscribed in advance but never written leave no trace.
+    std::string idl;  // empty: no IDL text could be made
+    std::string descriptor;
+    bool announced = false;
+    uint16_t schema_id = 0;  // 0: no schema
     std::map<ReaderKind, Reader*> readers;
   };
   struct Reader {
@@ -173,11 +178,16 @@ struct Recorder::Impl {
     return s;
   }
 
-  void AttachDescriptor(const dds_topic_descriptor_t& d) {
-    const std::string bytes = EncodeDescriptor(d);
+  void Announce(Topic* t) {
+    if (t->announced) return;
+    t->announced = true;
+    if (!t->idl.empty()) t->schema_id = file->AddSchema(t->type_name, "omgidl", t->idl);
+    // One descriptor per type is enough for a replay.
+    for (const auto& [key, other] : topics)
+      if (other.get() != t && other->announced && other->type_name == t->type_name) return;
     const uint64_t now = static_cast<uint64_t>(dds_time());
     file->WriteAttachment(
-        {now, now, std::string(d.m_typename) + ".descriptor", kDescriptorMediaType, bytes});
+        {now, now, t->type_name + ".descriptor", kDescriptorMediaType, t->descriptor});
   }
 
   Topic* OwnTopic(const std::string& name, const std::string& type,
@@ -189,8 +199,8 @@ struct Recorder::Impl {
     t->type_name = type;
     t->topic = dds_create_topic(dp.participant, desc, name.c_str(), nullptr, nullptr);
     Check(t->topic, "dds_create_topic " + name);
-    t->schema_id = file->AddSchema(type, "omgidl", FleetIdlText());
-    AttachDescriptor(*desc);
+    t->idl = FleetIdlText();
+    t->descriptor = EncodeDescriptor(*desc);
     slot = std::move(t);
     ++totals.topics;
     return slot.get();
@@ -230,7 +240,7 @@ struct Recorder::Impl {
     }
     std::string why;
     if (auto idl = IdlFromTypeInformation(dp.participant, ti, DDS_SECS(5), &why)) {
-      t->schema_id = file->AddSchema(key.second, "omgidl", *idl);
+      t->idl = *idl;
     } else {
       log << "mcsp-record: " << key.first << " (type " << key.second
           << ") is recorded without a schema: " << why
@@ -238,7 +248,7 @@ struct Recorder::Impl {
       file->WriteMetadata(
           {"mcsp.schemaless_topic", {{"topic", key.first}, {"type", key.second}, {"reason", why}}});
     }
-    AttachDescriptor(*desc);
+    t->descriptor = EncodeDescriptor(*desc);
     dds_delete_topic_descriptor(desc);
     auto& slot = topics[key];
     slot = std::move(t);
@@ -272,6 +282,7 @@ struct Recorder::Impl {
     if (!fresh) return &w;
     w.guid_text = it->first;
     std::copy(ep->key.v, ep->key.v + 16, w.guid.begin());
+    Announce(topic);
     w.topic = topic;
     w.kind = ReaderKindFor(ep->qos);
     mcap::StringMap meta = QosToMetadata(ep->qos);
@@ -388,6 +399,7 @@ struct Recorder::Impl {
       channel = w->channel;
       info.writer_guid = w->guid;
     } else {
+      Announce(r->topic);
       mcap::StringMap meta{{"dds.type_name", r->topic->type_name},
                            {"dds.writer", "unknown (gone before its QoS was learnt)"}};
       channel = file->AddChannel(r->topic->schema_id, r->topic->name, "cdr", meta);
@@ -399,6 +411,8 @@ struct Recorder::Impl {
     const uint64_t publish_time =
         t.info.source_timestamp > 0 ? static_cast<uint64_t>(t.info.source_timestamp) : log_time;
     if (t.info.valid_data && !IsKeyOnly(t.sample)) {
+      const std::string key = KeyBytes(t.sample);
+      info.key = key;
       info.dispose_follows =
           last_of_instance && t.info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED;
       file->WriteMessage({channel, info.sequence, log_time, publish_time, bytes});

@@ -1,0 +1,244 @@
+#include "transport/recording/replayer.h"
+
+#include <fnmatch.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "dds/dds.h"
+#include "transport/dds_domain.h"
+#include "transport/fleet_types.h"
+#include "transport/mcap/recording_file.h"
+#include "transport/recording/descriptor_codec.h"
+#include "transport/recording/raw_serdata.h"
+#include "transport/recording/recorded_qos.h"
+
+namespace mcsp::transport {
+namespace {
+
+void Check(dds_return_t rc, const std::string& what) {
+  if (rc < 0) throw TransportError(what + ": " + dds_strretcode(rc));
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+}  // namespace
+
+struct Replayer::Impl {
+  struct Topic {
+    dds_entity_t topic = 0;
+    std::unique_ptr<OwnedDescriptor> descriptor;  // when not compiled in
+  };
+  struct Writer {
+    dds_entity_t writer = 0;
+    std::string topic;
+  };
+
+  ReplayOptions options;
+  std::ostream& log;
+  mcap::Recording rec;
+  DomainParticipant dp;
+  std::map<std::pair<std::string, std::string>, Topic> topics;  // name, type
+  std::map<std::string, dds_entity_t> publishers;               // by partitions
+  std::map<std::pair<uint16_t, std::array<uint8_t, 16>>, Writer> writers;
+  std::vector<std::pair<const mcap::RecordedSample*, Writer*>> plan;  // what to send, in order
+
+  Impl(const ReplayOptions& o, std::ostream& l) : options(o), log(l) {}
+
+  bool Wanted(const std::string& topic) const {
+    if (options.topic_globs.empty()) return true;
+    for (const std::string& g : options.topic_globs)
+      if (fnmatch(g.c_str(), topic.c_str(), 0) == 0) return true;
+    return false;
+  }
+
+  std::string TypeOf(const mcap::Channel& c) const {
+    if (auto it = c.metadata.find("dds.type_name"); it != c.metadata.end()) return it->second;
+    if (auto it = rec.schemas.find(c.schema_id); it != rec.schemas.end()) return it->second.name;
+    return "";
+  }
+
+  Topic& TopicFor(const mcap::Channel& c) {
+    const std::string type = TypeOf(c);
+    auto [it, fresh] = topics.try_emplace({c.topic, type});
+    Topic& t = it->second;
+    if (!fresh) return t;
+    const dds_topic_descriptor_t* desc = FleetDescriptor(type);
+    if (!desc) {
+      auto a = rec.attachments.find(type + ".descriptor");
+      if (type.empty() || a == rec.attachments.end())
+        throw std::runtime_error(options.input + ": channel " + std::to_string(c.id) + " (" +
+                                 c.topic + ", type '" + type +
+                                 "') cannot be replayed: the recording has no descriptor of its "
+                                 "type and mcsp was not built with it");
+      t.descriptor =
+          std::make_unique<OwnedDescriptor>(a->second, options.input + ": attachment " + a->first);
+      desc = t.descriptor->get();
+    }
+    t.topic = dds_create_topic(dp.participant, desc, c.topic.c_str(), nullptr, nullptr);
+    Check(t.topic, "dds_create_topic " + c.topic + " (" + type + ")");
+    return t;
+  }
+
+  dds_entity_t PublisherFor(const std::vector<std::string>& partitions) {
+    const std::string key = Join(partitions);
+    auto [it, fresh] = publishers.try_emplace(key, 0);
+    if (!fresh) return it->second;
+    dds_qos_t* q = dds_create_qos();
+    if (!partitions.empty()) {
+      std::vector<const char*> names;
+      for (const std::string& p : partitions) names.push_back(p.c_str());
+      dds_qset_partition(q, static_cast<uint32_t>(names.size()), names.data());
+    }
+    it->second = dds_create_publisher(dp.participant, q, nullptr);
+    dds_delete_qos(q);
+    Check(it->second, "dds_create_publisher");
+    return it->second;
+  }
+
+  Writer* WriterFor(const mcap::RecordedSample& s) {
+    const std::array<uint8_t, 16> guid =
+        s.has_info ? s.info.writer_guid : std::array<uint8_t, 16>{};
+    auto [it, fresh] = writers.try_emplace({s.channel_id, guid});
+    Writer& w = it->second;
+    if (!fresh) return &w;
+    const mcap::Channel& c = rec.channels.at(s.channel_id);
+    Topic& t = TopicFor(c);
+    ReplayQos q;
+    try {
+      q = QosFromMetadata(c.metadata);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(options.input + ": channel " + std::to_string(c.id) + " (" +
+                               c.topic + "): " + e.what());
+    }
+    w.topic = c.topic;
+    w.writer = dds_create_writer(PublisherFor(q.partitions), t.topic, q.writer, nullptr);
+    dds_delete_qos(q.writer);
+    Check(w.writer, "dds_create_writer " + c.topic);
+    return &w;
+  }
+
+  void Prepare() {
+    rec = mcap::LoadRecording(options.input);
+    const mcap::StringMap* run = rec.FindMetadata("mcsp.recording");
+    auto recorded = [&](const char* key) -> std::string {
+      if (!run) return "";
+      auto it = run->find(key);
+      return it == run->end() ? "" : it->second;
+    };
+    if (!options.domain_given && !recorded("domain").empty())
+      options.domain.domain_id = static_cast<uint32_t>(std::stoul(recorded("domain")));
+    if (!options.tag_given)
+      options.domain.tag = (recorded("tag").empty() ? "mcsp" : recorded("tag")) + "-replay";
+    dp = CreateDomainParticipant(options.domain);
+
+    if (rec.samples.empty()) return;
+    const uint64_t t0 = rec.samples.front().log_time;
+    const double start = options.start_s, end = options.end_s;
+    for (const mcap::RecordedSample& s : rec.samples) {
+      const double at = static_cast<double>(s.log_time - t0) * 1e-9;
+      if (at < start || at > end) continue;
+      const mcap::Channel& c = rec.channels.at(s.channel_id);
+      if (!Wanted(c.topic)) continue;
+      if (c.message_encoding != "cdr")
+        throw std::runtime_error(options.input + ": channel " + std::to_string(c.id) + " (" +
+                                 c.topic + ") has message encoding '" + c.message_encoding +
+                                 "', not cdr");
+      // A key-only sample of an alive instance says nothing to replay.
+      if (s.key_only && s.info.instance_state == DDS_IST_ALIVE) continue;
+      plan.emplace_back(&s, WriterFor(s));
+    }
+  }
+
+  void WaitForReaders(const std::atomic<bool>* stop) {
+    const auto until = std::chrono::steady_clock::now() +
+                       std::chrono::duration<double>(options.wait_for_readers_s);
+    for (;;) {
+      int unmatched = 0;
+      for (auto& [k, w] : writers) {
+        dds_publication_matched_status_t st{};
+        dds_get_publication_matched_status(w.writer, &st);
+        if (st.current_count < static_cast<uint32_t>(options.min_readers)) ++unmatched;
+      }
+      if (unmatched == 0) return;
+      if (std::chrono::steady_clock::now() >= until || (stop && *stop)) {
+        log << "mcsp-replay: " << unmatched << " of " << writers.size()
+            << " writers have fewer than " << options.min_readers << " readers; replaying anyway\n";
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+};
+
+Replayer::Replayer(const ReplayOptions& options, std::ostream& log)
+    : impl_(std::make_unique<Impl>(options, log)) {
+  if (!(options.rate > 0) || !std::isfinite(options.rate))
+    throw std::runtime_error("the rate must be a positive number");
+  try {
+    impl_->Prepare();
+  } catch (...) {
+    DeleteDomainParticipant(impl_->dp);
+    throw;
+  }
+}
+
+Replayer::~Replayer() { DeleteDomainParticipant(impl_->dp); }
+
+ReplayTotals Replayer::Run(const std::atomic<bool>* stop) {
+  Impl& m = *impl_;
+  ReplayTotals totals;
+  totals.writers = m.writers.size();
+  m.log << "mcsp-replay: " << m.plan.size() << " samples on " << m.writers.size()
+        << " writers into domain " << m.options.domain.domain_id << " tag '" << m.options.domain.tag
+        << "' at rate " << m.options.rate << "\n";
+  m.log.flush();
+  if (m.plan.empty()) return totals;
+  m.WaitForReaders(stop);
+
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const uint64_t base = m.plan.front().first->log_time;
+  for (const auto& [s, w] : m.plan) {
+    if (stop && *stop) break;
+    const auto due =
+        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                    static_cast<double>(s->log_time - base) * 1e-9 / m.options.rate));
+    // Sleep in short steps so that a stop request is seen promptly.
+    for (auto now = Clock::now(); now < due && !(stop && *stop); now = Clock::now())
+      std::this_thread::sleep_for(
+          std::min<Clock::duration>(due - now, std::chrono::milliseconds(50)));
+    if (stop && *stop) break;
+    totals.max_late_s =
+        std::max(totals.max_late_s, std::chrono::duration<double>(Clock::now() - due).count());
+    ForwardKind kind = ForwardKind::kWrite;
+    if (s->key_only)
+      kind = s->info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED ? ForwardKind::kDispose
+                                                                  : ForwardKind::kUnregister;
+    else if (s->has_info && s->info.dispose_follows)
+      kind = ForwardKind::kWriteDispose;
+    const dds_return_t rc =
+        ForwardSerialized(w->writer, s->data, kind, static_cast<int64_t>(s->publish_time));
+    if (rc < 0) {
+      if (++totals.refused <= 10)
+        m.log << "mcsp-replay: " << w->topic << " sample " << s->sequence
+              << " refused: " << dds_strretcode(rc) << "\n";
+    } else {
+      ++totals.samples;
+    }
+  }
+  // Reliable writers hand over what readers have not acknowledged yet before they go.
+  for (auto& [k, w] : m.writers) dds_wait_for_acks(w.writer, DDS_SECS(5));
+  m.log << "mcsp-replay: published " << totals.samples << " samples, " << totals.refused
+        << " refused, at most " << totals.max_late_s * 1e3 << " ms behind schedule\n";
+  return totals;
+}
+
+}  // namespace mcsp::transport
