@@ -89,11 +89,13 @@ void WriteSample(const std::string& path) {
     info.channel_id = ch;
     info.sequence = static_cast<uint32_t>(i);
     info.writer_guid[0] = static_cast<uint8_t>(i);
+    const std::string key = "key" + std::to_string(i % 7);
+    info.key = key;
     w.WritePrivate(0x80, ch, EncodeSampleInfo(info), false);
     if (i % 50 == 49) {
       KeySample k;
       k.info = info;
-      k.info.instance_state = 2;
+      k.info.instance_state = 32;
       k.log_time = 1005u + 10u * i;
       k.publish_time = k.log_time;
       k.key = std::string_view("\x00\x07\x00\x00\x01\x00\x00\x00", 8);
@@ -156,12 +158,13 @@ TEST(McapTest, WrittenFileReadsBackRecordForRecord) {
   EXPECT_EQ(c.order[1], "P");
   const SampleInfo first = DecodeSampleInfo(c.privates[0].second, 0);
   EXPECT_EQ(first.channel_id, 1);
-  EXPECT_EQ(first.instance_state, 1);
+  EXPECT_EQ(first.instance_state, 16);
+  EXPECT_EQ(first.key, "key0");
   int keys = 0;
   for (const auto& [op, body] : c.privates)
     if (op == 0x81) {
       const KeySample k = DecodeKeySample(body, 0);
-      EXPECT_EQ(k.info.instance_state, 2);
+      EXPECT_EQ(k.info.instance_state, 32);
       EXPECT_EQ(k.key.size(), 8u);
       ++keys;
     }

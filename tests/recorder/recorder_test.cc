@@ -1,0 +1,393 @@
+// mcsp-record and mcsp-replay as separate processes on loopback, each test on its own
+// Discovery/Tag:
+// - a planning run of the fleet (mcsp-plan biped_flat) recorded; the file read by @mcap/core
+//   (indexed and streamed, CRCs, statistics) and every message decoded against its embedded
+//   schema by @foxglove/omgidl-parser + omgidl-serialization (tests/recorder/js/validate.mjs);
+// - that recording replayed into another tag while a second recorder runs: payloads byte for
+//   byte and source timestamps equal, timing within the tolerance stated below; rate, window
+//   and topic selection;
+// - traffic of Cyclone's ddsperf (a type mcsp does not know) recorded, read the same way, and
+//   replayed to a ddsperf subscriber;
+// - recordings cut short, damaged or killed: clear errors and exit codes, --recover.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "tests/fleet/fleet_harness.h"
+#include "transport/mcap/recording_file.h"
+
+namespace mcsp::testing {
+namespace {
+
+// Replayed messages keep their recorded offsets from the first message within this much (the
+// scheduling and delivery jitter of two loaded processes on a small machine; measured well
+// under 5 ms when the machine is idle).
+constexpr double kTimingToleranceS = 0.100;
+
+bool WaitForOutput(const Child& c, const std::string& needle, double timeout_s) {
+  return WaitFor([&] { return c.Output().find(needle) != std::string::npos; }, timeout_s);
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void WriteBytes(const std::string& path, const std::string& b) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(b.data(), b.size());
+}
+
+// The integer after "key": in the validator's JSON line.
+long JsonNumber(const std::string& json, const std::string& key) {
+  const size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return -1;
+  return std::atol(json.c_str() + at + key.size() + 3);
+}
+
+// One writer's messages on one topic.
+struct WriterStream {
+  std::vector<std::string> payloads;
+  std::vector<uint64_t> log_times, publish_times;
+  friend bool operator<(const WriterStream& a, const WriterStream& b) {
+    return a.payloads < b.payloads;
+  }
+};
+
+// What a recording holds per topic, for comparing two of them. Across writers of one topic the
+// order a reader sees may differ from the order of sending by a message or two when they send
+// within microseconds of each other; each writer's own order is kept.
+struct TopicStream {
+  std::vector<std::string> payloads;
+  std::vector<uint64_t> log_times, publish_times;
+  std::map<std::string, WriterStream> by_writer;  // by GUID
+  std::vector<WriterStream> Writers() const {
+    std::vector<WriterStream> w;
+    for (const auto& [guid, ws] : by_writer) w.push_back(ws);
+    std::sort(w.begin(), w.end());
+    return w;
+  }
+  // The keys of the instances disposed, by a key-only sample or coalesced into a data sample
+  // (how many dispose samples a reader sees of one instance depends on when it takes them).
+  std::set<std::string> disposed;
+};
+
+std::map<std::string, TopicStream> Streams(const std::string& path) {
+  const mcap::Recording r = mcap::LoadRecording(path);
+  std::map<std::string, TopicStream> out;
+  for (const mcap::RecordedSample& s : r.samples) {
+    TopicStream& t = out[r.channels.at(s.channel_id).topic];
+    if (s.key_only) {
+      if (s.info.instance_state == 32) t.disposed.insert(std::string(s.data));
+      continue;
+    }
+    t.payloads.emplace_back(s.data);
+    t.log_times.push_back(s.log_time);
+    t.publish_times.push_back(s.publish_time);
+    WriterStream& w =
+        t.by_writer[std::string(s.info.writer_guid.begin(), s.info.writer_guid.end())];
+    w.payloads.emplace_back(s.data);
+    w.log_times.push_back(s.log_time);
+    w.publish_times.push_back(s.publish_time);
+    if (s.info.dispose_follows) t.disposed.insert(std::string(s.info.key));
+  }
+  return out;
+}
+
+// "" if equal, else where the two lists of payloads first differ.
+std::string PayloadDifference(const std::vector<std::string>& a,
+                              const std::vector<std::string>& b) {
+  if (a.size() != b.size())
+    return std::to_string(a.size()) + " vs " + std::to_string(b.size()) + " messages";
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return "message " + std::to_string(i) + " differs";
+  return "";
+}
+
+uint64_t FirstLogTime(const std::map<std::string, TopicStream>& s) {
+  uint64_t t = UINT64_MAX;
+  for (const auto& [topic, ts] : s)
+    if (!ts.log_times.empty()) t = std::min(t, ts.log_times.front());
+  return t;
+}
+
+class RecorderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    UseLoopbackProfile();
+    dir_ = MakeTempDir();
+  }
+  std::string Tag(const std::string& what) {
+    return UniqueTag(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                     "-" + what);
+  }
+  Child Run(const std::string& exe, const std::vector<std::string>& args, const std::string& name) {
+    return Child(exe.find('/') == std::string::npos ? BinDir() + "/" + exe : exe, args,
+                 dir_ + "/" + name + ".log");
+  }
+  // A recorder that has joined the domain and subscribed to mcsp's topics.
+  Child StartRecorder(const std::string& file, const std::string& tag,
+                      std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"-o", file, "--tag", tag};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Child c = Run("mcsp-record", args, "record-" + tag);
+    EXPECT_TRUE(WaitForOutput(c, "mcsp-record: recording domain", 30)) << c.Output();
+    return c;
+  }
+  int Stop(Child& c) {
+    c.Signal(SIGINT);
+    return c.Wait(30);
+  }
+  // Runs the validator; returns its exit code, its output in *out. -2 if node is missing.
+  int Validate(const std::string& file, const std::vector<std::string>& extra, std::string* out) {
+#ifdef MCSP_NODE
+    struct stat st;
+    if (stat(MCSP_RECORDER_JS "/node_modules", &st) != 0) {
+      *out = MCSP_RECORDER_JS "/node_modules is missing: run scripts/setup.sh";
+      return -2;
+    }
+    std::vector<std::string> args = {MCSP_RECORDER_JS "/validate.mjs", file};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Child node(MCSP_NODE, args, dir_ + "/validate.log");
+    const int rc = node.Wait(120);
+    *out = node.Output();
+    return rc;
+#else
+    (void)file;
+    (void)extra;
+    *out = "node was not found when mcsp was configured";
+    return -2;
+#endif
+  }
+  void ExpectValid(const std::string& file, const std::vector<std::string>& extra = {}) {
+    std::string out;
+    const int rc = Validate(file, extra, &out);
+    if (rc == -2) GTEST_SKIP() << out;
+    ASSERT_EQ(rc, 0) << out;
+    const long messages = JsonNumber(out, "messages");
+    EXPECT_GT(messages, 0) << out;
+    EXPECT_EQ(JsonNumber(out, "decoded"), messages) << "every message decoded\n" << out;
+  }
+  // A planning run of the fleet, recorded.
+  void RecordPlanningRun(const std::string& file, std::vector<std::string> recorder_args = {}) {
+    const std::string tag = Tag("plan");
+    Child rec = StartRecorder(file, tag, recorder_args);
+    Child plan =
+        Run("mcsp-plan",
+            {ScenarioPath("biped_flat.pbtxt"), "--tag", tag, "--quiet", "--out", dir_ + "/plan.pb"},
+            "plan");
+    ASSERT_EQ(plan.Wait(180), 0) << plan.Output();
+    // The coordinator waits for its plan to be acknowledged before it exits; once the
+    // recorder has seen the plan's writer, the plan is in its reader.
+    ASSERT_TRUE(WaitForOutput(rec, "+ mcsp/plan (", 10)) << rec.Output();
+    ASSERT_EQ(Stop(rec), 0) << rec.Output();
+  }
+  std::string dir_;
+};
+
+TEST_F(RecorderTest, PlanningRunIsReadAndDecodedByTheFoxgloveLibraries) {
+  const std::string file = dir_ + "/run.mcap";
+  RecordPlanningRun(file);
+  if (HasFatalFailure()) return;
+  ExpectValid(file, {"--expect-topic", "mcsp/scenario", "--expect-topic", "mcsp/solve_request",
+                     "--expect-topic", "mcsp/solve_result", "--expect-topic", "mcsp/worker_status",
+                     "--expect-topic", "mcsp/plan_progress", "--expect-topic", "mcsp/plan"});
+
+  // Every request of the plan was answered, and both are in the recording.
+  const auto streams = Streams(file);
+  EXPECT_GE(streams.at("mcsp/solve_result").payloads.size(),
+            streams.at("mcsp/solve_request").payloads.size());
+  EXPECT_EQ(streams.at("mcsp/plan").payloads.size(), 1u);
+
+  Child info = Run("mcsp-replay", {"--info", file}, "info");
+  ASSERT_EQ(info.Wait(30), 0) << info.Output();
+  const std::string text = info.Output();
+  for (const char* s : {"mcsp/solve_request", "mcsp::wire::SolveRequest", "time range:",
+                        "reliable transient_local keep_last 1", "mcsp-coordinator pid"})
+    EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
+}
+
+TEST_F(RecorderTest, ReplayIntoAnotherTagIsByteIdenticalWithItsTiming) {
+  const std::string original = dir_ + "/run.mcap";
+  RecordPlanningRun(original);
+  if (HasFatalFailure()) return;
+
+  const std::string again = dir_ + "/again.mcap";
+  const std::string tag = Tag("replay");
+  Child rec = StartRecorder(again, tag);
+  Child replay = Run("mcsp-replay", {original, "--tag", tag, "--wait-for-readers", "20"}, "replay");
+  ASSERT_EQ(replay.Wait(120), 0) << replay.Output();
+  EXPECT_EQ(replay.Output().find("readers; replaying anyway"), std::string::npos)
+      << replay.Output();
+  ASSERT_EQ(Stop(rec), 0) << rec.Output();
+  ExpectValid(again);
+
+  const auto a = Streams(original), b = Streams(again);
+  ASSERT_EQ(a.size(), b.size());
+  const uint64_t a0 = FirstLogTime(a), b0 = FirstLogTime(b);
+  double worst = 0;
+  for (const auto& [topic, x] : a) {
+    ASSERT_TRUE(b.count(topic)) << topic;
+    const TopicStream& y = b.at(topic);
+    // One replay writer per recorded writer, each with the same messages in the same order.
+    const std::vector<WriterStream> wx = x.Writers(), wy = y.Writers();
+    ASSERT_EQ(wx.size(), wy.size()) << topic << ": writers";
+    for (size_t k = 0; k < wx.size(); ++k) {
+      ASSERT_EQ(PayloadDifference(wx[k].payloads, wy[k].payloads), "") << topic << " writer " << k;
+      for (size_t i = 0; i < wx[k].payloads.size(); ++i) {
+        EXPECT_EQ(wx[k].publish_times[i], wy[k].publish_times[i])
+            << topic << " writer " << k << " source timestamp " << i;
+        const double dx = static_cast<double>(wx[k].log_times[i] - a0) * 1e-9;
+        const double dy = static_cast<double>(wy[k].log_times[i] - b0) * 1e-9;
+        worst = std::max(worst, std::abs(dx - dy));
+      }
+    }
+    EXPECT_EQ(x.disposed, y.disposed) << topic << ": the same instances disposed";
+  }
+  EXPECT_LE(worst, kTimingToleranceS) << "worst offset difference " << worst << " s";
+  std::cout << "replay timing: worst offset difference " << worst * 1e3 << " ms\n";
+}
+
+TEST_F(RecorderTest, ReplayRateWindowAndTopics) {
+  const std::string original = dir_ + "/run.mcap";
+  RecordPlanningRun(original);
+  if (HasFatalFailure()) return;
+  const auto a = Streams(original);
+  const TopicStream& status = a.at("mcsp/worker_status");
+  const uint64_t a0 = FirstLogTime(a);
+
+  // Twice as fast, worker status only, from 0.5 s to 1.5 s into the recording.
+  const std::string again = dir_ + "/window.mcap";
+  const std::string tag = Tag("window");
+  Child rec = StartRecorder(again, tag);
+  Child replay = Run("mcsp-replay",
+                     {original, "--tag", tag, "--rate", "2", "--start", "0.5", "--end", "1.5",
+                      "--topics", "mcsp/worker_*", "--wait-for-readers", "20"},
+                     "replay");
+  ASSERT_EQ(replay.Wait(120), 0) << replay.Output();
+  ASSERT_EQ(Stop(rec), 0) << rec.Output();
+  const auto b = Streams(again);
+  std::vector<std::string> expected;
+  std::vector<double> offsets;
+  for (size_t i = 0; i < status.payloads.size(); ++i) {
+    const double t = static_cast<double>(status.log_times[i] - a0) * 1e-9;
+    if (t >= 0.5 && t <= 1.5) {
+      expected.push_back(status.payloads[i]);
+      offsets.push_back(t);
+    }
+  }
+  if (expected.empty()) GTEST_SKIP() << "no worker status between 0.5 s and 1.5 s";
+  ASSERT_EQ(b.size(), 1u) << "only mcsp/worker_status";
+  const TopicStream& y = b.at("mcsp/worker_status");
+  EXPECT_EQ(PayloadDifference(y.payloads, expected), "");
+  for (size_t i = 1; i < expected.size() && i < y.log_times.size(); ++i) {
+    const double want = (offsets[i] - offsets[0]) / 2;
+    const double got = static_cast<double>(y.log_times[i] - y.log_times[0]) * 1e-9;
+    EXPECT_NEAR(got, want, kTimingToleranceS) << i;
+  }
+}
+
+TEST_F(RecorderTest, DdsperfTrafficIsRecordedDecodedAndReplayed) {
+  const std::string file = dir_ + "/ddsperf.mcap";
+  const std::string tag = Tag("perf");
+  Child rec = StartRecorder(file, tag);
+  // ddsperf takes the tag from the loopback profile's ${MCSP_TAG}.
+  setenv("MCSP_TAG", tag.c_str(), 1);
+  Child pub = Run("/usr/bin/ddsperf", {"-D", "3", "pub", "100Hz", "size", "100"}, "ddsperf-pub");
+  unsetenv("MCSP_TAG");
+  ASSERT_EQ(pub.Wait(60), 0) << pub.Output();
+  ASSERT_TRUE(WaitForOutput(rec, "+ DDSPerfRDataKS (KeyedSeq)", 10)) << rec.Output();
+  ASSERT_EQ(Stop(rec), 0) << rec.Output();
+  ExpectValid(file, {"--expect-topic", "DDSPerfRDataKS", "--min-messages", "100"});
+  const auto a = Streams(file);
+  const size_t recorded = a.at("DDSPerfRDataKS").payloads.size();
+  EXPECT_GE(recorded, 100u);
+
+  // Replay to a recorder and to a ddsperf subscriber, with no mcsp type involved.
+  const std::string again = dir_ + "/ddsperf-again.mcap";
+  const std::string tag2 = Tag("perf-replay");
+  Child rec2 = StartRecorder(again, tag2);
+  setenv("MCSP_TAG", tag2.c_str(), 1);
+  Child sub = Run("/usr/bin/ddsperf",
+                  {"-D", "20", "-Qsamples:" + std::to_string(recorded / 2), "sub"}, "ddsperf-sub");
+  unsetenv("MCSP_TAG");
+  Child replay = Run(
+      "mcsp-replay",
+      {file, "--tag", tag2, "--topics", "DDSPerfRDataKS", "--wait-for-readers", "20"}, "replay");
+  ASSERT_EQ(replay.Wait(120), 0) << replay.Output();
+  ASSERT_EQ(Stop(rec2), 0) << rec2.Output();
+  sub.Signal(SIGINT);
+  EXPECT_EQ(sub.Wait(30), 0) << "ddsperf sub got at least half of the samples\n" << sub.Output();
+  const auto b = Streams(again);
+  ASSERT_TRUE(b.count("DDSPerfRDataKS")) << rec2.Output();
+  EXPECT_EQ(PayloadDifference(b.at("DDSPerfRDataKS").payloads, a.at("DDSPerfRDataKS").payloads),
+            "");
+}
+
+TEST_F(RecorderTest, DamagedRecordingsGiveClearErrorsAndRecover) {
+  const std::string file = dir_ + "/run.mcap";
+  RecordPlanningRun(file, {"--flush-interval", "0.1"});  // several chunks
+  if (HasFatalFailure()) return;
+  const std::string bytes = ReadBytes(file);
+  ASSERT_GT(bytes.size(), 1000u);
+
+  const std::string cut = dir_ + "/cut.mcap";
+  WriteBytes(cut, bytes.substr(0, bytes.size() / 2));
+  const std::string bad = dir_ + "/bad.mcap";
+  std::string flipped = bytes;
+  flipped[bytes.size() / 3] ^= 0x5A;
+  WriteBytes(bad, flipped);
+  const std::string text = dir_ + "/text.mcap";
+  WriteBytes(text, "not a recording\n");
+
+  for (const std::string& f : {cut, bad, text}) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"--info", f}, std::vector<std::string>{f, "--tag", Tag("x")}}) {
+      Child c = Run("mcsp-replay", args, "broken");
+      EXPECT_EQ(c.Wait(30), 2) << c.Output();
+      const std::string out = c.Output();
+      EXPECT_NE(out.find(f + ": offset "), std::string::npos) << out;
+    }
+  }
+  // The cut file lacks its summary; --recover keeps its complete chunks.
+  Child recover = Run("mcsp-record", {"--recover", cut}, "recover");
+  ASSERT_EQ(recover.Wait(30), 0) << recover.Output();
+  EXPECT_NE(recover.Output().find("recovered"), std::string::npos) << recover.Output();
+  Child info = Run("mcsp-replay", {"--info", cut}, "info-recovered");
+  EXPECT_EQ(info.Wait(30), 0) << info.Output();
+  ExpectValid(cut);
+  Child garbage = Run("mcsp-record", {"--recover", text}, "recover-text");
+  EXPECT_EQ(garbage.Wait(30), 2) << garbage.Output();
+  EXPECT_NE(garbage.Output().find("not an MCAP file"), std::string::npos) << garbage.Output();
+}
+
+TEST_F(RecorderTest, HardKilledRecorderLeavesCompleteChunksThatRecover) {
+  const std::string file = dir_ + "/killed.mcap";
+  const std::string tag = Tag("killed");
+  Child rec = StartRecorder(file, tag, {"--flush-interval", "0.2"});
+  Child plan =
+      Run("mcsp-plan",
+          {ScenarioPath("biped_flat.pbtxt"), "--tag", tag, "--quiet", "--out", dir_ + "/plan.pb"},
+          "plan");
+  ASSERT_EQ(plan.Wait(180), 0) << plan.Output();
+  ASSERT_TRUE(WaitForOutput(rec, "+ mcsp/plan (", 10)) << rec.Output();
+  // Two flush intervals: the plan's chunk is on disk.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  rec.Signal(SIGKILL);
+  ASSERT_EQ(rec.Wait(10), 128 + SIGKILL);
+
+  Child info = Run("mcsp-replay", {"--info", file}, "info-killed");
+  EXPECT_EQ(info.Wait(30), 2) << info.Output();
+  EXPECT_NE(info.Output().find("mcsp-record --recover"), std::string::npos) << info.Output();
+  Child recover = Run("mcsp-record", {"--recover", file}, "recover");
+  ASSERT_EQ(recover.Wait(30), 0) << recover.Output();
+  ExpectValid(file, {"--expect-topic", "mcsp/plan"});
+}
+
+}  // namespace
+}  // namespace mcsp::testing
