@@ -1,7 +1,8 @@
-# mcsp_add_test(NAME SOURCES a.cc b.cc DEPS mcsp::core ...)
-# One gtest executable per test file group, discovered into ctest case by case.
+# mcsp_add_test(NAME SOURCES a.cc b.cc DEPS mcsp::core ... [TIMEOUT SECONDS])
+# One gtest executable per test file group, discovered into ctest case by case; TIMEOUT bounds
+# each case (otherwise ctest's default applies).
 function(mcsp_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${MCSP_WARNINGS})
@@ -9,5 +10,17 @@ function(mcsp_add_test name)
   target_compile_definitions(${name} PRIVATE
     MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MCSP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+  # Only properties with a value: an empty one would swallow the name of the next.
+  set(properties)
+  if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  if(ARG_TIMEOUT)
+    list(APPEND properties TIMEOUT ${ARG_TIMEOUT})
+  endif()
+  if(properties)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()

@@ -73,3 +73,15 @@ if [ ! -f "$viewer_dir/node_modules/.package-lock.json" ] ||
 fi
 (cd "$viewer_dir" && npm run --silent build)
 # ---- end of viewer ----
+
+# ---- recorder validator (tests/recorder/js): the npm packages the recorder tests read MCAP with ----
+# @mcap/core, @foxglove/omgidl-parser, @foxglove/omgidl-serialization and @foxglove/cdr, pinned in
+# package-lock.json. Node.js and npm come from the viewer block above. No install scripts run
+# (none of these packages has one). Skipped when node_modules already matches the lock file.
+recorder_js_dir="$(cd "$(dirname "$0")/.." && pwd)/tests/recorder/js"
+if [ ! -f "$recorder_js_dir/node_modules/.package-lock.json" ] ||
+  [ "$recorder_js_dir/package-lock.json" -nt "$recorder_js_dir/node_modules/.package-lock.json" ]; then
+  echo "mcsp setup: npm ci in tests/recorder/js/"
+  (cd "$recorder_js_dir" && npm ci --no-audit --no-fund --ignore-scripts)
+fi
+# ---- end of recorder validator ----

@@ -1,10 +1,10 @@
 # The MCAP format on its own: writer, reader, recovery, truncation and corruption at many offsets.
-mcsp_add_test(mcap_test SOURCES mcap_test.cc DEPS mcsp::mcap)
+mcsp_add_test(mcap_test SOURCES mcap_test.cc DEPS mcsp::mcap TIMEOUT 120)
 
 # mcsp-record and mcsp-replay with the fleet, ddsperf and the npm validator (js/validate.mjs,
 # packages installed by scripts/setup.sh). Tests needing node are skipped without it.
 mcsp_add_test(recorder_test SOURCES recorder_test.cc ../fleet/fleet_harness.cc
-              DEPS mcsp::planner mcsp::io mcsp::mcap)
+              DEPS mcsp::planner mcsp::io mcsp::mcap TIMEOUT 300)
 target_include_directories(recorder_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(recorder_test PRIVATE
   MCSP_RECORDER_JS="${CMAKE_CURRENT_SOURCE_DIR}/js")
