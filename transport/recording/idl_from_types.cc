@@ -247,21 +247,33 @@ class IdlWriter {
   }
 
   std::string Struct(const DDS_XTypes_CompleteStructType& s, const std::string& name) {
-    if (s.header.base_type._d != DDS_XTypes_TK_NONE)
-      throw Unsupported("struct inheritance (" + name + ")");
+    std::string members;
+    Members(s, &members);
+    return Extensibility(s.struct_flags) + "struct " + name + " {" + members + " };";
+  }
+
+  // The members of a struct, those of its base types first: the omgidl parser has no
+  // inheritance, and a derived struct serializes as its base's members followed by its own,
+  // in one struct of the same extensibility, so the flattened struct decodes the same bytes.
+  void Members(const DDS_XTypes_CompleteStructType& s, std::string* out) {
+    if (s.header.base_type._d != DDS_XTypes_TK_NONE) {
+      if (s.header.base_type._d != DDS_XTypes_EK_COMPLETE)
+        throw Unsupported("a base type without a complete type identifier");
+      const auto& base = Resolve(s.header.base_type);
+      if (base._d != DDS_XTypes_TK_STRUCTURE) throw Unsupported("a base type that is not a struct");
+      Members(base._u.struct_type, out);
+    }
     const bool mutable_type = (s.struct_flags & DDS_XTypes_IS_MUTABLE) != 0;
-    std::string body = Extensibility(s.struct_flags) + "struct " + name + " {";
     for (uint32_t i = 0; i < s.member_seq._length; ++i) {
       const auto& m = s.member_seq._buffer[i];
       std::string dims;
       const std::string t = Ref(m.common.member_type_id, &dims);
-      body += " ";
-      if (m.common.member_flags & DDS_XTypes_IS_KEY) body += "@key ";
-      if (m.common.member_flags & DDS_XTypes_IS_OPTIONAL) body += "@optional ";
-      if (mutable_type) body += "@id(" + std::to_string(m.common.member_id) + ") ";
-      body += t + " " + m.detail.name + dims + ";";
+      *out += " ";
+      if (m.common.member_flags & DDS_XTypes_IS_KEY) *out += "@key ";
+      if (m.common.member_flags & DDS_XTypes_IS_OPTIONAL) *out += "@optional ";
+      if (mutable_type) *out += "@id(" + std::to_string(m.common.member_id) + ") ";
+      *out += t + " " + m.detail.name + dims + ";";
     }
-    return body + " };";
   }
 
   std::string Enum(const DDS_XTypes_CompleteEnumeratedType& e, const std::string& name) {
@@ -286,14 +298,10 @@ class IdlWriter {
       Define(dti);
       const auto& e = Resolve(dti)._u.enumerated_type;
       disc = Qualified(e.header.detail.type_name);
-      // Enumerators live in the enum's enclosing scope.
-      std::vector<std::string> scope = SplitScope(e.header.detail.type_name);
-      scope.pop_back();
-      std::string prefix;
-      for (const std::string& s : scope) prefix += s + "::";
+      // Labels are the bare enumerator names: the omgidl parser looks them up in the enum's own
+      // scope and refuses "module::LITERAL" (standard IDL's spelling when scopes differ).
       for (uint32_t i = 0; i < e.literal_seq._length; ++i)
-        enum_labels[e.literal_seq._buffer[i].common.value] =
-            prefix + e.literal_seq._buffer[i].detail.name;
+        enum_labels[e.literal_seq._buffer[i].common.value] = e.literal_seq._buffer[i].detail.name;
     } else {
       throw Unsupported("a union discriminator that is not an integer, char, boolean or enum");
     }

@@ -1,9 +1,9 @@
 // OMG IDL text for a type learnt through DDS type discovery, written from its XTypes complete
 // type objects, so that a recording of a foreign type carries a schema Foxglove can decode with
 // (MCAP schema encoding "omgidl"). Only what the omgidl readers understand is written: structs
-// (final, appendable, mutable; keys, optional members), enums, unions, typedefs, strings,
-// sequences and arrays of those. Anything else (maps, bitsets, bitmasks, wide strings, struct
-// inheritance) is reported as the reason no text could be made.
+// (final, appendable, mutable; keys, optional members; inheritance flattened into the derived
+// struct), enums, unions, typedefs, strings, sequences and arrays of those. Anything else
+// (maps, bitsets, bitmasks, wide strings) is reported as the reason no text could be made.
 #pragma once
 
 #include <optional>
