@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -49,6 +50,9 @@ struct Replayer::Impl {
   std::map<std::string, dds_entity_t> publishers;               // by partitions
   std::map<std::pair<uint16_t, std::array<uint8_t, 16>>, Writer> writers;
   std::vector<std::pair<const mcap::RecordedSample*, Writer*>> plan;  // what to send, in order
+  // The encapsulation identifier (first 2 bytes) of each channel's data samples.
+  std::map<uint16_t, std::string> data_encoding;
+  std::set<std::string> reencoded_keys;  // topics, said once
 
   Impl(const ReplayOptions& o, std::ostream& l) : options(o), log(l) {}
 
@@ -153,6 +157,8 @@ struct Replayer::Impl {
                                  "', not cdr");
       // A key-only sample of an alive instance says nothing to replay.
       if (s.key_only && s.info.instance_state == DDS_IST_ALIVE) continue;
+      if (!s.key_only && s.data.size() >= 4)
+        data_encoding.try_emplace(s.channel_id, std::string(s.data.substr(0, 2)));
       plan.emplace_back(&s, WriterFor(s));
     }
   }
@@ -224,8 +230,24 @@ ReplayTotals Replayer::Run(const std::atomic<bool>* stop) {
                                                                   : ForwardKind::kUnregister;
     else if (s->has_info && s->info.dispose_follows)
       kind = ForwardKind::kWriteDispose;
-    const dds_return_t rc =
+    dds_return_t rc =
         ForwardSerialized(w->writer, s->data, kind, static_cast<int64_t>(s->publish_time));
+    // Cyclone 0.10 sends the key-only samples of a derived @appendable type under another
+    // encapsulation identifier than its data (CDR2 or PL_CDR2 instead of D_CDR2) and then
+    // refuses to take such a key back; the key's bytes are the same under the identifier of the
+    // type's data samples.
+    if (rc < 0 && s->key_only) {
+      auto enc = m.data_encoding.find(s->channel_id);
+      if (enc != m.data_encoding.end() && s->data.size() >= 4 &&
+          s->data.substr(0, 2) != enc->second) {
+        std::string key(s->data);
+        key.replace(0, 2, enc->second);
+        rc = ForwardSerialized(w->writer, key, kind, static_cast<int64_t>(s->publish_time));
+        if (rc >= 0 && m.reencoded_keys.insert(w->topic).second)
+          m.log << "mcsp-replay: " << w->topic
+                << ": key-only samples re-sent under the encapsulation of its data samples\n";
+      }
+    }
     if (rc < 0) {
       if (++totals.refused <= 10)
         m.log << "mcsp-replay: " << w->topic << " sample " << s->sequence
