@@ -13,3 +13,13 @@ if(MCSP_NODE)
 endif()
 add_dependencies(recorder_test mcsp-record mcsp-replay mcsp-plan mcsp-coordinator mcsp-agent
                  mcsp-solver)
+
+# A DDS application with types mcsp does not know (probe_types.idl), for type discovery.
+idlc_generate(TARGET mcsp_probe_types_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/probe_types.idl
+              WARNINGS no-implicit-extensibility)
+add_executable(probe_publisher probe_publisher.cc)
+target_link_libraries(probe_publisher PRIVATE mcsp_probe_types_idl CycloneDDS::ddsc)
+target_include_directories(probe_publisher PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(probe_publisher PRIVATE ${MCSP_WARNINGS})
+set_target_properties(probe_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(recorder_test probe_publisher)

@@ -164,14 +164,19 @@ class RecorderTest : public ::testing::Test {
     return -2;
 #endif
   }
-  void ExpectValid(const std::string& file, const std::vector<std::string>& extra = {}) {
+  // `schemaless`: how many messages are expected on channels recorded without a schema.
+  void ExpectValid(const std::string& file, const std::vector<std::string>& extra = {},
+                   long schemaless = 0) {
     std::string out;
     const int rc = Validate(file, extra, &out);
     if (rc == -2) GTEST_SKIP() << out;
     ASSERT_EQ(rc, 0) << out;
     const long messages = JsonNumber(out, "messages");
     EXPECT_GT(messages, 0) << out;
-    EXPECT_EQ(JsonNumber(out, "decoded"), messages) << "every message decoded\n" << out;
+    EXPECT_EQ(JsonNumber(out, "schemaless"), schemaless) << out;
+    EXPECT_EQ(JsonNumber(out, "decoded"), messages - schemaless)
+        << "every message with a schema decoded\n"
+        << out;
   }
   // A planning run of the fleet, recorded.
   void RecordPlanningRun(const std::string& file, std::vector<std::string> recorder_args = {}) {
@@ -327,6 +332,58 @@ TEST_F(RecorderTest, DdsperfTrafficIsRecordedDecodedAndReplayed) {
   ASSERT_TRUE(b.count("DDSPerfRDataKS")) << rec2.Output();
   EXPECT_EQ(PayloadDifference(b.at("DDSPerfRDataKS").payloads, a.at("DDSPerfRDataKS").payloads),
             "");
+}
+
+// Types of every kind the omgidl readers take, learnt by type discovery: the IDL the recorder
+// writes from their type objects decodes every sample, and the descriptors it attaches replay
+// them; a type the omgidl readers cannot take (a bitmask) is recorded and replayed without a
+// schema.
+TEST_F(RecorderTest, ForeignTypesGetIdlFromTheirTypeObjectsAndReplay) {
+  const std::string file = dir_ + "/probe.mcap";
+  const std::string tag = Tag("probe");
+  Child rec = StartRecorder(file, tag);
+  Child pub = Run(std::string(MCSP_BINARY_DIR) + "/tests/probe_publisher", {tag, "30"}, "probe");
+  ASSERT_EQ(pub.Wait(60), 0) << pub.Output();
+  ASSERT_EQ(Stop(rec), 0) << rec.Output();
+  EXPECT_EQ(rec.Output().find("not recording"), std::string::npos) << rec.Output();
+  // The bitmask has no omgidl spelling: recorded all the same, without a schema, and said so.
+  EXPECT_NE(rec.Output().find("probe/health (type probe::Health) is recorded without a schema: "
+                              "IDL text cannot express it for the omgidl readers: bitmasks"),
+            std::string::npos)
+      << rec.Output();
+  ExpectValid(file,
+              {"--expect-topic", "probe/reading", "--expect-topic", "probe/settings",
+               "--expect-topic", "probe/camera", "--min-messages", "120"},
+              30);
+  const mcap::Recording r = mcap::LoadRecording(file);
+  std::string idl;
+  for (const auto& [id, schema] : r.schemas) idl += schema.data;
+  for (const char* s : {"enum Mode { IDLE, RUNNING, FAILED }", "union Payload switch (probe::Mode)",
+                        "typedef double Vec3[3];", "@mutable struct Settings",
+                        "@appendable struct Reading", "@key string site;", "long matrix[2][3];",
+                        "sequence<probe::geometry::Point> route;", "string<16> label;",
+                        "@appendable struct Camera { long serial; string model; "
+                        "sequence<probe::geometry::Point> frustum; float fps; };"})
+    EXPECT_NE(idl.find(s), std::string::npos) << s << "\n" << idl;
+
+  const std::string again = dir_ + "/probe-again.mcap";
+  const std::string tag2 = Tag("probe-replay");
+  Child rec2 = StartRecorder(again, tag2);
+  Child replay = Run("mcsp-replay", {file, "--tag", tag2, "--wait-for-readers", "20"}, "replay");
+  ASSERT_EQ(replay.Wait(120), 0) << replay.Output();
+  ASSERT_EQ(Stop(rec2), 0) << rec2.Output();
+  const auto a = Streams(file), b = Streams(again);
+  for (const char* topic : {"probe/reading", "probe/settings", "probe/camera", "probe/health"}) {
+    ASSERT_TRUE(b.count(topic)) << topic << "\n" << rec2.Output();
+    EXPECT_EQ(PayloadDifference(a.at(topic).payloads, b.at(topic).payloads), "") << topic;
+    EXPECT_EQ(a.at(topic).disposed, b.at(topic).disposed) << topic;
+  }
+  // One instance disposed by the publisher, the other two by its writer's deletion.
+  EXPECT_EQ(a.at("probe/reading").disposed.size(), 3u);
+  // The camera's dispose key comes under another encapsulation than its data (Cyclone 0.10);
+  // the replayer puts it right.
+  EXPECT_NE(replay.Output().find("probe/camera: key-only samples re-sent"), std::string::npos)
+      << replay.Output();
 }
 
 TEST_F(RecorderTest, DamagedRecordingsGiveClearErrorsAndRecover) {

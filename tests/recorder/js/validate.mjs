@@ -140,7 +140,7 @@ if (streamed !== count) fail(`stream reader saw ${streamed} messages, indexed re
 
 // Decoding against the embedded schemas.
 const topics = {};
-let decoded = 0, decodedWithRule = 0;
+let decoded = 0, decodedWithRule = 0, schemaless = 0;
 let sample;
 const toJson = (v) => JSON.stringify(v, (k, x) => (typeof x === "bigint" ? x.toString() : x instanceof Uint8Array ? `<${x.length} bytes>` : x));
 for (const [id, channel] of reader.channelsById) {
@@ -151,7 +151,9 @@ for (const [id, channel] of reader.channelsById) {
   t.messages += msgs.length;
   if (channel.messageEncoding !== "cdr") fail(`channel ${id} (${channel.topic}): encoding ${channel.messageEncoding}`);
   if (!schema || schema.encoding !== "omgidl") {
-    if (msgs.length > 0) t.undecodable = "no omgidl schema";
+    // Recorded without a schema (the recorder says why in its metadata): nothing to decode with.
+    t.schemaless = msgs.length;
+    schemaless += msgs.length;
     continue;
   }
   let plain, withRule, needsRule;
@@ -187,6 +189,6 @@ if (count < minMessages) fail(`${count} messages, fewer than ${minMessages}`);
 
 const metadata = [];
 for await (const m of reader.readMetadata()) metadata.push(m.name);
-console.log(toJson({ file, messages: count, decoded, decodedWithRule, chunks: reader.chunkIndexes.length, ordered, records, topics, metadata: [...new Set(metadata)], sample, library: reader.header.library }));
+console.log(toJson({ file, messages: count, decoded, decodedWithRule, schemaless, chunks: reader.chunkIndexes.length, ordered, records, topics, metadata: [...new Set(metadata)], sample, library: reader.header.library }));
 for (const p of problems) console.error(`validate.mjs: ${file}: ${p}`);
 process.exit(problems.length ? 1 : 0);
