@@ -14,6 +14,8 @@
 #include "transport/mcap/crc32.h"
 #include "transport/mcap/private_records.h"
 #include "transport/mcap/reader.h"
+#include "transport/mcap/recording_file.h"
+#include "transport/mcap/recording_info.h"
 #include "transport/mcap/recovery.h"
 #include "transport/mcap/writer.h"
 
@@ -101,6 +103,15 @@ void WriteSample(const std::string& path) {
       k.key = std::string_view("\x00\x07\x00\x00\x01\x00\x00\x00", 8);
       w.WritePrivate(0x81, ch, EncodeKeySample(k), true);
     }
+    if (i == 150) {
+      Loss l;
+      l.log_time = 1000u + 10u * i;
+      l.topic = "t/b";
+      l.lost = 3;
+      l.rejected = 1;
+      l.reason = "samples limit";
+      w.WritePrivate(0x82, 0, EncodeLoss(l), true);
+    }
   }
   w.Close();
 }
@@ -153,7 +164,7 @@ TEST(McapTest, WrittenFileReadsBackRecordForRecord) {
               std::string("\x00\x01\x00\x00", 4) + std::to_string(i * 7919));
   }
   // Each message is followed by its sample info, in the same order.
-  ASSERT_EQ(c.order.size(), static_cast<size_t>(kMessages * 2 + kMessages / 50));
+  ASSERT_EQ(c.order.size(), static_cast<size_t>(kMessages * 2 + kMessages / 50 + 1));
   EXPECT_EQ(c.order[0], "M");
   EXPECT_EQ(c.order[1], "P");
   const SampleInfo first = DecodeSampleInfo(c.privates[0].second, 0);
@@ -169,9 +180,60 @@ TEST(McapTest, WrittenFileReadsBackRecordForRecord) {
       ++keys;
     }
   EXPECT_EQ(keys, kMessages / 50);
+  int losses = 0;
+  for (const auto& [op, body] : c.privates)
+    if (op == 0x82) {
+      const Loss l = DecodeLoss(body, 0);
+      EXPECT_EQ(l.topic, "t/b");
+      EXPECT_EQ(l.lost, 3u);
+      EXPECT_EQ(l.rejected, 1u);
+      EXPECT_EQ(l.reason, "samples limit");
+      ++losses;
+    }
+  EXPECT_EQ(losses, 1);
   ASSERT_EQ(c.attachments.size(), 1u);
   EXPECT_EQ(c.attachments[0], "a::A.descriptor=\x01\x02\x03");
   EXPECT_EQ(c.metadata, std::vector<std::string>{"run"});
+  std::remove(path.c_str());
+}
+
+TEST(McapTest, RecordingReadsAsSamplesAndIsDescribed) {
+  const std::string path = TempPath("recording");
+  WriteSample(path);
+  const Recording r = LoadRecording(path);
+  ASSERT_EQ(r.samples.size(), static_cast<size_t>(kMessages + kMessages / 50));
+  size_t keys = 0;
+  for (size_t i = 0; i < r.samples.size(); ++i) {
+    const RecordedSample& s = r.samples[i];
+    if (i > 0) {
+      EXPECT_LE(r.samples[i - 1].log_time, s.log_time);
+    }
+    EXPECT_TRUE(s.has_info);
+    if (s.key_only) {
+      ++keys;
+      EXPECT_EQ(s.info.instance_state, 32);
+    } else {
+      EXPECT_EQ(s.info.sequence, s.sequence);
+      EXPECT_EQ(s.info.key, "key" + std::to_string(s.sequence % 7));
+    }
+  }
+  EXPECT_EQ(keys, static_cast<size_t>(kMessages / 50));
+  ASSERT_EQ(r.losses.size(), 1u);
+  ASSERT_EQ(r.attachments.count("a::A.descriptor"), 1u);
+  ASSERT_NE(r.FindMetadata("run"), nullptr);
+  EXPECT_EQ(r.FindMetadata("run")->at("tag"), "x");
+
+  std::ostringstream info;
+  PrintRecordingInfo(r, info);
+  const std::string text = info.str();
+  for (const char* s :
+       {"300 messages and 6 key-only samples", "3 samples lost, 1 rejected", "t/a", "t/b",
+        "omgidl schema",
+        "time range: 1970-01-01T00:00:00.000001000Z .. 1970-01-01T00:00:00.000003995Z"})
+    EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
+  std::ostringstream listing;
+  PrintSamples(r, listing);
+  EXPECT_NE(listing.str().find("dispose"), std::string::npos);
   std::remove(path.c_str());
 }
 
