@@ -57,6 +57,7 @@ add_library(mcsp_recording STATIC
   recording/recorded_qos.cc
   recording/recorder.cc
   recording/replayer.cc
+  recording/topic_selection.cc
   ${CMAKE_CURRENT_BINARY_DIR}/fleet_idl_text.cc
 )
 add_library(mcsp::recording ALIAS mcsp_recording)

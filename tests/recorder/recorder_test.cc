@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "tests/fleet/fleet_harness.h"
+#include "transport/mcap/reader.h"
 #include "transport/mcap/recording_file.h"
 
 namespace mcsp::testing {
@@ -179,7 +180,10 @@ class RecorderTest : public ::testing::Test {
         << out;
   }
   // A planning run of the fleet, recorded.
-  void RecordPlanningRun(const std::string& file, std::vector<std::string> recorder_args = {}) {
+  // A planning run of the fleet, recorded; `kill_hard`: the recorder is killed with SIGKILL
+  // once the plan is on disk, instead of stopped.
+  void RecordPlanningRun(const std::string& file, std::vector<std::string> recorder_args = {},
+                         bool kill_hard = false) {
     const std::string tag = Tag("plan");
     Child rec = StartRecorder(file, tag, recorder_args);
     Child plan =
@@ -190,7 +194,30 @@ class RecorderTest : public ::testing::Test {
     // The coordinator waits for its plan to be acknowledged before it exits; once the
     // recorder has seen the plan's writer, the plan is in its reader.
     ASSERT_TRUE(WaitForOutput(rec, "+ mcsp/plan (", 10)) << rec.Output();
-    ASSERT_EQ(Stop(rec), 0) << rec.Output();
+    if (kill_hard) {
+      ASSERT_TRUE(WaitFor([&] { return ChunksOnDiskHold(file, "mcsp/plan"); }, 10));
+      rec.Signal(SIGKILL);
+      ASSERT_EQ(rec.Wait(10), 128 + SIGKILL);
+    } else {
+      ASSERT_EQ(Stop(rec), 0) << rec.Output();
+    }
+  }
+  // Whether the complete chunks written so far hold a message on `topic`.
+  static bool ChunksOnDiskHold(const std::string& file, const std::string& topic) {
+    struct Finder : mcap::RecordVisitor {
+      std::map<uint16_t, std::string> topics;
+      bool found = false;
+      const std::string* want = nullptr;
+      void OnChannel(const mcap::Channel& c) override { topics[c.id] = c.topic; }
+      void OnMessage(const mcap::Message& m) override { found |= topics[m.channel_id] == *want; }
+    } finder;
+    finder.want = &topic;
+    try {
+      mcap::Reader(file).Scan(finder, /*tolerant=*/true);
+    } catch (const mcap::McapError&) {
+      return false;
+    }
+    return finder.found;
   }
   std::string dir_;
 };
@@ -425,18 +452,8 @@ TEST_F(RecorderTest, DamagedRecordingsGiveClearErrorsAndRecover) {
 
 TEST_F(RecorderTest, HardKilledRecorderLeavesCompleteChunksThatRecover) {
   const std::string file = dir_ + "/killed.mcap";
-  const std::string tag = Tag("killed");
-  Child rec = StartRecorder(file, tag, {"--flush-interval", "0.2"});
-  Child plan =
-      Run("mcsp-plan",
-          {ScenarioPath("biped_flat.pbtxt"), "--tag", tag, "--quiet", "--out", dir_ + "/plan.pb"},
-          "plan");
-  ASSERT_EQ(plan.Wait(180), 0) << plan.Output();
-  ASSERT_TRUE(WaitForOutput(rec, "+ mcsp/plan (", 10)) << rec.Output();
-  // Two flush intervals: the plan's chunk is on disk.
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
-  rec.Signal(SIGKILL);
-  ASSERT_EQ(rec.Wait(10), 128 + SIGKILL);
+  RecordPlanningRun(file, {"--flush-interval", "0.2"}, /*kill_hard=*/true);
+  if (HasFatalFailure()) return;
 
   Child info = Run("mcsp-replay", {"--info", file}, "info-killed");
   EXPECT_EQ(info.Wait(30), 2) << info.Output();

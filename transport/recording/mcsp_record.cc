@@ -11,6 +11,7 @@
 #include "transport/mcap/bytes.h"
 #include "transport/mcap/recovery.h"
 #include "transport/process_lifetime.h"
+#include "transport/recording/command_line.h"
 #include "transport/recording/recorder.h"
 
 namespace {
@@ -23,12 +24,6 @@ const char* kUsage =
 int Usage(const std::string& why) {
   std::cerr << "mcsp-record: " << why << "\n" << kUsage;
   return 2;
-}
-
-bool ParseNumber(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return !s.empty() && end && *end == '\0' && *out >= 0;
 }
 
 }  // namespace
@@ -56,20 +51,20 @@ int main(int argc, char** argv) {
     } else if (a == "--recover") {
       if (!value(&recover)) return Usage("--recover needs a file");
     } else if (a == "--domain") {
-      if (!value(&v) || !ParseNumber(v, &x) || x != static_cast<uint32_t>(x))
+      if (!value(&v) || !mcsp::transport::ParseNonNegative(v, &x) || x != static_cast<uint32_t>(x))
         return Usage("--domain needs a domain id");
       options.domain.domain_id = static_cast<uint32_t>(x);
     } else if (a == "--tag") {
       if (!value(&options.domain.tag)) return Usage("--tag needs a tag");
     } else if (a == "--duration") {
-      if (!value(&v) || !ParseNumber(v, &options.duration_s))
+      if (!value(&v) || !mcsp::transport::ParseNonNegative(v, &options.duration_s))
         return Usage("--duration needs seconds");
     } else if (a == "--flush-interval") {
-      if (!value(&v) || !ParseNumber(v, &options.flush_interval_s) || options.flush_interval_s <= 0)
+      if (!value(&v) || !mcsp::transport::ParseNonNegative(v, &options.flush_interval_s) ||
+          options.flush_interval_s <= 0)
         return Usage("--flush-interval needs seconds");
     } else if (a == "--topics") {
-      while (i + 1 < args.size() && args[i + 1].rfind("-", 0) != 0)
-        options.topic_globs.push_back(args[++i]);
+      options.topic_globs = mcsp::transport::TakeValues(args, &i);
       if (options.topic_globs.empty()) return Usage("--topics needs at least one pattern");
     } else {
       return Usage("unknown argument '" + a + "'");

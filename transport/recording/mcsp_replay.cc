@@ -14,6 +14,7 @@
 #include "transport/mcap/recording_file.h"
 #include "transport/mcap/recording_info.h"
 #include "transport/process_lifetime.h"
+#include "transport/recording/command_line.h"
 #include "transport/recording/replayer.h"
 
 namespace {
@@ -28,12 +29,6 @@ int Usage(const std::string& why) {
   return 2;
 }
 
-bool ParseNumber(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return !s.empty() && end && *end == '\0' && *out >= 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,7 +37,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto number = [&](double* out) { return i + 1 < args.size() && ParseNumber(args[++i], out); };
+    auto number = [&](double* out) {
+      return i + 1 < args.size() && mcsp::transport::ParseNonNegative(args[++i], out);
+    };
     double x = 0;
     if (a == "-h" || a == "--help") {
       std::cout << kUsage;
@@ -72,8 +69,7 @@ int main(int argc, char** argv) {
     } else if (a == "--wait-for-readers") {
       if (!number(&options.wait_for_readers_s)) return Usage("--wait-for-readers needs seconds");
     } else if (a == "--topics") {
-      while (i + 1 < args.size() && args[i + 1].rfind("-", 0) != 0)
-        options.topic_globs.push_back(args[++i]);
+      options.topic_globs = mcsp::transport::TakeValues(args, &i);
       if (options.topic_globs.empty()) return Usage("--topics needs at least one pattern");
     } else if (a.rfind("-", 0) == 0) {
       return Usage("unknown option '" + a + "'");

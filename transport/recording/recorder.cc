@@ -1,6 +1,5 @@
 #include "transport/recording/recorder.h"
 
-#include <fnmatch.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,6 +19,7 @@
 #include "transport/recording/idl_from_types.h"
 #include "transport/recording/raw_serdata.h"
 #include "transport/recording/recorded_qos.h"
+#include "transport/recording/topic_selection.h"
 
 namespace mcsp::transport {
 namespace {
@@ -112,12 +112,7 @@ struct Recorder::Impl {
 
   Impl(const RecorderOptions& o, std::ostream& l) : options(o), log(l) {}
 
-  bool Wanted(const std::string& topic) const {
-    if (options.topic_globs.empty()) return true;
-    for (const std::string& g : options.topic_globs)
-      if (fnmatch(g.c_str(), topic.c_str(), 0) == 0) return true;
-    return false;
-  }
+  bool Wanted(const std::string& topic) const { return TopicSelected(options.topic_globs, topic); }
 
   void Open() {
     mcap::WriterOptions wo;

@@ -1,7 +1,5 @@
 #include "transport/recording/replayer.h"
 
-#include <fnmatch.h>
-
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -16,6 +14,7 @@
 #include "transport/recording/descriptor_codec.h"
 #include "transport/recording/raw_serdata.h"
 #include "transport/recording/recorded_qos.h"
+#include "transport/recording/topic_selection.h"
 
 namespace mcsp::transport {
 namespace {
@@ -56,12 +55,7 @@ struct Replayer::Impl {
 
   Impl(const ReplayOptions& o, std::ostream& l) : options(o), log(l) {}
 
-  bool Wanted(const std::string& topic) const {
-    if (options.topic_globs.empty()) return true;
-    for (const std::string& g : options.topic_globs)
-      if (fnmatch(g.c_str(), topic.c_str(), 0) == 0) return true;
-    return false;
-  }
+  bool Wanted(const std::string& topic) const { return TopicSelected(options.topic_globs, topic); }
 
   std::string TypeOf(const mcap::Channel& c) const {
     if (auto it = c.metadata.find("dds.type_name"); it != c.metadata.end()) return it->second;
