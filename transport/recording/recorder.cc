@@ -176,6 +176,7 @@ struct Recorder::Impl {
   void Announce(Topic* t) {
     if (t->announced) return;
     t->announced = true;
+    ++totals.topics;  // topics with writers, not those subscribed in advance
     if (!t->idl.empty()) t->schema_id = file->AddSchema(t->type_name, "omgidl", t->idl);
     // One descriptor per type is enough for a replay.
     for (const auto& [key, other] : topics)
@@ -197,7 +198,6 @@ struct Recorder::Impl {
     t->idl = FleetIdlText();
     t->descriptor = EncodeDescriptor(*desc);
     slot = std::move(t);
-    ++totals.topics;
     return slot.get();
   }
 
@@ -247,7 +247,6 @@ struct Recorder::Impl {
     dds_delete_topic_descriptor(desc);
     auto& slot = topics[key];
     slot = std::move(t);
-    ++totals.topics;
     return slot.get();
   }
 
