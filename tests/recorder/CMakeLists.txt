@@ -1,0 +1,25 @@
+# The MCAP format on its own: writer, reader, recovery, truncation and corruption at many offsets.
+mcsp_add_test(mcap_test SOURCES mcap_test.cc DEPS mcsp::mcap TIMEOUT 120)
+
+# mcsp-record and mcsp-replay with the fleet, ddsperf and the npm validator (js/validate.mjs,
+# packages installed by scripts/setup.sh). Tests needing node are skipped without it.
+mcsp_add_test(recorder_test SOURCES recorder_test.cc ../fleet/fleet_harness.cc
+              DEPS mcsp::planner mcsp::io mcsp::mcap TIMEOUT 300)
+target_include_directories(recorder_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(recorder_test PRIVATE
+  MCSP_RECORDER_JS="${CMAKE_CURRENT_SOURCE_DIR}/js")
+if(MCSP_NODE)
+  target_compile_definitions(recorder_test PRIVATE MCSP_NODE="${MCSP_NODE}")
+endif()
+add_dependencies(recorder_test mcsp-record mcsp-replay mcsp-plan mcsp-coordinator mcsp-agent
+                 mcsp-solver)
+
+# A DDS application with types mcsp does not know (probe_types.idl), for type discovery.
+idlc_generate(TARGET mcsp_probe_types_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/probe_types.idl
+              WARNINGS no-implicit-extensibility)
+add_executable(probe_publisher probe_publisher.cc)
+target_link_libraries(probe_publisher PRIVATE mcsp_probe_types_idl CycloneDDS::ddsc)
+target_include_directories(probe_publisher PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(probe_publisher PRIVATE ${MCSP_WARNINGS})
+set_target_properties(probe_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(recorder_test probe_publisher)
