@@ -123,12 +123,20 @@ bool PlanesAgree(const RobotSystem& sys, const SurfacePair& p, const Stance& sta
   auto fixed = [&](int s) {
     return sys.robot(sys.surface(s).robot).kind() == RobotKind::kEnvironment;
   };
+  // Two surfaces of one body keep their relative pose whatever the configuration.
+  auto same_body = [&](int a, int b) {
+    return sys.surface(a).robot == sys.surface(b).robot &&
+           sys.surface(a).body == sys.surface(b).body;
+  };
   for (const Contact& c : stance.contacts()) {
     for (const auto& [x, y] : {std::pair<int, int>{p.s1, p.s2}, std::pair<int, int>{p.s2, p.s1}}) {
       int z = -1;
       if (c.pair.s1 == x) z = c.pair.s2;
       if (c.pair.s2 == x) z = c.pair.s1;
-      if (z < 0 || z == y || !fixed(z) || !fixed(y)) continue;
+      if (z < 0 || z == y) continue;
+      if (!(fixed(z) && fixed(y)) && !same_body(z, y)) continue;
+      // A plane touches a sphere at one point: one surface cannot rest on two patches of it.
+      if (sys.surface(z).sphere_radius > 0 || sys.surface(y).sphere_radius > 0) return false;
       const SurfaceFrame fz = sys.ComputeSurfaceFrameAt(z, q);
       const SurfaceFrame fy = sys.ComputeSurfaceFrameAt(y, q);
       if (fz.z.dot(fy.z) < 1.0 - 1e-9 || std::abs((fy.o - fz.o).dot(fz.z)) > 1e-6) return false;

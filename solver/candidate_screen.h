@@ -3,8 +3,10 @@
 // free-flying body with mass without a force path to the environment or a fixed base; a type 3
 // query whose new contact is farther than the chains can bring its surfaces (from the robots'
 // roots, and from each environment contact the robot keeps, which stays put); and a new
-// contact for a surface whose plane another environment contact already fixes, on a surface
-// that is not coplanar. Every test is conservative: a screened query has no solution.
+// contact for a surface already resting on another one, when the new partner is not coplanar
+// with it and the two partners keep their relative pose (both environment, or one body; two
+// patches of one sphere never agree). Every test is conservative: a screened query has no
+// solution.
 #pragma once
 
 #include <string>

@@ -52,3 +52,29 @@ TEST_F(CandidateScreen, TheLastFootCannotBeLifted) {
 
 }  // namespace
 }  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+// A fingertip resting on one patch of the ball cannot also rest on another: a plane touches a
+// sphere at one point.
+TEST(CandidateScreenBall, AFingertipOnThePatchOfABallTakesNoSecondPatch) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/dexterous_ball.pbtxt").scenario;
+  const Contact& held = sc.start_stance.contacts().front();  // a fingertip on a patch
+  InverseStanceQuery q;
+  q.type = QueryType::kType3;
+  q.stance = sc.start_stance;
+  q.warm_start = sc.start_configuration;
+  q.component = {held.pair.r1, held.pair.r2};
+  const int other = held.pair.s2 + 1 < static_cast<int>(sc.system.surfaces().size()) &&
+                            sc.system.surface(held.pair.s2 + 1).robot == held.pair.r2
+                        ? held.pair.s2 + 1
+                        : held.pair.s2 - 1;
+  q.added = {held.pair.r1, held.pair.s1, held.pair.r2, other};
+  EXPECT_NE(ScreenQuery(sc.system, q).find("not coplanar"), std::string::npos)
+      << sc.system.PairName(q.added);
+}
+
+}  // namespace
+}  // namespace mcsp
