@@ -117,6 +117,19 @@ struct DdsEvaluator::Impl {
     }
   }
 
+  // Forgets look-ahead requests no worker has started.
+  void DropUnstartedLookAhead() {
+    for (auto it = requests.begin(); it != requests.end();) {
+      const Request& r = it->second;
+      if (!r.done && r.batch_index < 0 && r.worker.empty()) {
+        by_fingerprint.erase(r.fingerprint);
+        it = requests.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
   // Look-ahead: the follow-ups of an answer to the expansion, for idle workers. Only a stance
   // cheaper than the queue's best can be expanded next, and it takes two workers: with one,
   // a wrong guess would hold up the next expansion.
@@ -128,18 +141,10 @@ struct DdsEvaluator::Impl {
     // look ahead for it alone, and drop what has not started for a dearer one.
     if (!(f.cost < hints->next_cost) || !(f.cost < batch_best_cost)) return;
     batch_best_cost = f.cost;
-    for (auto it = requests.begin(); it != requests.end();) {
-      const Request& r = it->second;
-      if (!r.done && r.batch_index < 0 && r.worker.empty()) {
-        by_fingerprint.erase(r.fingerprint);
-        it = requests.erase(it);
-      } else {
-        ++it;
-      }
-    }
+    DropUnstartedLookAhead();
+    int outstanding = 0;
+    for (const auto& [id, r] : requests) outstanding += !r.done && r.batch_index < 0 ? 1 : 0;
     for (InverseStanceQuery& q : f.queries) {
-      int outstanding = 0;
-      for (const auto& [id, r] : requests) outstanding += !r.done && r.batch_index < 0 ? 1 : 0;
       if (outstanding >= options.max_speculative) return;
       std::string fp = QueryFingerprint(q);
       if (by_fingerprint.count(fp) > 0) continue;
@@ -149,6 +154,7 @@ struct DdsEvaluator::Impl {
       r.fingerprint = fp;
       r.priority = f.cost;
       ++stats.speculative;
+      ++outstanding;
       by_fingerprint[fp] = r.id;
       requests.emplace(r.id, std::move(r));
     }
@@ -343,15 +349,7 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
     m.requests.emplace(r.id, std::move(r));
   }
   // Look-ahead not yet started belongs to guesses this expansion has overtaken.
-  for (auto it = m.requests.begin(); it != m.requests.end();) {
-    const Request& r = it->second;
-    if (!r.done && r.batch_index < 0 && r.worker.empty()) {
-      m.by_fingerprint.erase(r.fingerprint);
-      it = m.requests.erase(it);
-    } else {
-      ++it;
-    }
-  }
+  m.DropUnstartedLookAhead();
   for (size_t i : known) m.Speculate(i, m.results[i]);
   Clock::time_point no_worker_since = Clock::now();
   while (m.remaining > 0) {

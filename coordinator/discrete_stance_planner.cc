@@ -13,6 +13,7 @@
 #include "core/adjacency.h"
 #include "core/contact_component.h"
 #include "core/contact_patch.h"
+#include "solver/candidate_screen.h"
 
 namespace mcsp {
 namespace {
@@ -101,12 +102,9 @@ struct DiscreteStancePlanner::Impl {
   bool Reachable(const Contact& c, const SystemConfiguration& q) const {
     const RobotSystem& sys = sc.system;
     const ContactPatch patch = MakeContactPatch(sys, c);
-    const Surface& bearer = sys.surface(patch.bearer);
-    const RobotModel& m = sys.robot(bearer.robot);
+    const RobotModel& m = sys.robot(sys.surface(patch.bearer).robot);
     if (m.kind() == RobotKind::kRigidObject || m.kind() == RobotKind::kEnvironment) return true;
-    double chain = bearer.X_BS.translation().norm();
-    for (int b = bearer.body; b > 0; b = m.body(b).parent)
-      chain += m.body(b).joint.X_PJ.translation().norm();
+    const double chain = ChainLength(sys, patch.bearer);
     const Vector3 now = sys.ComputeSurfaceFrameAt(patch.bearer, q).o;
     return (ContactPoint(c, q) - now).norm() <= chain;
   }

@@ -10,17 +10,6 @@
 namespace mcsp {
 namespace {
 
-// Length of the kinematic chain from a surface to its robot's root: a bound on how far the
-// surface can move while the root stays put.
-double ChainLength(const RobotSystem& system, int surface) {
-  const Surface& s = system.surface(surface);
-  const RobotModel& m = system.robot(s.robot);
-  double len = s.X_BS.translation().norm();
-  for (int b = s.body; b > 0; b = m.body(b).parent)
-    len += m.body(b).joint.X_PJ.translation().norm();
-  return len;
-}
-
 // Length of the kinematic chain between two surfaces of one robot, through their deepest
 // common body: a bound on how far apart the two can get.
 double PathLength(const RobotSystem& system, int surface_a, int surface_b) {
@@ -146,6 +135,15 @@ bool PlanesAgree(const RobotSystem& sys, const SurfacePair& p, const Stance& sta
 }
 
 }  // namespace
+
+double ChainLength(const RobotSystem& system, int surface) {
+  const Surface& s = system.surface(surface);
+  const RobotModel& m = system.robot(s.robot);
+  double len = s.X_BS.translation().norm();
+  for (int b = s.body; b > 0; b = m.body(b).parent)
+    len += m.body(b).joint.X_PJ.translation().norm();
+  return len;
+}
 
 std::string ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query) {
   if (query.type == QueryType::kType2) {

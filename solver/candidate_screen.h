@@ -16,6 +16,10 @@
 
 namespace mcsp {
 
+// Length of the kinematic chain from a surface to its robot's root: a bound on how far the
+// surface can move while the root stays put.
+double ChainLength(const RobotSystem& system, int surface);
+
 // Empty if the query is worth solving, else why it is not.
 std::string ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query);
 
