@@ -4,6 +4,7 @@
 
 #include "core/contact_equations.h"
 #include "core/contact_patch.h"
+#include "core/error.h"
 #include "core/kinematics.h"
 
 namespace mcsp {
@@ -71,15 +72,77 @@ PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
       break;
     }
     case Goal::Kind::kFrames:
+      // Move (and turn, when the target has an orientation) each free-flying root so that the
+      // target body, its joints as at the start, meets its target: the queries' objective then
+      // pulls an object towards the orientation the goal asks for, not back to its start.
       for (const FrameTarget& t : sc.goal.frames) {
         if (!HasFreeFlyer(sys.robot(t.robot).kind())) continue;
         const RobotModel& m = sys.robot(t.robot);
         RobotData d = m.MakeData();
-        ForwardKinematics(m, sc.start_configuration[static_cast<size_t>(t.robot)], &d);
-        const Vector3 now = d.X_WB[static_cast<size_t>(t.body)] * t.p_BQ;
-        q_goal_[static_cast<size_t>(t.robot)].head<3>() += t.p_WQ_target - now;
+        Eigen::VectorXd& qr = q_goal_[static_cast<size_t>(t.robot)];
+        ForwardKinematics(m, qr, &d);
+        const Isometry3 X_WR = d.X_WB[0];
+        const Isometry3 X_RB = X_WR.inverse() * d.X_WB[static_cast<size_t>(t.body)];
+        Matrix3 R_WR = X_WR.linear();
+        if (t.R_WB_target) R_WR = *t.R_WB_target * X_RB.linear().transpose();
+        qr.head<3>() = t.p_WQ_target - R_WR * (X_RB * t.p_BQ);
+        const Eigen::Quaterniond quat(R_WR);
+        qr[3] = quat.x();
+        qr[4] = quat.y();
+        qr[5] = quat.z();
+        qr[6] = quat.w();
       }
+      FollowTargets(sc);
       break;
+  }
+  CheckReachable();
+}
+
+void PlanningGoal::FollowTargets(const Scenario& sc) {
+  const RobotSystem& sys = sc.system;
+  std::vector<bool> targeted(static_cast<size_t>(sys.num_robots()), false);
+  Vector3 shift = Vector3::Zero();
+  int n = 0;
+  for (const FrameTarget& t : sc.goal.frames) {
+    if (!HasFreeFlyer(sys.robot(t.robot).kind()) || targeted[static_cast<size_t>(t.robot)])
+      continue;
+    targeted[static_cast<size_t>(t.robot)] = true;
+    shift += q_goal_[static_cast<size_t>(t.robot)].head<3>() -
+             sc.start_configuration[static_cast<size_t>(t.robot)].head<3>();
+    ++n;
+  }
+  if (n == 0) return;
+  // A robot the goal does not name goes along with the targets: otherwise the queries'
+  // surface terms would pull each new foot back towards where it started.
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    if (HasFreeFlyer(sys.robot(r).kind()) && !targeted[static_cast<size_t>(r)])
+      q_goal_[static_cast<size_t>(r)].head<3>() += shift / n;
+  }
+}
+
+void PlanningGoal::CheckReachable() const {
+  if (!stance_) return;
+  const RobotSystem& sys = scenario_.system;
+  const std::string where =
+      (scenario_.source_file.empty() ? scenario_.name : scenario_.source_file) + ": goal: ";
+  const std::string what = scenario_.goal.kind == Goal::Kind::kConfiguration
+                               ? "the goal configuration's stance p_Sigma(q_goal)"
+                               : "the goal stance";
+  // DISTANCE is infinite between stances with different surface pairs, so a goal stance the
+  // search can never hold is never reached: say so before any solve.
+  for (const SurfacePair& p : scenario_.persistent) {
+    if (!stance_->Contains(p))
+      throw InputError(where + what + " lacks the persistent contact " + sys.PairName(p) +
+                       ", which every stance keeps, so it can never be reached; give a frames "
+                       "goal, or a configuration in which that pair touches");
+  }
+  if (stance_->size() == 0) {
+    for (int r = 0; r < sys.num_robots(); ++r) {
+      if (HasFreeFlyer(sys.robot(r).kind()))
+        throw InputError(where + what + " has no contact, but " + sys.robot(r).name() +
+                         " cannot be held without one, so it can never be reached; give a "
+                         "frames goal (a target pose of the object, with tolerances)");
+    }
   }
 }
 

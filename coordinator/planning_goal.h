@@ -4,7 +4,8 @@
 //     goal: every candidate pair whose surfaces touch at q_goal);
 //   * q_goal, the configuration the queries' objective pulls towards (for stance and frame
 //     goals, the start configuration with each robot's root moved by the displacement its goal
-//     asks for);
+//     asks for; a frame target's orientation turns its root too, and free-flying robots no
+//     target names move by the targets' mean displacement);
 //   * the queue cost f(q): for every free-flying robot or object, the distance of its root
 //     to q_goal's plus rotation_scale times the angle between their orientations (m).
 #pragma once
@@ -27,6 +28,10 @@ class PlanningGoal {
   bool FramesReached(const SystemConfiguration& q) const;
 
  private:
+  // Frames goals: free-flying robots no target names move by the targets' mean displacement.
+  void FollowTargets(const Scenario& sc);
+  void CheckReachable() const;
+
   const Scenario& scenario_;
   SystemConfiguration q_goal_;
   std::optional<Stance> stance_;

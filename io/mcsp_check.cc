@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "coordinator/planning_goal.h"
 #include "core/contact_equations.h"
 #include "core/contact_patch.h"
 #include "core/error.h"
@@ -73,6 +74,24 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
   }
   std::printf("persistent contacts: %zu\n", sc.persistent.size());
   std::printf("goal: %s\n", GoalKindName(sc.goal.kind));
+  // The stance the search must reach (Remark 3 for a configuration goal): a goal whose derived
+  // stance cannot hold the system in equilibrium is never reached, so show it.
+  for (const mcsp::FrameTarget& t : sc.goal.frames) {
+    const mcsp::RobotModel& m = sys.robot(t.robot);
+    std::printf("  %s/%s point (%+.3f %+.3f %+.3f) to (%+.3f %+.3f %+.3f) within %.3f m",
+                m.name().c_str(), m.body(t.body).name.c_str(), t.p_BQ.x(), t.p_BQ.y(), t.p_BQ.z(),
+                t.p_WQ_target.x(), t.p_WQ_target.y(), t.p_WQ_target.z(), t.position_tolerance);
+    if (t.R_WB_target) std::printf(", oriented within %.3f rad", t.orientation_tolerance);
+    std::printf("\n");
+  }
+  const mcsp::PlanningGoal goal(sc);
+  if (goal.stance()) {
+    std::printf("goal stance: %zu contacts\n", goal.stance()->size());
+    for (const mcsp::Contact& c : goal.stance()->contacts()) {
+      std::printf("  %-44s x %+.4f y %+.4f theta %+.4f\n", sys.PairName(c.pair).c_str(),
+                  c.placement.x, c.placement.y, c.placement.theta);
+    }
+  }
   std::printf("planner: epsilon %.3f delta %.3f time limit %.0f s, max expansions %d\n",
               sc.options.epsilon, sc.options.delta, sc.options.time_limit_s,
               sc.options.max_expansions);

@@ -119,11 +119,12 @@ robot {
     out.append('start_configuration {\n  robot: "table"\n  base { position { z: 0.05 } }\n}\n')
     out.append(humanoid_configuration("hrp2a", -1.1, 0.0, 0.0, arm))
     out.append(humanoid_configuration("hrp2b", 1.1, 0.0, math.pi, arm))
-    out.append("\n# Goal: everything 1 m further along x.\ngoal {\n  configuration {\n")
-    out.append('    robot {\n      robot: "table"\n      base { position { x: 1.0 z: 0.05 } }\n    }\n')
-    for name, x, yaw in (("hrp2a", -0.1, 0.0), ("hrp2b", 2.1, math.pi)):
-        block = humanoid_configuration(name, x, 0.0, yaw, arm, block="robot")
-        out.append("".join("    " + l + "\n" for l in block.splitlines()))
+    # A frames goal: the persistent grasps are in every stance, and where each foot ends is
+    # left to the search.
+    out.append("\n# Goal: the table 1 m further along x (within 10 cm), level within 0.2 rad.\n")
+    out.append('goal {\n  frames {\n    target {\n      robot: "table"\n      body: "table"\n'
+               '      position { x: 1.0 z: 0.05 }\n      quaternion { x: 0 y: 0 z: 0 w: 1 }\n'
+               '      position_tolerance: 0.1\n      orientation_tolerance: 0.2\n    }\n')
     out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 600\n}\n")
     return "".join(out)
 
@@ -208,12 +209,17 @@ robot {
                    % (name, "".join('  joint { name: "%s" value: %s }\n' % (j, fmt(v))
                                     for j, v in zip(joints, values))))
     out.append("""
-# Goal: the ball turned upside down (half a turn about x), its centre where it started.
+# Goal: the ball turned upside down (half a turn about x) within 0.3 rad, its centre within
+# 3 cm of where it starts. A frames goal: which patch each finger ends on is left to the search.
 goal {
-  configuration {
-    robot {
+  frames {
+    target {
       robot: "ball"
-      base { position { z: 0.2 } quaternion { x: 1 y: 0 z: 0 w: 0 } }
+      body: "ball"
+      position { x: -0.04669 y: -0.032894 z: 0.162404 }
+      quaternion { x: 1 y: 0 z: 0 w: 0 }
+      position_tolerance: 0.03
+      orientation_tolerance: 0.3
     }
   }
 }
@@ -322,12 +328,11 @@ robot {
     out.append('start_stance { surface1: "box/marked" surface2: "stands/stand_1" }\n')
     out.append('start_configuration {\n  robot: "box"\n  base { position { x: 0.4 z: 0.85 } }\n}\n')
     out.append(humanoid_configuration("hrp2", 0.0, 0.0, 0.0, HALF_SITTING_ARM))
-    out.append("\n# Goal: 2 m further, the box on stand_2 turned by pi about y (marked face up).\n")
-    out.append("goal {\n  configuration {\n")
-    out.append('    robot {\n      robot: "box"\n      base { position { x: 2.4 z: 0.85 }'
-               ' quaternion { x: 0 y: 1 z: 0 w: 0 } }\n    }\n')
-    block = humanoid_configuration("hrp2", 2.0, 0.0, 0.0, HALF_SITTING_ARM, block="robot")
-    out.append("".join("    " + l + "\n" for l in block.splitlines()))
+    out.append("\n# Goal: the box on stand_2, 2 m further, turned by pi about y (marked face up),\n"
+               "# within 5 cm and 0.2 rad; where the feet end is left to the search.\n")
+    out.append('goal {\n  frames {\n    target {\n      robot: "box"\n      body: "box"\n'
+               '      position { x: 2.4 z: 0.85 }\n      quaternion { x: 0 y: 1 z: 0 w: 0 }\n'
+               '      position_tolerance: 0.05\n      orientation_tolerance: 0.2\n    }\n')
     out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 900\n}\n")
     return "".join(out)
 

@@ -1,0 +1,99 @@
+// PlanningGoal: what a frames goal makes of q_goal (the target body meets its target, others
+// follow), and goals no stance can reach refused with a message naming the scenario's goal.
+#include "coordinator/planning_goal.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/kinematics.h"
+#include "io/scenario_loader.h"
+#include "io/urdf_loader.h"
+
+namespace mcsp {
+namespace {
+
+const std::string kDir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
+
+// The bundled scenario `file` with its goal block replaced by `goal`.
+Scenario WithGoal(const std::string& file, const std::string& goal) {
+  std::string text = ReadTextFile(kDir + file);
+  const size_t from = text.find("\ngoal {");
+  const size_t to = text.find("\nplanner {");
+  EXPECT_NE(from, std::string::npos);
+  text.replace(from, to - from, "\n" + goal + "\n");
+  return LoadScenarioText(text, file, [](const std::string& u) { return ReadTextFile(kDir + u); })
+      .scenario;
+}
+
+Isometry3 BodyPose(const RobotSystem& sys, const SystemConfiguration& q, int robot, int body) {
+  const RobotModel& m = sys.robot(robot);
+  RobotData d = m.MakeData();
+  ForwardKinematics(m, q[static_cast<size_t>(robot)], &d);
+  return d.X_WB[static_cast<size_t>(body)];
+}
+
+TEST(PlanningGoal, FramesTargetOnABodyBelowTheRootMovesAndTurnsTheRoot) {
+  const Scenario sc = WithGoal("biped_flat.pbtxt",
+                               "goal { frames { target { robot: \"hrp2\" body: \"r_sole\" "
+                               "point { x: 0.1 } position { x: 0.5 y: -0.1 z: 0.02 } "
+                               "rpy { z: 0.3 } } } }");
+  const PlanningGoal goal(sc);
+  const FrameTarget& t = sc.goal.frames.front();
+  const Isometry3 X = BodyPose(sc.system, goal.configuration(), t.robot, t.body);
+  EXPECT_LT((X * t.p_BQ - t.p_WQ_target).norm(), 1e-9);
+  EXPECT_LT(Eigen::AngleAxisd(X.linear().transpose() * *t.R_WB_target).angle(), 1e-9);
+  EXPECT_NEAR(goal.Cost(goal.configuration()), 0.0, 1e-9);
+  EXPECT_TRUE(goal.FramesReached(goal.configuration()));
+  EXPECT_FALSE(goal.FramesReached(sc.start_configuration));
+}
+
+TEST(PlanningGoal, FramesGoalTurnsAnObjectAndTheOthersFollowIt) {
+  // The ball's goal: half a turn about x, centre where it starts.
+  const Scenario ball = LoadScenarioFile(kDir + "dexterous_ball.pbtxt").scenario;
+  const PlanningGoal ball_goal(ball);
+  const Eigen::VectorXd& qb = ball_goal.configuration()[0];
+  EXPECT_NEAR(std::abs(qb[3]), 1.0, 1e-9);  // quaternion x
+  EXPECT_LT((qb.head<3>() - ball.start_configuration[0].head<3>()).norm(), 1e-9);
+
+  // The table 1 m further: both humanoids, which no target names, go 1 m further with it.
+  const Scenario table = LoadScenarioFile(kDir + "table_carry.pbtxt").scenario;
+  const PlanningGoal table_goal(table);
+  for (const char* name : {"hrp2a", "hrp2b"}) {
+    const int r = *table.system.FindRobot(name);
+    const Vector3 moved = table_goal.configuration()[static_cast<size_t>(r)].head<3>() -
+                          table.start_configuration[static_cast<size_t>(r)].head<3>();
+    EXPECT_LT((moved - Vector3(1.0, 0.0, 0.0)).norm(), 1e-9) << name;
+  }
+}
+
+TEST(PlanningGoal, ConfigurationGoalWithoutAPersistentContactIsRefused) {
+  const Scenario sc = WithGoal("table_carry.pbtxt",
+                               "goal { configuration { robot { robot: \"table\" "
+                               "base { position { x: 1.0 z: 0.05 } } } } }");
+  try {
+    const PlanningGoal goal(sc);
+    FAIL() << "a goal without the persistent grasps was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("table_carry.pbtxt: goal:"), std::string::npos) << m;
+    EXPECT_NE(m.find("persistent contact"), std::string::npos) << m;
+  }
+}
+
+TEST(PlanningGoal, ConfigurationGoalTouchingNothingIsRefused) {
+  // The fingers at their start angles do not reach a ball moved away and turned over.
+  const Scenario sc = WithGoal("dexterous_ball.pbtxt",
+                               "goal { configuration { robot { robot: \"ball\" "
+                               "base { position { z: 0.3 } quaternion { x: 1 w: 0 } } } } }");
+  try {
+    const PlanningGoal goal(sc);
+    FAIL() << "a goal stance with no contact was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("has no contact"), std::string::npos) << m;
+    EXPECT_NE(m.find("frames goal"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace mcsp
