@@ -1,6 +1,14 @@
-// mcsp-bench-plans [SCENARIO...] [--planner continuous|discrete|both] [--time-limit S]:
-// plans each scenario and prints one row per scenario and planner, beside the paper's Table I
-// figures where the scenario is one of the paper's (N robots, dim C, steps, tree size, time).
+// mcsp-bench-plans [SCENARIO...] [--in-process | --workers N] [--planner continuous|discrete]
+//                  [--time-limit S] [--json-dir DIR] [--markdown]:
+// plans each scenario (by default the paper's five) and prints one row per scenario beside the
+// paper's Table I figures (N robots, dim C, steps, tree size, time) and the ratio of times. By
+// default each plan runs through the DDS fleet: mcsp-plan --workers N, from this program's
+// folder, its statistics read from the file it writes (--stats), found or not.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -11,7 +19,10 @@
 #include "coordinator/discrete_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
 #include "core/error.h"
+#include "io/plan_io.h"
 #include "io/scenario_loader.h"
+
+extern char** environ;
 
 namespace {
 
@@ -33,76 +44,211 @@ const std::map<std::string, PaperRow>& TableOne() {
   return t;
 }
 
+struct BenchOptions {
+  std::vector<std::string> scenarios;
+  std::string planner = "continuous";
+  bool in_process = false;
+  int workers = 1;
+  double time_limit = 0.0;  // 0: the scenario's own
+  std::string json_dir;     // where to write each plan's JSON (for mcsp-view --png)
+  bool markdown = false;
+};
+
+std::string ExecutableDir() {
+  char buf[PATH_MAX] = {0};
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  std::string p = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string(".");
+  const size_t slash = p.rfind('/');
+  return slash == std::string::npos ? "." : p.substr(0, slash);
+}
+
+std::string JsonPath(const BenchOptions& o, const mcsp::Scenario& sc) {
+  return o.json_dir.empty() ? "" : o.json_dir + "/" + sc.name + ".json";
+}
+
+mcsp::Plan PlanInProcess(const BenchOptions& o, const mcsp::Scenario& sc) {
+  const mcsp::SolverOptions options;
+  mcsp::InProcessEvaluator evaluator(sc.system, options);
+  mcsp::PlannerRunOptions run;
+  run.time_limit_s = o.time_limit;
+  mcsp::Plan plan;
+  if (o.planner == "discrete") {
+    mcsp::DiscreteStancePlanner planner(sc, &evaluator, options);
+    plan = planner.Run(run);
+  } else {
+    mcsp::BestFirstStancePlanner planner(sc, &evaluator, options);
+    plan = planner.Run(run);
+  }
+  const std::string json = JsonPath(o, sc);
+  if (!json.empty() && plan.status == mcsp::PlanStatus::kSolved)
+    mcsp::WriteTextFile(json, mcsp::PlanToJson(sc, plan));
+  return plan;
+}
+
+// mcsp-plan through the fleet; its statistics come back in a file.
+mcsp::Plan PlanThroughFleet(const BenchOptions& o, const std::string& path,
+                            const mcsp::Scenario& sc) {
+  char dir_template[] = "/tmp/mcsp-bench-XXXXXX";
+  const char* dir = mkdtemp(dir_template);
+  if (!dir) throw mcsp::InputError("mcsp-bench-plans: cannot make a folder in /tmp");
+  const std::string stats = std::string(dir) + "/stats.pbtxt";
+  std::vector<std::string> args = {ExecutableDir() + "/mcsp-plan",
+                                   path,
+                                   "--workers",
+                                   std::to_string(o.workers),
+                                   "--planner",
+                                   o.planner,
+                                   "--quiet",
+                                   "--stats",
+                                   stats};
+  if (o.time_limit > 0) args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit)});
+  const std::string json = JsonPath(o, sc);
+  if (!json.empty()) args.insert(args.end(), {"--json", json});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
+    throw mcsp::InputError("mcsp-bench-plans: cannot start " + args[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+  }
+  // Exit 0 (found) and 1 (not within the limits) both leave statistics; others do not.
+  if (!WIFEXITED(status) || WEXITSTATUS(status) > 1) {
+    throw mcsp::InputError("mcsp-bench-plans: mcsp-plan " + path + " failed (exit status " +
+                           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  }
+  mcsp::Plan plan = mcsp::ReadRunStatistics(stats);
+  std::remove(stats.c_str());
+  rmdir(dir);
+  return plan;
+}
+
+void PrintHeader(const BenchOptions& o) {
+  if (o.markdown) {
+    std::printf(
+        "| scenario | status | N | dim C | steps | tree | solves | time (s) | paper | N | dim C | "
+        "steps | tree | time (s) | paper / ours |\n"
+        "|---|---|--:|--:|--:|--:|--:|--:|---|--:|--:|--:|--:|--:|--:|\n");
+    return;
+  }
+  std::printf("%-15s %-10s %3s %4s %5s %5s %6s %8s | %-6s %3s %4s %5s %5s %7s | %7s\n", "scenario",
+              "status", "N", "dimC", "steps", "tree", "solves", "time s", "paper", "N", "dimC",
+              "steps", "tree", "time s", "speedup");
+}
+
+void PrintRow(const BenchOptions& o, const mcsp::Scenario& sc, const mcsp::Plan& plan) {
+  int robots = 0;
+  for (const mcsp::RobotModel& m : sc.system.robots()) {
+    if (m.kind() != mcsp::RobotKind::kEnvironment) ++robots;
+  }
+  const mcsp::PlanStatistics& st = plan.stats;
+  const auto it = TableOne().find(sc.name);
+  const PaperRow* r = it == TableOne().end() ? nullptr : &it->second;
+  // A ratio only for a plan found: a run stopped by its time limit says nothing of speed.
+  const bool solved = plan.status == mcsp::PlanStatus::kSolved;
+  if (o.markdown) {
+    std::printf("| %s | %s | %d | %d | %d | %d | %d | %.1f |", sc.name.c_str(),
+                mcsp::ToString(plan.status), robots, sc.system.total_nv(), st.steps, st.tree_size,
+                st.solves(), st.wall_time_s);
+    if (r) {
+      std::printf(" %s | %d | %d | %d | %d | %.0f |", r->figure, r->robots, r->dim, r->steps,
+                  r->tree, r->time_s);
+      if (solved) {
+        std::printf(" %.1f× |\n", r->time_s / st.wall_time_s);
+      } else {
+        std::printf(" — |\n");
+      }
+    } else {
+      std::printf(" — | | | | | | |\n");
+    }
+  } else {
+    std::printf("%-15s %-10s %3d %4d %5d %5d %6d %8.1f", sc.name.c_str(),
+                mcsp::ToString(plan.status), robots, sc.system.total_nv(), st.steps, st.tree_size,
+                st.solves(), st.wall_time_s);
+    if (r) {
+      std::printf(" | %-6s %3d %4d %5d %5d %7.0f |", r->figure, r->robots, r->dim, r->steps,
+                  r->tree, r->time_s);
+      if (solved) {
+        std::printf(" %6.1fx\n", r->time_s / st.wall_time_s);
+      } else {
+        std::printf(" %7s\n", "-");
+      }
+    } else {
+      std::printf(" | %-6s\n", "-");
+    }
+  }
+  std::fflush(stdout);
+}
+
+void PrintUsage(FILE* f) {
+  std::fprintf(f,
+               "usage: mcsp-bench-plans [SCENARIO...] [--in-process | --workers N]\n"
+               "                        [--planner continuous|discrete] [--time-limit S]\n"
+               "                        [--json-dir DIR] [--markdown]\n"
+               "  Plans each scenario (default: the paper's five in scenarios/) and prints one\n"
+               "  row each beside Table I of Bouyarmane & Kheddar (ICRA 2011).\n"
+               "  --workers N   through the DDS fleet, mcsp-plan --workers N (default 1)\n"
+               "  --in-process  in this process, no DDS\n"
+               "  --json-dir D  write each plan found as D/<scenario>.json (mcsp-view --png)\n"
+               "  --markdown    the table as Markdown (for the README)\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> scenarios;
-  std::string which = "both";
-  double time_limit = 0.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--planner" && i + 1 < argc) {
-      which = argv[++i];
-    } else if (a == "--time-limit" && i + 1 < argc) {
-      time_limit = std::atof(argv[++i]);
-    } else if (a == "-h" || a == "--help") {
-      std::printf(
-          "usage: mcsp-bench-plans [SCENARIO...] [--planner continuous|discrete|both] "
-          "[--time-limit S]\n  default scenarios: scenarios/biped_flat.pbtxt "
-          "scenarios/biped_terrain.pbtxt\n");
-      return 0;
-    } else {
-      scenarios.push_back(a);
-    }
-  }
-  if (scenarios.empty()) {
-    scenarios = {std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt",
-                 std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_terrain.pbtxt"};
-  }
-  std::vector<std::string> planners;
-  if (which == "continuous" || which == "both") planners.push_back("continuous");
-  if (which == "discrete" || which == "both") planners.push_back("discrete");
-  if (planners.empty()) {
-    std::fprintf(stderr, "mcsp-bench-plans: --planner wants continuous, discrete or both\n");
-    return 2;
-  }
-  std::printf("%-15s %-10s %-10s %3s %4s %5s %5s %6s %8s | %-6s %3s %4s %5s %5s %7s | %7s\n",
-              "scenario", "planner", "status", "N", "dimC", "steps", "tree", "solves", "time s",
-              "paper", "N", "dimC", "steps", "tree", "time s", "speedup");
+  BenchOptions o;
   try {
-    for (const std::string& path : scenarios) {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw mcsp::InputError("mcsp-bench-plans: " + a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--planner") {
+        o.planner = value();
+        if (o.planner != "continuous" && o.planner != "discrete")
+          throw mcsp::InputError("mcsp-bench-plans: --planner wants continuous or discrete");
+      } else if (a == "--time-limit") {
+        const std::string v = value();
+        char* end = nullptr;
+        o.time_limit = std::strtod(v.c_str(), &end);
+        if (*end != '\0' || !(o.time_limit > 0))
+          throw mcsp::InputError("mcsp-bench-plans: --time-limit wants seconds > 0, got '" + v +
+                                 "'");
+      } else if (a == "--workers") {
+        const std::string v = value();
+        char* end = nullptr;
+        const long n = std::strtol(v.c_str(), &end, 10);
+        if (*end != '\0' || n < 0 || n > 64)
+          throw mcsp::InputError("mcsp-bench-plans: --workers wants 0..64, got '" + v + "'");
+        o.workers = static_cast<int>(n);
+      } else if (a == "--in-process") {
+        o.in_process = true;
+      } else if (a == "--json-dir") {
+        o.json_dir = value();
+      } else if (a == "--markdown") {
+        o.markdown = true;
+      } else if (a == "-h" || a == "--help") {
+        PrintUsage(stdout);
+        return 0;
+      } else if (!a.empty() && a[0] == '-') {
+        throw mcsp::InputError("mcsp-bench-plans: unknown option " + a);
+      } else {
+        o.scenarios.push_back(a);
+      }
+    }
+    if (o.scenarios.empty()) {
+      for (const char* name :
+           {"biped_terrain", "dexterous_ball", "table_carry", "box_turn", "monkey_bars"}) {
+        o.scenarios.push_back(std::string(MCSP_SOURCE_DIR) + "/scenarios/" + name + ".pbtxt");
+      }
+    }
+    PrintHeader(o);
+    for (const std::string& path : o.scenarios) {
       const mcsp::Scenario sc = mcsp::LoadScenarioFile(path).scenario;
-      int robots = 0;
-      for (const mcsp::RobotModel& m : sc.system.robots()) {
-        if (m.kind() != mcsp::RobotKind::kEnvironment) ++robots;
-      }
-      for (const std::string& p : planners) {
-        const mcsp::SolverOptions options;
-        mcsp::InProcessEvaluator evaluator(sc.system, options);
-        mcsp::PlannerRunOptions run;
-        run.time_limit_s = time_limit;
-        mcsp::Plan plan;
-        if (p == "discrete") {
-          mcsp::DiscreteStancePlanner planner(sc, &evaluator, options);
-          plan = planner.Run(run);
-        } else {
-          mcsp::BestFirstStancePlanner planner(sc, &evaluator, options);
-          plan = planner.Run(run);
-        }
-        const mcsp::PlanStatistics& st = plan.stats;
-        std::printf("%-15s %-10s %-10s %3d %4d %5d %5d %6d %8.1f", sc.name.c_str(), p.c_str(),
-                    mcsp::ToString(plan.status), robots, sc.system.total_nv(), st.steps,
-                    st.tree_size, st.solves(), st.wall_time_s);
-        const auto it = TableOne().find(sc.name);
-        if (it != TableOne().end()) {
-          const PaperRow& r = it->second;
-          std::printf(" | %-6s %3d %4d %5d %5d %7.0f | %6.1fx\n", r.figure, r.robots, r.dim,
-                      r.steps, r.tree, r.time_s, r.time_s / st.wall_time_s);
-        } else {
-          std::printf(" | %-6s\n", "-");
-        }
-        std::fflush(stdout);
-      }
+      const mcsp::Plan plan = o.in_process ? PlanInProcess(o, sc) : PlanThroughFleet(o, path, sc);
+      PrintRow(o, sc, plan);
     }
   } catch (const mcsp::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

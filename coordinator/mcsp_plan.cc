@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
     ca = {args.scenario, "--planner", args.planner};
     if (!args.out.empty()) ca.insert(ca.end(), {"--out", args.out});
     if (!args.json.empty()) ca.insert(ca.end(), {"--json", args.json});
+    if (!args.stats.empty()) ca.insert(ca.end(), {"--stats", args.stats});
     if (args.time_limit > 0) ca.insert(ca.end(), {"--time-limit", std::to_string(args.time_limit)});
     if (args.max_expansions > 0)
       ca.insert(ca.end(), {"--max-expansions", std::to_string(args.max_expansions)});

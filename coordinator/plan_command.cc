@@ -68,6 +68,7 @@ void PrintPlanUsage(std::ostream& os, PlanCommand command) {
   os << "  --planner P    continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)\n"
         "  --out FILE     write the plan, binary (.pb) or text (.pbtxt)\n"
         "  --json FILE    write the plan as JSON (viewer, scripts)\n"
+        "  --stats FILE.pbtxt   write the run's status and statistics, found or not\n"
         "  --time-limit S / --max-expansions N   override the scenario's limits\n"
         "  --quiet        no progress line on stderr\n"
         "  Exit 0: plan found and validated; 1: no plan within the limits; 2: bad input;\n"
@@ -90,6 +91,8 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
       a->out = value();
     } else if (s == "--json") {
       a->json = value();
+    } else if (s == "--stats") {
+      a->stats = value();
     } else if (s == "--time-limit") {
       a->time_limit = PositiveSeconds(me + "--time-limit", value());
     } else if (s == "--max-expansions") {
@@ -171,6 +174,7 @@ int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* e
   if (!plan.message.empty()) std::printf("%s\n", plan.message.c_str());
   std::fflush(stdout);
   if (plan_out) *plan_out = plan;
+  if (!args.stats.empty()) WriteRunStatistics(args.stats, sc, plan);
   if (plan.status != PlanStatus::kSolved) return 1;
   if (!args.out.empty()) WritePlanFile(args.out, sc, plan);
   if (!args.json.empty()) WriteTextFile(args.json, PlanToJson(sc, plan));

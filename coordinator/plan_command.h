@@ -16,7 +16,7 @@
 namespace mcsp {
 
 struct PlanCommandArgs {
-  std::string scenario, out, json, planner = "continuous";
+  std::string scenario, out, json, stats, planner = "continuous";
   double time_limit = 0.0;
   int max_expansions = 0;
   bool quiet = false;

@@ -39,6 +39,23 @@ proto::PlanStatus ToProtoStatus(PlanStatus s) {
   return proto::PLAN_UNKNOWN;
 }
 
+PlanStatus FromProtoStatus(proto::PlanStatus s) {
+  switch (s) {
+    case proto::PLAN_SOLVED:
+      return PlanStatus::kSolved;
+    case proto::PLAN_TIMEOUT:
+      return PlanStatus::kTimeLimit;
+    case proto::PLAN_EXPANSION_LIMIT:
+      return PlanStatus::kExpansionLimit;
+    case proto::PLAN_EXHAUSTED:
+      return PlanStatus::kExhausted;
+    case proto::PLAN_START_INFEASIBLE:
+      return PlanStatus::kStartInfeasible;
+    default:
+      return PlanStatus::kInvalid;
+  }
+}
+
 void SetVec(const Vector3& v, proto::Vec3* out) {
   out->set_x(v.x());
   out->set_y(v.y());
@@ -241,6 +258,40 @@ void WritePlanFile(const std::string& path, const Scenario& sc, const Plan& plan
     throw InputError(path + ": plan files end in .pb (binary) or .pbtxt (text)");
   }
   WriteTextFile(path, bytes);
+}
+
+void WriteRunStatistics(const std::string& path, const Scenario& sc, const Plan& plan) {
+  Plan summary;
+  summary.status = plan.status;
+  summary.planner = plan.planner;
+  summary.stats = plan.stats;
+  std::string text;
+  MCSP_THROW_UNLESS(google::protobuf::TextFormat::PrintToString(ToProto(sc, summary), &text),
+                    path + ": cannot format the run statistics");
+  WriteTextFile(path, text);
+}
+
+Plan ReadRunStatistics(const std::string& path) {
+  proto::Plan msg;
+  google::protobuf::TextFormat::Parser parser;
+  MCSP_THROW_UNLESS(parser.ParseFromString(ReadTextFile(path), &msg),
+                    path + ": not run statistics in text format (a Plan message)");
+  MCSP_THROW_UNLESS(msg.has_status() && msg.has_stats(),
+                    path + ": run statistics need a status and stats");
+  Plan plan;
+  plan.status = FromProtoStatus(msg.status());
+  plan.planner = msg.planner();
+  const proto::PlanStatistics& st = msg.stats();
+  plan.stats.steps = st.steps();
+  plan.stats.tree_size = st.tree_size();
+  plan.stats.expansions = st.expansions();
+  plan.stats.solves_type1 = st.solves_type1();
+  plan.stats.solves_type2 = st.solves_type2();
+  plan.stats.solves_type3 = st.solves_type3();
+  plan.stats.screened = st.screened_candidates();
+  plan.stats.solve_time_s = st.solve_time_s();
+  plan.stats.wall_time_s = st.wall_time_s();
+  return plan;
 }
 
 Plan ReadPlanFile(const std::string& path, const Scenario& sc) {

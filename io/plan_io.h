@@ -17,6 +17,11 @@ void WritePlanFile(const std::string& path, const Scenario& scenario, const Plan
 // on anything that does not match the scenario.
 Plan ReadPlanFile(const std::string& path, const Scenario& scenario);
 
+// A run's status and statistics (a Plan message without steps, text format), written whether
+// or not a plan was found, for benchmarks and scripts; Read throws InputError naming the file.
+void WriteRunStatistics(const std::string& path, const Scenario& scenario, const Plan& plan);
+Plan ReadRunStatistics(const std::string& path);
+
 std::string PlanToJson(const Scenario& scenario, const Plan& plan);
 void WriteTextFile(const std::string& path, const std::string& text);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/contact_patch.h"
+#include "core/error.h"
 #include "core/kinematics.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
@@ -379,6 +380,44 @@ TEST(PlanJson, ScenarioBuiltInCodeHasNoUrdfText) {
   const JsonValue j = Parse(PlanToJson(sc, StartPlan(sc)));
   EXPECT_EQ(j["robots"][1]["urdf_text"].type, JsonValue::kNull);
   EXPECT_EQ(j["robots"][1]["urdf"].type, JsonValue::kNull);
+}
+
+// The statistics file of a run that found nothing reads back as written; a file that is not one
+// is refused naming it.
+TEST(RunStatistics, RoundTripAndBadFile) {
+  const Scenario sc = Load("biped_flat.pbtxt");
+  Plan plan = StartPlan(sc);
+  plan.status = PlanStatus::kTimeLimit;
+  plan.planner = "continuous";
+  plan.stats.steps = 0;
+  plan.stats.tree_size = 17;
+  plan.stats.expansions = 5;
+  plan.stats.solves_type1 = 1;
+  plan.stats.solves_type2 = 4;
+  plan.stats.solves_type3 = 9;
+  plan.stats.screened = 3;
+  plan.stats.solve_time_s = 12.5;
+  plan.stats.wall_time_s = 14.25;
+  const std::string path = ::testing::TempDir() + "/run_statistics.pbtxt";
+  WriteRunStatistics(path, sc, plan);
+  const Plan back = ReadRunStatistics(path);
+  EXPECT_EQ(back.status, PlanStatus::kTimeLimit);
+  EXPECT_EQ(back.planner, "continuous");
+  EXPECT_TRUE(back.steps.empty());
+  EXPECT_EQ(back.stats.tree_size, 17);
+  EXPECT_EQ(back.stats.expansions, 5);
+  EXPECT_EQ(back.stats.solves(), 14);
+  EXPECT_EQ(back.stats.screened, 3);
+  EXPECT_DOUBLE_EQ(back.stats.wall_time_s, 14.25);
+
+  const std::string bad = ::testing::TempDir() + "/not_statistics.pbtxt";
+  WriteTextFile(bad, "tree_size: [\n");
+  try {
+    ReadRunStatistics(bad);
+    FAIL() << "a malformed statistics file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
