@@ -135,13 +135,16 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   queue.push({root.cost, 0});
   int reached = im.GoalReached(root) ? 0 : -1;
   double best = root.cost;
+  // A run that stops short returns the path to the stance closest to the goal, which shows
+  // where the search got to (mcsp-plan --json writes it with its status).
+  int best_id = 0;
 
   while (reached < 0) {
-    if (queue.empty()) return finish(im.tree.Extract(0, PlanStatus::kExhausted));
+    if (queue.empty()) return finish(im.tree.Extract(best_id, PlanStatus::kExhausted));
     if (Seconds(start) > limits.time_limit_s)
-      return finish(im.tree.Extract(0, PlanStatus::kTimeLimit));
+      return finish(im.tree.Extract(best_id, PlanStatus::kTimeLimit));
     if (stats.expansions >= limits.max_expansions)
-      return finish(im.tree.Extract(0, PlanStatus::kExpansionLimit));
+      return finish(im.tree.Extract(best_id, PlanStatus::kExpansionLimit));
     const int id = queue.top().second;
     queue.pop();
     ++stats.expansions;
@@ -196,8 +199,11 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
                           sc.system.PairName(changed[i]);
       im.InheritForces(node, queries[i].component, &child.step);
       child.cost = im.goal.Cost(r.q);
-      best = std::min(best, child.cost);
       const int cid = im.tree.Add(child);
+      if (child.cost < best) {
+        best = child.cost;
+        best_id = cid;
+      }
       queue.push({child.cost, cid});
       if (im.GoalReached(child)) reached = cid;
     }

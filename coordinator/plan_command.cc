@@ -67,7 +67,8 @@ void PrintPlanUsage(std::ostream& os, PlanCommand command) {
   }
   os << "  --planner P    continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)\n"
         "  --out FILE     write the plan, binary (.pb) or text (.pbtxt)\n"
-        "  --json FILE    write the plan as JSON (viewer, scripts)\n"
+        "  --json FILE    write the plan as JSON (viewer, scripts); when none is found, the\n"
+        "                 path to the stance closest to the goal, with its status\n"
         "  --stats FILE.pbtxt   write the run's status and statistics, found or not\n"
         "  --time-limit S / --max-expansions N   override the scenario's limits\n"
         "  --quiet        no progress line on stderr\n"
@@ -175,9 +176,11 @@ int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* e
   std::fflush(stdout);
   if (plan_out) *plan_out = plan;
   if (!args.stats.empty()) WriteRunStatistics(args.stats, sc, plan);
+  // The JSON of a run that found nothing is the path to the stance closest to the goal, its
+  // status saying so, for the viewer; the plan file (--out) is only ever a plan found.
+  if (!args.json.empty() && !plan.steps.empty()) WriteTextFile(args.json, PlanToJson(sc, plan));
   if (plan.status != PlanStatus::kSolved) return 1;
   if (!args.out.empty()) WritePlanFile(args.out, sc, plan);
-  if (!args.json.empty()) WriteTextFile(args.json, PlanToJson(sc, plan));
   return 0;
 }
 

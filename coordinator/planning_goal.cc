@@ -114,9 +114,12 @@ void PlanningGoal::FollowTargets(const Scenario& sc) {
   if (n == 0) return;
   // A robot the goal does not name goes along with the targets: otherwise the queries'
   // surface terms would pull each new foot back towards where it started.
+  followers_.assign(static_cast<size_t>(sys.num_robots()), false);
   for (int r = 0; r < sys.num_robots(); ++r) {
-    if (HasFreeFlyer(sys.robot(r).kind()) && !targeted[static_cast<size_t>(r)])
+    if (HasFreeFlyer(sys.robot(r).kind()) && !targeted[static_cast<size_t>(r)]) {
       q_goal_[static_cast<size_t>(r)].head<3>() += shift / n;
+      followers_[static_cast<size_t>(r)] = true;
+    }
   }
 }
 
@@ -157,6 +160,12 @@ double PlanningGoal::Cost(const SystemConfiguration& q) const {
       const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
       f += (X * t.p_BQ - t.p_WQ_target).norm();
       if (t.R_WB_target) f += scenario_.options.rotation_scale * Angle(X.linear(), *t.R_WB_target);
+    }
+    // The robots that follow the targets count by how far their roots are from where they
+    // follow to: otherwise a carried object runs ahead of its carriers, and no step is better
+    // than standing still and stretching.
+    for (size_t r = 0; r < followers_.size(); ++r) {
+      if (followers_[r]) f += (q[r].head<3>() - q_goal_[r].head<3>()).norm();
     }
     return f;
   }

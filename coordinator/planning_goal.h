@@ -7,10 +7,13 @@
 //     asks for; a frame target's orientation turns its root too, and free-flying robots no
 //     target names move by the targets' mean displacement);
 //   * the queue cost f(q): for every free-flying robot or object, the distance of its root
-//     to q_goal's plus rotation_scale times the angle between their orientations (m).
+//     to q_goal's plus rotation_scale times the angle between their orientations (m); for
+//     frames goals, each target's distance (plus rotation_scale times its angle) plus the
+//     distance of each following robot's root to q_goal's.
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "core/scenario.h"
 
@@ -35,6 +38,7 @@ class PlanningGoal {
   const Scenario& scenario_;
   SystemConfiguration q_goal_;
   std::optional<Stance> stance_;
+  std::vector<bool> followers_;  // by robot: follows the frame targets
 };
 
 // p_Sigma(q): the candidate pairs whose surfaces are in contact at q (normals opposed, no gap,

@@ -89,11 +89,8 @@ robot {
   frame { rpy { x: %s } }
 %s}
 """ % (PI, rect(5, 5))]
-    # Leg feet (z up, into the table) can be set on the ground.
-    for sx, sy, tag in [(1, 1, "pp"), (1, -1, "pm"), (-1, 1, "mp"), (-1, -1, "mm")]:
-        out.append('surface {\n  name: "leg_%s"\n  robot: "table"\n  body: "table"\n'
-                   '  frame { position { x: %s y: %s } }\n%s  contact_with: "ground/*"\n}\n'
-                   % (tag, fmt(0.55 * sx), fmt(0.25 * sy), rect(0.02, 0.02)))
+    # The table is carried, never set down: its legs have no contact surface, which keeps
+    # each expansion to the humanoids' feet.
     # Handle grasp faces: the outer face of each 0.05 m cube, z pointing into the handle, x up.
     for sx, sy, tag in [(1, 1, "pp"), (1, -1, "pm"), (-1, 1, "mp"), (-1, -1, "mm")]:
         rpy = "rpy { y: -1.5707963267948966 }" if sx > 0 else "rpy { x: %s y: -1.5707963267948966 }" % PI
@@ -125,7 +122,10 @@ robot {
     out.append('goal {\n  frames {\n    target {\n      robot: "table"\n      body: "table"\n'
                '      position { x: 1.0 z: 0.05 }\n      quaternion { x: 0 y: 0 z: 0 w: 1 }\n'
                '      position_tolerance: 0.1\n      orientation_tolerance: 0.2\n    }\n')
-    out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 600\n}\n")
+    # base_orientation keeps the table level (and the carriers upright) in every posture: with
+    # no weight on it, the first posture already tips the table by 0.3 rad.
+    out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 600\n"
+               "  weights { base_orientation: 1.0 }\n}\n")
     return "".join(out)
 
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# mcsp-plan as users meet it: exit 0 and plan files on success, 1 when the limits stop it,
-# 2 on bad input.
+# mcsp-plan as users meet it: exit 0 and plan files on success, 1 when the limits stop it (the
+# JSON then shows the stance closest to the goal; no plan file), 2 on bad input.
 set -u
 plan="$1"
 scenario="$2"
@@ -17,7 +17,10 @@ grep -q "PLAN_SOLVED" "$tmp/p.pbtxt" || fail "pbtxt status"
 
 out=$("$plan" "$scenario" --quiet --max-expansions 1 --json "$tmp/q.json" 2>&1); rc=$?
 [ "$rc" -eq 1 ] || fail "expansion limit exited $rc: $out"
-[ ! -e "$tmp/q.json" ] || fail "a failed plan was written"
+[ -s "$tmp/q.json" ] || fail "no closest-stance JSON for a run stopped short"
+grep -q '"status": "expansion limit"' "$tmp/q.json" || fail "closest-stance JSON status"
+out=$("$plan" "$scenario" --quiet --max-expansions 1 --out "$tmp/q.pbtxt" 2>&1); rc=$?
+[ ! -e "$tmp/q.pbtxt" ] || fail "a plan file was written for a run that found no plan"
 
 out=$("$plan" "$tmp/absent.pbtxt" 2>&1); rc=$?
 [ "$rc" -eq 2 ] || fail "missing scenario exited $rc"
