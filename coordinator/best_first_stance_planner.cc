@@ -126,6 +126,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   StanceTreeNode root;
   Plan failed;
   if (!SolveStart(sc, im.evaluator, &stats, &root.step, &failed)) return finish(failed);
+  im.goal.StartFrom(root.step.q);
   root.cost = im.goal.Cost(root.step.q);
   im.tree.Add(root);
 

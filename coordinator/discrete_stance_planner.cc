@@ -163,6 +163,7 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   StanceTreeNode root;
   Plan failed;
   if (!SolveStart(sc, im.evaluator, &stats, &root.step, &failed)) return finish(failed);
+  im.goal.StartFrom(root.step.q);
   im.tree.Add(root);
 
   struct Transition {

@@ -39,8 +39,29 @@ Stance StanceAt(const RobotSystem& system, const SystemConfiguration& q, double 
 }
 
 PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
+  Build(sc.start_configuration);
+  CheckReachable();
+}
+
+void PlanningGoal::StartFrom(const SystemConfiguration& start) { Build(start); }
+
+void PlanningGoal::Build(const SystemConfiguration& start) {
+  const Scenario& sc = scenario_;
   const RobotSystem& sys = sc.system;
-  q_goal_ = sc.start_configuration;
+  q_goal_ = start;
+  frames_ = sc.goal.frames;
+  for (FrameTarget& t : frames_) {
+    if (!t.from_start) continue;
+    // A target given from the start: a displacement of the point and a rotation of the body,
+    // both in the world frame, from where the start posture holds them.
+    const RobotModel& m = sys.robot(t.robot);
+    RobotData d = m.MakeData();
+    ForwardKinematics(m, start[static_cast<size_t>(t.robot)], &d);
+    const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
+    t.p_WQ_target += X * t.p_BQ;
+    if (t.R_WB_target) t.R_WB_target = *t.R_WB_target * X.linear();
+    t.from_start = false;
+  }
   switch (sc.goal.kind) {
     case Goal::Kind::kConfiguration:
       q_goal_ = sc.goal.configuration;
@@ -61,9 +82,8 @@ PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
             const bool first = s == c.pair.s1;
             const int other = first ? c.pair.s2 : c.pair.s1;
             const Placement p = first ? c.placement : SwappedPlacement(c.placement);
-            const SurfaceFrame f = sys.ComputeSurfaceFrameAt(other, sc.start_configuration);
-            shift += f.o + p.x * f.x + p.y * f.y -
-                     sys.ComputeSurfaceFrameAt(s, sc.start_configuration).o;
+            const SurfaceFrame f = sys.ComputeSurfaceFrameAt(other, start);
+            shift += f.o + p.x * f.x + p.y * f.y - sys.ComputeSurfaceFrameAt(s, start).o;
             ++n;
           }
         }
@@ -75,7 +95,7 @@ PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
       // Move (and turn, when the target has an orientation) each free-flying root so that the
       // target body, its joints as at the start, meets its target: the queries' objective then
       // pulls an object towards the orientation the goal asks for, not back to its start.
-      for (const FrameTarget& t : sc.goal.frames) {
+      for (const FrameTarget& t : frames_) {
         if (!HasFreeFlyer(sys.robot(t.robot).kind())) continue;
         const RobotModel& m = sys.robot(t.robot);
         RobotData d = m.MakeData();
@@ -92,23 +112,22 @@ PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
         qr[5] = quat.z();
         qr[6] = quat.w();
       }
-      FollowTargets(sc);
+      FollowTargets(start);
       break;
   }
-  CheckReachable();
 }
 
-void PlanningGoal::FollowTargets(const Scenario& sc) {
-  const RobotSystem& sys = sc.system;
+void PlanningGoal::FollowTargets(const SystemConfiguration& start) {
+  const RobotSystem& sys = scenario_.system;
   std::vector<bool> targeted(static_cast<size_t>(sys.num_robots()), false);
   Vector3 shift = Vector3::Zero();
   int n = 0;
-  for (const FrameTarget& t : sc.goal.frames) {
+  for (const FrameTarget& t : frames_) {
     if (!HasFreeFlyer(sys.robot(t.robot).kind()) || targeted[static_cast<size_t>(t.robot)])
       continue;
     targeted[static_cast<size_t>(t.robot)] = true;
     shift += q_goal_[static_cast<size_t>(t.robot)].head<3>() -
-             sc.start_configuration[static_cast<size_t>(t.robot)].head<3>();
+             start[static_cast<size_t>(t.robot)].head<3>();
     ++n;
   }
   if (n == 0) return;
@@ -153,7 +172,7 @@ double PlanningGoal::Cost(const SystemConfiguration& q) const {
   const RobotSystem& sys = scenario_.system;
   double f = 0.0;
   if (scenario_.goal.kind == Goal::Kind::kFrames) {
-    for (const FrameTarget& t : scenario_.goal.frames) {
+    for (const FrameTarget& t : frames_) {
       const RobotModel& m = sys.robot(t.robot);
       RobotData d = m.MakeData();
       ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);
@@ -181,7 +200,7 @@ double PlanningGoal::Cost(const SystemConfiguration& q) const {
 
 bool PlanningGoal::FramesReached(const SystemConfiguration& q) const {
   const RobotSystem& sys = scenario_.system;
-  for (const FrameTarget& t : scenario_.goal.frames) {
+  for (const FrameTarget& t : frames_) {
     const RobotModel& m = sys.robot(t.robot);
     RobotData d = m.MakeData();
     ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);

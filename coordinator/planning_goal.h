@@ -21,7 +21,10 @@ namespace mcsp {
 
 class PlanningGoal {
  public:
+  // Built from the scenario's start guess; StartFrom rebuilds it from the solved start posture,
+  // which is where targets given from the start are measured from.
   explicit PlanningGoal(const Scenario& scenario);
+  void StartFrom(const SystemConfiguration& start);
 
   const SystemConfiguration& configuration() const { return q_goal_; }
   // Empty for a frames goal (reached by frame tolerances instead).
@@ -29,15 +32,19 @@ class PlanningGoal {
   double Cost(const SystemConfiguration& q) const;
   // For frames goals: every target within its tolerances at q.
   bool FramesReached(const SystemConfiguration& q) const;
+  // The frame targets in world terms (those given from the start resolved).
+  const std::vector<FrameTarget>& frames() const { return frames_; }
 
  private:
   // Frames goals: free-flying robots no target names move by the targets' mean displacement.
-  void FollowTargets(const Scenario& sc);
+  void FollowTargets(const SystemConfiguration& start);
+  void Build(const SystemConfiguration& start);
   void CheckReachable() const;
 
   const Scenario& scenario_;
   SystemConfiguration q_goal_;
   std::optional<Stance> stance_;
+  std::vector<FrameTarget> frames_;
   std::vector<bool> followers_;  // by robot: follows the frame targets
 };
 

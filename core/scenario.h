@@ -21,6 +21,9 @@ struct FrameTarget {
   std::optional<Matrix3> R_WB_target;
   double position_tolerance = 0.05;    // m
   double orientation_tolerance = 0.1;  // rad
+  // p_WQ_target and R_WB_target are a displacement and a rotation (world frame) from where the
+  // solved start posture holds the point and the body.
+  bool from_start = false;
 };
 
 struct Goal {

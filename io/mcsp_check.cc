@@ -78,9 +78,10 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
   // stance cannot hold the system in equilibrium is never reached, so show it.
   for (const mcsp::FrameTarget& t : sc.goal.frames) {
     const mcsp::RobotModel& m = sys.robot(t.robot);
-    std::printf("  %s/%s point (%+.3f %+.3f %+.3f) to (%+.3f %+.3f %+.3f) within %.3f m",
+    std::printf("  %s/%s point (%+.3f %+.3f %+.3f) %s (%+.3f %+.3f %+.3f) within %.3f m",
                 m.name().c_str(), m.body(t.body).name.c_str(), t.p_BQ.x(), t.p_BQ.y(), t.p_BQ.z(),
-                t.p_WQ_target.x(), t.p_WQ_target.y(), t.p_WQ_target.z(), t.position_tolerance);
+                t.from_start ? "moved from the start by" : "to", t.p_WQ_target.x(),
+                t.p_WQ_target.y(), t.p_WQ_target.z(), t.position_tolerance);
     if (t.R_WB_target) std::printf(", oriented within %.3f rad", t.orientation_tolerance);
     std::printf("\n");
   }

@@ -452,6 +452,7 @@ class Builder {
             throw ts.Error("orientation_tolerance", -1, "must be > 0");
           out.position_tolerance = t.position_tolerance();
           out.orientation_tolerance = t.orientation_tolerance();
+          out.from_start = t.from_start();
           goal.frames.push_back(out);
         }
         break;

@@ -118,10 +118,14 @@ robot {
     out.append(humanoid_configuration("hrp2b", 1.1, 0.0, math.pi, arm))
     # A frames goal: the persistent grasps are in every stance, and where each foot ends is
     # left to the search.
-    out.append("\n# Goal: the table 1 m further along x (within 10 cm), level within 0.2 rad.\n")
+    # Measured from the start posture (from_start): where the start's solve holds the table
+    # depends on the carriers' arms, not on the guess.
+    out.append("\n# Goal: the table 1 m further along x than the start holds it (within 10 cm),\n"
+               "# turned by no more than 0.2 rad.\n")
     out.append('goal {\n  frames {\n    target {\n      robot: "table"\n      body: "table"\n'
-               '      position { x: 1.0 z: 0.05 }\n      quaternion { x: 0 y: 0 z: 0 w: 1 }\n'
-               '      position_tolerance: 0.1\n      orientation_tolerance: 0.2\n    }\n')
+               '      position { x: 1.0 }\n      quaternion { x: 0 y: 0 z: 0 w: 1 }\n'
+               '      position_tolerance: 0.1\n      orientation_tolerance: 0.2\n'
+               '      from_start: true\n    }\n')
     # base_orientation keeps the table level (and the carriers upright) in every posture: with
     # no weight on it, the first posture already tips the table by 0.3 rad.
     out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 600\n"
@@ -210,16 +214,18 @@ robot {
                                     for j, v in zip(joints, values))))
     out.append("""
 # Goal: the ball turned upside down (half a turn about x) within 0.3 rad, its centre within
-# 3 cm of where it starts. A frames goal: which patch each finger ends on is left to the search.
+# 3 cm of where the start holds it. A frames goal: which patch each finger ends on is left to
+# the search.
 goal {
   frames {
     target {
       robot: "ball"
       body: "ball"
-      position { x: -0.04669 y: -0.032894 z: 0.162404 }
+      position { x: 0 y: 0 z: 0 }
       quaternion { x: 1 y: 0 z: 0 w: 0 }
       position_tolerance: 0.03
       orientation_tolerance: 0.3
+      from_start: true
     }
   }
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/kinematics.h"
 #include "io/scenario_loader.h"
@@ -48,12 +50,28 @@ TEST(PlanningGoal, FramesTargetOnABodyBelowTheRootMovesAndTurnsTheRoot) {
 }
 
 TEST(PlanningGoal, FramesGoalTurnsAnObjectAndTheOthersFollowIt) {
-  // The ball's goal: half a turn about x, centre where it starts.
+  // The ball's goal, given from the start: half a turn about x, centre where it starts.
   const Scenario ball = LoadScenarioFile(kDir + "dexterous_ball.pbtxt").scenario;
-  const PlanningGoal ball_goal(ball);
-  const Eigen::VectorXd& qb = ball_goal.configuration()[0];
-  EXPECT_NEAR(std::abs(qb[3]), 1.0, 1e-9);  // quaternion x
-  EXPECT_LT((qb.head<3>() - ball.start_configuration[0].head<3>()).norm(), 1e-9);
+  PlanningGoal ball_goal(ball);
+  auto expect_turned_over_from = [&](const SystemConfiguration& start) {
+    const Eigen::VectorXd& qb = ball_goal.configuration()[0];
+    const Eigen::Quaterniond goal(qb[6], qb[3], qb[4], qb[5]);
+    const Eigen::Quaterniond from(start[0][6], start[0][3], start[0][4], start[0][5]);
+    const Eigen::AngleAxisd turn(goal.toRotationMatrix() * from.toRotationMatrix().transpose());
+    EXPECT_NEAR(turn.angle(), M_PI, 1e-9);
+    EXPECT_NEAR(std::abs(turn.axis().x()), 1.0, 1e-9);
+    EXPECT_LT((qb.head<3>() - start[0].head<3>()).norm(), 1e-9);
+  };
+  expect_turned_over_from(ball.start_configuration);
+  // Rebuilt from another start posture (the solved one, in the planner), it moves along.
+  SystemConfiguration solved = ball.start_configuration;
+  solved[0].head<3>() += Vector3(0.01, -0.02, 0.03);
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.4, Vector3(0, 1, 0)));
+  solved[0].segment<4>(3) << tilt.x(), tilt.y(), tilt.z(), tilt.w();
+  ball_goal.StartFrom(solved);
+  expect_turned_over_from(solved);
+  EXPECT_FALSE(ball_goal.FramesReached(solved));
+  EXPECT_TRUE(ball_goal.FramesReached(ball_goal.configuration()));
 
   // The table 1 m further: both humanoids, which no target names, go 1 m further with it.
   const Scenario table = LoadScenarioFile(kDir + "table_carry.pbtxt").scenario;
