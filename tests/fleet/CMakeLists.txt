@@ -13,3 +13,9 @@ add_test(NAME fleet_netns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_fleet_test.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(fleet_netns PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# A coupled scenario (table_carry, shortened) through the fleet, its plan validated.
+add_test(NAME fleet_coupled_table_carry
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled_fleet_test.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(fleet_coupled_table_carry PROPERTIES TIMEOUT 450)
