@@ -1,0 +1,54 @@
+// Shortened variants of the paper's scenarios that are too long for a test run in full (the
+// full ones run in mcsp-bench-plans): the bundled scenario file with only its goal target
+// brought nearer, planned in-process and every step passed through the independent validator.
+#include <gtest/gtest.h>
+
+#include "coordinator/best_first_stance_planner.h"
+#include "coordinator/in_process_evaluator.h"
+#include "io/scenario_loader.h"
+#include "io/urdf_loader.h"
+
+namespace mcsp {
+namespace {
+
+const std::string kDir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
+
+// The bundled scenario with the first occurrence of `from` (a line of its goal) replaced.
+Scenario Variant(const std::string& file, const std::string& from, const std::string& to) {
+  std::string text = ReadTextFile(kDir + file);
+  const size_t at = text.find(from, text.find("\ngoal {"));
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return LoadScenarioText(text, file, [](const std::string& u) {
+           return ReadTextFile(kDir + u);
+         }).scenario;
+}
+
+Plan PlanAndValidate(const Scenario& sc, double time_limit_s) {
+  const SolverOptions options;
+  InProcessEvaluator evaluator(sc.system, options);
+  BestFirstStancePlanner planner(sc, &evaluator, options);
+  PlannerRunOptions run;
+  run.time_limit_s = time_limit_s;
+  const Plan plan = planner.Run(run);
+  EXPECT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
+  if (plan.status == PlanStatus::kSolved) {
+    const ValidationReport rep = ValidatePlanSteps(sc.system, plan, options.collision_margin);
+    EXPECT_TRUE(rep.ok) << (rep.failures.empty() ? "" : rep.failures.front());
+  }
+  return plan;
+}
+
+// Two humanoids carry the table 0.2 m instead of 1 m: coupled solves of all three bodies.
+TEST(ScenarioVariants, TableCarriedAShortWay) {
+  const Scenario sc = Variant("table_carry.pbtxt", "position { x: 1.0 }", "position { x: 0.2 }");
+  const Plan plan = PlanAndValidate(sc, 300);
+  ASSERT_GE(plan.steps.size(), 2u);
+  // The grasps are persistent: every stance keeps all four.
+  for (const PlanStep& s : plan.steps) {
+    for (const SurfacePair& p : sc.persistent) EXPECT_TRUE(s.stance.Contains(p));
+  }
+}
+
+}  // namespace
+}  // namespace mcsp
