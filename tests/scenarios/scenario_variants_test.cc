@@ -3,6 +3,8 @@
 // brought nearer, planned in-process and every step passed through the independent validator.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "coordinator/best_first_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
 #include "io/scenario_loader.h"
@@ -19,9 +21,8 @@ Scenario Variant(const std::string& file, const std::string& from, const std::st
   const size_t at = text.find(from, text.find("\ngoal {"));
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  return LoadScenarioText(text, file, [](const std::string& u) {
-           return ReadTextFile(kDir + u);
-         }).scenario;
+  return LoadScenarioText(text, file, [](const std::string& u) { return ReadTextFile(kDir + u); })
+      .scenario;
 }
 
 Plan PlanAndValidate(const Scenario& sc, double time_limit_s) {
@@ -48,6 +49,21 @@ TEST(ScenarioVariants, TableCarriedAShortWay) {
   for (const PlanStep& s : plan.steps) {
     for (const SurfacePair& p : sc.persistent) EXPECT_TRUE(s.stance.Contains(p));
   }
+}
+
+// Four fingers turn the ball by a quarter turn instead of a half: regrasps of coupled queries
+// (every finger contact links its finger to the ball).
+TEST(ScenarioVariants, BallTurnedAQuarter) {
+  const Scenario sc = Variant("dexterous_ball.pbtxt", "quaternion { x: 1 y: 0 z: 0 w: 0 }",
+                              "quaternion { x: 0.707107 y: 0 z: 0 w: 0.707107 }");
+  const Plan plan = PlanAndValidate(sc, 400);
+  ASSERT_GE(plan.steps.size(), 2u);
+  // Turned: the ball's last orientation is within the goal's tolerance of the quarter turn.
+  const Eigen::VectorXd& first = plan.steps.front().q[0];
+  const Eigen::VectorXd& last = plan.steps.back().q[0];
+  const Eigen::Quaterniond a(first[6], first[3], first[4], first[5]);
+  const Eigen::Quaterniond b(last[6], last[3], last[4], last[5]);
+  EXPECT_GT(a.angularDistance(b), M_PI / 2 - sc.goal.frames.front().orientation_tolerance);
 }
 
 }  // namespace
