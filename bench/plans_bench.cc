@@ -107,9 +107,14 @@ mcsp::Plan PlanThroughFleet(const BenchOptions& o, const std::string& path,
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // The child's own summary line goes to stderr with its logs: stdout holds the table alone.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-    throw mcsp::InputError("mcsp-bench-plans: cannot start " + args[0]);
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) throw mcsp::InputError("mcsp-bench-plans: cannot start " + args[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
   }

@@ -7,6 +7,7 @@
 #include "coordinator/in_process_evaluator.h"
 #include "coordinator/stance_tree.h"
 #include "io/scenario_loader.h"
+#include "io/urdf_loader.h"
 
 namespace mcsp {
 namespace {
@@ -32,6 +33,33 @@ TEST_P(ScenarioStart, LoadsAndItsStartStanceSolves) {
 INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioStart,
                          ::testing::Values("biped_flat", "biped_terrain", "dexterous_ball",
                                            "table_carry", "box_turn", "monkey_bars"));
+
+// box_turn's hands hold the box off the stand, squeezed between the inner sides of the palms
+// (unilateral, mu = 1): the lift every regrasp of the box needs.
+TEST(ScenarioStart, BoxTurnBoxSqueezedBetweenThePalms) {
+  const std::string dir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
+  std::string text = ReadTextFile(dir + "box_turn.pbtxt");
+  const std::string on_stand =
+      "start_stance { surface1: \"box/marked\" surface2: \"stands/stand_1\" }";
+  const size_t at = text.find(on_stand);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, on_stand.size(),
+               "start_stance { surface1: \"hrp2/r_hand\" surface2: \"box/my\" }\n"
+               "start_stance { surface1: \"hrp2/l_hand\" surface2: \"box/py\" }");
+  const Scenario sc = LoadScenarioText(text, "box_turn.pbtxt", [&](const std::string& u) {
+                        return ReadTextFile(dir + u);
+                      }).scenario;
+  const SolverOptions options;
+  InProcessEvaluator evaluator(sc.system, options);
+  PlanStatistics stats;
+  PlanStep start;
+  Plan failure;
+  ASSERT_TRUE(SolveStart(sc, &evaluator, &stats, &start, &failure)) << failure.message;
+  Plan one;
+  one.status = PlanStatus::kSolved;
+  one.steps = {start};
+  EXPECT_EQ(ValidatePlan(sc.system, one, options.collision_margin), "");
+}
 
 }  // namespace
 }  // namespace mcsp
