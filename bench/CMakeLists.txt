@@ -7,6 +7,6 @@ target_compile_options(mcsp-bench-solver PRIVATE ${MCSP_WARNINGS})
 
 # The scenario table harness (plans whole scenarios; not a Google Benchmark).
 add_executable(mcsp-bench-plans plans_bench.cc)
-target_link_libraries(mcsp-bench-plans PRIVATE mcsp::planner mcsp::io)
+target_link_libraries(mcsp-bench-plans PRIVATE mcsp_plan_command)
 target_compile_definitions(mcsp-bench-plans PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(mcsp-bench-plans PRIVATE ${MCSP_WARNINGS})

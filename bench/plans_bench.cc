@@ -18,6 +18,7 @@
 #include "coordinator/best_first_stance_planner.h"
 #include "coordinator/discrete_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
+#include "coordinator/local_fleet.h"
 #include "core/error.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
@@ -54,14 +55,6 @@ struct BenchOptions {
   bool markdown = false;
 };
 
-std::string ExecutableDir() {
-  char buf[PATH_MAX] = {0};
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  std::string p = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string(".");
-  const size_t slash = p.rfind('/');
-  return slash == std::string::npos ? "." : p.substr(0, slash);
-}
-
 std::string JsonPath(const BenchOptions& o, const mcsp::Scenario& sc) {
   return o.json_dir.empty() ? "" : o.json_dir + "/" + sc.name + ".json";
 }
@@ -92,7 +85,7 @@ mcsp::Plan PlanThroughFleet(const BenchOptions& o, const std::string& path,
   const char* dir = mkdtemp(dir_template);
   if (!dir) throw mcsp::InputError("mcsp-bench-plans: cannot make a folder in /tmp");
   const std::string stats = std::string(dir) + "/stats.pbtxt";
-  std::vector<std::string> args = {ExecutableDir() + "/mcsp-plan",
+  std::vector<std::string> args = {mcsp::ExecutableDir() + "/mcsp-plan",
                                    path,
                                    "--workers",
                                    std::to_string(o.workers),

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -125,6 +126,14 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return rc;
+}
+
+std::string ExecutableDir() {
+  char buf[PATH_MAX] = {0};
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  std::string p = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string(".");
+  const size_t slash = p.rfind('/');
+  return slash == std::string::npos ? "." : p.substr(0, slash);
 }
 
 }  // namespace mcsp

@@ -26,4 +26,8 @@ struct LocalFleetOptions {
 // killed). *stop (set by a signal handler) stops everything early.
 int RunLocalFleet(const LocalFleetOptions& options, const std::atomic<bool>* stop);
 
+// The folder of the running program (/proc/self/exe): where the fleet's programs are installed
+// beside it.
+std::string ExecutableDir();
+
 }  // namespace mcsp

@@ -17,14 +17,6 @@
 
 namespace {
 
-std::string ExecutableDir() {
-  char buf[PATH_MAX] = {0};
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  std::string p = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string(".");
-  const size_t slash = p.rfind('/');
-  return slash == std::string::npos ? "." : p.substr(0, slash);
-}
-
 std::string FreshTag() {
   std::random_device rd;
   char buf[64];
@@ -55,7 +47,7 @@ int main(int argc, char** argv) {
       return mcsp::RunPlanCommand(args, sc, &evaluator, nullptr);
     }
     mcsp::LocalFleetOptions fleet;
-    fleet.bin_dir = ExecutableDir();
+    fleet.bin_dir = mcsp::ExecutableDir();
     for (const mcsp::RobotModel& r : sc.system.robots()) {
       if (r.kind() == mcsp::RobotKind::kFreeBase || r.kind() == mcsp::RobotKind::kFixedBase)
         fleet.agent_robots.push_back(r.name());

@@ -14,10 +14,8 @@ namespace {
 
 class ScenarioStart : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(ScenarioStart, LoadsAndItsStartStanceSolves) {
-  const Scenario sc =
-      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/" + GetParam() + ".pbtxt")
-          .scenario;
+// The type 1 query of the scenario's start stance solves, and its posture passes the validator.
+void ExpectStartSolvesAndValidates(const Scenario& sc) {
   const SolverOptions options;
   InProcessEvaluator evaluator(sc.system, options);
   PlanStatistics stats;
@@ -28,6 +26,13 @@ TEST_P(ScenarioStart, LoadsAndItsStartStanceSolves) {
   one.status = PlanStatus::kSolved;
   one.steps = {start};
   EXPECT_EQ(ValidatePlan(sc.system, one, options.collision_margin), "");
+}
+
+TEST_P(ScenarioStart, LoadsAndItsStartStanceSolves) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/" + GetParam() + ".pbtxt")
+          .scenario;
+  ExpectStartSolvesAndValidates(sc);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioStart,
@@ -49,16 +54,7 @@ TEST(ScenarioStart, BoxTurnBoxSqueezedBetweenThePalms) {
   const Scenario sc = LoadScenarioText(text, "box_turn.pbtxt", [&](const std::string& u) {
                         return ReadTextFile(dir + u);
                       }).scenario;
-  const SolverOptions options;
-  InProcessEvaluator evaluator(sc.system, options);
-  PlanStatistics stats;
-  PlanStep start;
-  Plan failure;
-  ASSERT_TRUE(SolveStart(sc, &evaluator, &stats, &start, &failure)) << failure.message;
-  Plan one;
-  one.status = PlanStatus::kSolved;
-  one.steps = {start};
-  EXPECT_EQ(ValidatePlan(sc.system, one, options.collision_margin), "");
+  ExpectStartSolvesAndValidates(sc);
 }
 
 }  // namespace
