@@ -63,6 +63,7 @@ struct BestFirstStancePlanner::Impl {
   }
 
   bool GoalReached(const StanceTreeNode& n) const {
+    if (n.stage < goal.num_stages()) return false;
     if (goal.stance()) {
       return StanceDistance(*goal.stance(), n.step.stance, sc.options.rotation_scale) <
              sc.options.delta;
@@ -74,7 +75,7 @@ struct BestFirstStancePlanner::Impl {
     InverseStanceQuery q;
     q.stance = n.step.stance;
     q.warm_start = n.step.q;
-    q.goal = goal.configuration();
+    q.goal = goal.configuration(n.stage);
     q.weights = sc.options.weights;
     q.persistent = sc.persistent;
     return q;
@@ -127,7 +128,8 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   Plan failed;
   if (!SolveStart(sc, im.evaluator, &stats, &root.step, &failed)) return finish(failed);
   im.goal.StartFrom(root.step.q);
-  root.cost = im.goal.Cost(root.step.q);
+  root.stage = im.goal.Advance(root.step.q, 0);
+  root.cost = im.goal.Cost(root.step.q, root.stage);
   im.tree.Add(root);
 
   // Lowest cost first; ties to the older node, so that the order is total.
@@ -165,7 +167,8 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
                               ? node.step.stance.Without(queries[i].removed)
                               : r.geometry;
       child.step.q = r.q;
-      return FollowUp{im.goal.Cost(r.q), im.ExpansionQueries(child, nullptr)};
+      child.stage = im.goal.Advance(r.q, node.stage);
+      return FollowUp{im.goal.Cost(r.q, child.stage), im.ExpansionQueries(child, nullptr)};
     };
     const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries, hints);
     for (size_t i = 0; i < results.size() && reached < 0; ++i) {
@@ -183,8 +186,11 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       child.step.stance = queries[i].type == QueryType::kType2
                               ? node.step.stance.Without(queries[i].removed)
                               : r.geometry;
+      // The same stance further along the guide is a new node: it has passed a waypoint.
+      child.stage = im.goal.Advance(r.q, node.stage);
       double nearest = std::numeric_limits<double>::infinity();
       for (const StanceTreeNode& n : im.tree.nodes()) {
+        if (n.stage != child.stage) continue;
         nearest = std::min(
             nearest, StanceDistance(child.step.stance, n.step.stance, sc.options.rotation_scale));
       }
@@ -199,7 +205,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       child.step.change = std::string(queries[i].type == QueryType::kType2 ? "remove " : "add ") +
                           sc.system.PairName(changed[i]);
       im.InheritForces(node, queries[i].component, &child.step);
-      child.cost = im.goal.Cost(r.q);
+      child.cost = im.goal.Cost(r.q, child.stage);
       const int cid = im.tree.Add(child);
       if (child.cost < best) {
         best = child.cost;

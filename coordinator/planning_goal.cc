@@ -45,12 +45,13 @@ PlanningGoal::PlanningGoal(const Scenario& sc) : scenario_(sc) {
 
 void PlanningGoal::StartFrom(const SystemConfiguration& start) { Build(start); }
 
-void PlanningGoal::Build(const SystemConfiguration& start) {
-  const Scenario& sc = scenario_;
-  const RobotSystem& sys = sc.system;
-  q_goal_ = start;
-  frames_ = sc.goal.frames;
-  for (FrameTarget& t : frames_) {
+PlanningGoal::TargetSet PlanningGoal::Resolve(const std::vector<FrameTarget>& targets,
+                                              const SystemConfiguration& start) const {
+  const RobotSystem& sys = scenario_.system;
+  TargetSet set;
+  set.targets = targets;
+  set.q = start;
+  for (FrameTarget& t : set.targets) {
     if (!t.from_start) continue;
     // A target given from the start: a displacement of the point and a rotation of the body,
     // both in the world frame, from where the start posture holds them.
@@ -62,6 +63,55 @@ void PlanningGoal::Build(const SystemConfiguration& start) {
     if (t.R_WB_target) t.R_WB_target = *t.R_WB_target * X.linear();
     t.from_start = false;
   }
+  // Move (and turn, when the target has an orientation) each free-flying root so that the
+  // target body, its joints as at the start, meets its target: the queries' objective then
+  // pulls an object towards the orientation the goal asks for, not back to its start.
+  std::vector<bool> targeted(static_cast<size_t>(sys.num_robots()), false);
+  Vector3 shift = Vector3::Zero();
+  int n = 0;
+  for (const FrameTarget& t : set.targets) {
+    if (!HasFreeFlyer(sys.robot(t.robot).kind())) continue;
+    const RobotModel& m = sys.robot(t.robot);
+    RobotData d = m.MakeData();
+    Eigen::VectorXd& qr = set.q[static_cast<size_t>(t.robot)];
+    ForwardKinematics(m, qr, &d);
+    const Isometry3 X_WR = d.X_WB[0];
+    const Isometry3 X_RB = X_WR.inverse() * d.X_WB[static_cast<size_t>(t.body)];
+    Matrix3 R_WR = X_WR.linear();
+    if (t.R_WB_target) R_WR = *t.R_WB_target * X_RB.linear().transpose();
+    qr.head<3>() = t.p_WQ_target - R_WR * (X_RB * t.p_BQ);
+    const Eigen::Quaterniond quat(R_WR);
+    qr[3] = quat.x();
+    qr[4] = quat.y();
+    qr[5] = quat.z();
+    qr[6] = quat.w();
+    targeted[static_cast<size_t>(t.robot)] = true;
+  }
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    if (!targeted[static_cast<size_t>(r)]) continue;
+    shift += set.q[static_cast<size_t>(r)].head<3>() - start[static_cast<size_t>(r)].head<3>();
+    ++n;
+  }
+  set.followers.assign(static_cast<size_t>(sys.num_robots()), false);
+  if (n == 0) return set;
+  // A robot the goal does not name goes along with the targets: otherwise the queries'
+  // surface terms would pull each new foot back towards where it started.
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    if (HasFreeFlyer(sys.robot(r).kind()) && !targeted[static_cast<size_t>(r)]) {
+      set.q[static_cast<size_t>(r)].head<3>() += shift / n;
+      set.followers[static_cast<size_t>(r)] = true;
+    }
+  }
+  return set;
+}
+
+void PlanningGoal::Build(const SystemConfiguration& start) {
+  const Scenario& sc = scenario_;
+  const RobotSystem& sys = sc.system;
+  q_goal_ = start;
+  stages_.clear();
+  for (const std::vector<FrameTarget>& stage : sc.goal.guide)
+    stages_.push_back(Resolve(stage, start));
   switch (sc.goal.kind) {
     case Goal::Kind::kConfiguration:
       q_goal_ = sc.goal.configuration;
@@ -92,53 +142,9 @@ void PlanningGoal::Build(const SystemConfiguration& start) {
       break;
     }
     case Goal::Kind::kFrames:
-      // Move (and turn, when the target has an orientation) each free-flying root so that the
-      // target body, its joints as at the start, meets its target: the queries' objective then
-      // pulls an object towards the orientation the goal asks for, not back to its start.
-      for (const FrameTarget& t : frames_) {
-        if (!HasFreeFlyer(sys.robot(t.robot).kind())) continue;
-        const RobotModel& m = sys.robot(t.robot);
-        RobotData d = m.MakeData();
-        Eigen::VectorXd& qr = q_goal_[static_cast<size_t>(t.robot)];
-        ForwardKinematics(m, qr, &d);
-        const Isometry3 X_WR = d.X_WB[0];
-        const Isometry3 X_RB = X_WR.inverse() * d.X_WB[static_cast<size_t>(t.body)];
-        Matrix3 R_WR = X_WR.linear();
-        if (t.R_WB_target) R_WR = *t.R_WB_target * X_RB.linear().transpose();
-        qr.head<3>() = t.p_WQ_target - R_WR * (X_RB * t.p_BQ);
-        const Eigen::Quaterniond quat(R_WR);
-        qr[3] = quat.x();
-        qr[4] = quat.y();
-        qr[5] = quat.z();
-        qr[6] = quat.w();
-      }
-      FollowTargets(start);
+      final_ = Resolve(sc.goal.frames, start);
+      q_goal_ = final_.q;
       break;
-  }
-}
-
-void PlanningGoal::FollowTargets(const SystemConfiguration& start) {
-  const RobotSystem& sys = scenario_.system;
-  std::vector<bool> targeted(static_cast<size_t>(sys.num_robots()), false);
-  Vector3 shift = Vector3::Zero();
-  int n = 0;
-  for (const FrameTarget& t : frames_) {
-    if (!HasFreeFlyer(sys.robot(t.robot).kind()) || targeted[static_cast<size_t>(t.robot)])
-      continue;
-    targeted[static_cast<size_t>(t.robot)] = true;
-    shift += q_goal_[static_cast<size_t>(t.robot)].head<3>() -
-             start[static_cast<size_t>(t.robot)].head<3>();
-    ++n;
-  }
-  if (n == 0) return;
-  // A robot the goal does not name goes along with the targets: otherwise the queries'
-  // surface terms would pull each new foot back towards where it started.
-  followers_.assign(static_cast<size_t>(sys.num_robots()), false);
-  for (int r = 0; r < sys.num_robots(); ++r) {
-    if (HasFreeFlyer(sys.robot(r).kind()) && !targeted[static_cast<size_t>(r)]) {
-      q_goal_[static_cast<size_t>(r)].head<3>() += shift / n;
-      followers_[static_cast<size_t>(r)] = true;
-    }
   }
 }
 
@@ -168,26 +174,43 @@ void PlanningGoal::CheckReachable() const {
   }
 }
 
-double PlanningGoal::Cost(const SystemConfiguration& q) const {
+double PlanningGoal::TargetsCost(const TargetSet& set, const SystemConfiguration& q) const {
   const RobotSystem& sys = scenario_.system;
   double f = 0.0;
-  if (scenario_.goal.kind == Goal::Kind::kFrames) {
-    for (const FrameTarget& t : frames_) {
-      const RobotModel& m = sys.robot(t.robot);
-      RobotData d = m.MakeData();
-      ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);
-      const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
-      f += (X * t.p_BQ - t.p_WQ_target).norm();
-      if (t.R_WB_target) f += scenario_.options.rotation_scale * Angle(X.linear(), *t.R_WB_target);
-    }
-    // The robots that follow the targets count by how far their roots are from where they
-    // follow to: otherwise a carried object runs ahead of its carriers, and no step is better
-    // than standing still and stretching.
-    for (size_t r = 0; r < followers_.size(); ++r) {
-      if (followers_[r]) f += (q[r].head<3>() - q_goal_[r].head<3>()).norm();
-    }
-    return f;
+  for (const FrameTarget& t : set.targets) {
+    const RobotModel& m = sys.robot(t.robot);
+    RobotData d = m.MakeData();
+    ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);
+    const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
+    f += (X * t.p_BQ - t.p_WQ_target).norm();
+    if (t.R_WB_target) f += scenario_.options.rotation_scale * Angle(X.linear(), *t.R_WB_target);
   }
+  // The robots that follow the targets count by how far their roots are from where they
+  // follow to: otherwise a carried object runs ahead of its carriers, and no step is better
+  // than standing still and stretching.
+  for (size_t r = 0; r < set.followers.size(); ++r) {
+    if (set.followers[r]) f += (q[r].head<3>() - set.q[r].head<3>()).norm();
+  }
+  return f;
+}
+
+bool PlanningGoal::TargetsReached(const TargetSet& set, const SystemConfiguration& q) const {
+  const RobotSystem& sys = scenario_.system;
+  for (const FrameTarget& t : set.targets) {
+    const RobotModel& m = sys.robot(t.robot);
+    RobotData d = m.MakeData();
+    ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);
+    const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
+    if ((X * t.p_BQ - t.p_WQ_target).norm() > t.position_tolerance) return false;
+    if (t.R_WB_target && Angle(X.linear(), *t.R_WB_target) > t.orientation_tolerance) return false;
+  }
+  return true;
+}
+
+double PlanningGoal::Cost(const SystemConfiguration& q) const {
+  if (scenario_.goal.kind == Goal::Kind::kFrames) return TargetsCost(final_, q);
+  const RobotSystem& sys = scenario_.system;
+  double f = 0.0;
   for (int r = 0; r < sys.num_robots(); ++r) {
     if (!HasFreeFlyer(sys.robot(r).kind())) continue;
     const Eigen::VectorXd& a = q[static_cast<size_t>(r)];
@@ -198,17 +221,23 @@ double PlanningGoal::Cost(const SystemConfiguration& q) const {
   return f;
 }
 
+double PlanningGoal::Cost(const SystemConfiguration& q, int stage) const {
+  if (stage >= num_stages()) return Cost(q);
+  return kStagePenalty * (num_stages() - stage) +
+         TargetsCost(stages_[static_cast<size_t>(stage)], q);
+}
+
+int PlanningGoal::Advance(const SystemConfiguration& q, int stage) const {
+  while (stage < num_stages() && TargetsReached(stages_[static_cast<size_t>(stage)], q)) ++stage;
+  return stage;
+}
+
+const SystemConfiguration& PlanningGoal::configuration(int stage) const {
+  return stage < num_stages() ? stages_[static_cast<size_t>(stage)].q : q_goal_;
+}
+
 bool PlanningGoal::FramesReached(const SystemConfiguration& q) const {
-  const RobotSystem& sys = scenario_.system;
-  for (const FrameTarget& t : frames_) {
-    const RobotModel& m = sys.robot(t.robot);
-    RobotData d = m.MakeData();
-    ForwardKinematics(m, q[static_cast<size_t>(t.robot)], &d);
-    const Isometry3& X = d.X_WB[static_cast<size_t>(t.body)];
-    if ((X * t.p_BQ - t.p_WQ_target).norm() > t.position_tolerance) return false;
-    if (t.R_WB_target && Angle(X.linear(), *t.R_WB_target) > t.orientation_tolerance) return false;
-  }
-  return true;
+  return TargetsReached(final_, q);
 }
 
 }  // namespace mcsp

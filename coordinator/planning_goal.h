@@ -21,6 +21,10 @@ namespace mcsp {
 
 class PlanningGoal {
  public:
+  // Each guide stage not yet passed adds this to the queue cost (m): a stance further along the
+  // guide always comes first.
+  static constexpr double kStagePenalty = 100.0;
+
   // Built from the scenario's start guess; StartFrom rebuilds it from the solved start posture,
   // which is where targets given from the start are measured from.
   explicit PlanningGoal(const Scenario& scenario);
@@ -33,19 +37,36 @@ class PlanningGoal {
   // For frames goals: every target within its tolerances at q.
   bool FramesReached(const SystemConfiguration& q) const;
   // The frame targets in world terms (those given from the start resolved).
-  const std::vector<FrameTarget>& frames() const { return frames_; }
+  const std::vector<FrameTarget>& frames() const { return final_.targets; }
+
+  // The guide (Goal::guide): a stance is at stage k when it has passed stages 0..k-1 in order;
+  // stage num_stages() means the whole guide is behind it. Cost and configuration (what the
+  // queries pull towards) lead to the stage's targets, then to the goal.
+  int num_stages() const { return static_cast<int>(stages_.size()); }
+  int Advance(const SystemConfiguration& q, int stage) const;
+  double Cost(const SystemConfiguration& q, int stage) const;
+  const SystemConfiguration& configuration(int stage) const;
 
  private:
-  // Frames goals: free-flying robots no target names move by the targets' mean displacement.
-  void FollowTargets(const SystemConfiguration& start);
+  // Frame targets in world terms, the configuration they pull towards, and which free-flying
+  // robots follow them (those no target names, moved by the targets' mean displacement).
+  struct TargetSet {
+    std::vector<FrameTarget> targets;
+    SystemConfiguration q;
+    std::vector<bool> followers;
+  };
+  TargetSet Resolve(const std::vector<FrameTarget>& targets,
+                    const SystemConfiguration& start) const;
+  double TargetsCost(const TargetSet& set, const SystemConfiguration& q) const;
+  bool TargetsReached(const TargetSet& set, const SystemConfiguration& q) const;
   void Build(const SystemConfiguration& start);
   void CheckReachable() const;
 
   const Scenario& scenario_;
   SystemConfiguration q_goal_;
   std::optional<Stance> stance_;
-  std::vector<FrameTarget> frames_;
-  std::vector<bool> followers_;  // by robot: follows the frame targets
+  TargetSet final_;                // frames goals
+  std::vector<TargetSet> stages_;  // the guide
 };
 
 // p_Sigma(q): the candidate pairs whose surfaces are in contact at q (normals opposed, no gap,

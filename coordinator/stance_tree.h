@@ -41,6 +41,7 @@ struct StanceTreeNode {
   PlanStep step;
   int parent = -1;
   double cost = 0.0;
+  int stage = 0;  // guide stages passed on the way here (PlanningGoal::Advance)
 };
 
 class StanceTree {

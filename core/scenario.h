@@ -32,6 +32,8 @@ struct Goal {
   Stance stance;                      // kStance
   SystemConfiguration configuration;  // kConfiguration (Remark 3: sigma_goal = p_Sigma(q_goal))
   std::vector<FrameTarget> frames;    // kFrames
+  // Waypoints passed in order before the goal, each a set of frame targets (any goal kind).
+  std::vector<std::vector<FrameTarget>> guide;
 };
 
 // Weights of the paper's objective obj(q) = (q - q_goal)^T A (q - q_goal) + surface terms, and

@@ -76,7 +76,7 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
   std::printf("goal: %s\n", GoalKindName(sc.goal.kind));
   // The stance the search must reach (Remark 3 for a configuration goal): a goal whose derived
   // stance cannot hold the system in equilibrium is never reached, so show it.
-  for (const mcsp::FrameTarget& t : sc.goal.frames) {
+  const auto print_target = [&](const mcsp::FrameTarget& t) {
     const mcsp::RobotModel& m = sys.robot(t.robot);
     std::printf("  %s/%s point (%+.3f %+.3f %+.3f) %s (%+.3f %+.3f %+.3f) within %.3f m",
                 m.name().c_str(), m.body(t.body).name.c_str(), t.p_BQ.x(), t.p_BQ.y(), t.p_BQ.z(),
@@ -84,6 +84,11 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
                 t.p_WQ_target.y(), t.p_WQ_target.z(), t.position_tolerance);
     if (t.R_WB_target) std::printf(", oriented within %.3f rad", t.orientation_tolerance);
     std::printf("\n");
+  };
+  for (const mcsp::FrameTarget& t : sc.goal.frames) print_target(t);
+  for (size_t k = 0; k < sc.goal.guide.size(); ++k) {
+    std::printf("guide stage %zu:\n", k + 1);
+    for (const mcsp::FrameTarget& t : sc.goal.guide[k]) print_target(t);
   }
   const mcsp::PlanningGoal goal(sc);
   if (goal.stance()) {

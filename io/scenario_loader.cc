@@ -425,42 +425,47 @@ class Builder {
             Configurations(g.configuration().robot(), site.Nested("configuration"), "robot");
         break;
       }
-      case proto::Goal::kFrames: {
+      case proto::Goal::kFrames:
         goal.kind = Goal::Kind::kFrames;
-        const Site fs = site.Nested("frames");
-        if (g.frames().target_size() == 0) throw fs.Error("frames goal lists no target");
-        for (int i = 0; i < g.frames().target_size(); ++i) {
-          const proto::FrameTarget& t = g.frames().target(i);
-          const Site ts = fs.Nested("target", i);
-          FrameTarget out;
-          const auto r = system_->FindRobot(t.robot());
-          if (!r) throw ts.Error("robot", -1, "unknown robot '" + t.robot() + "'");
-          out.robot = *r;
-          const auto b = system_->robot(*r).FindBody(t.body());
-          if (!b)
-            throw ts.Error("body", -1,
-                           "unknown body '" + t.body() + "' of robot '" + t.robot() + "'");
-          out.body = *b;
-          out.p_BQ = ToVector(t.point());
-          if (!t.has_position()) throw ts.Error("position", -1, "target position is missing");
-          out.p_WQ_target = ToVector(t.position());
-          if (t.has_rpy()) out.R_WB_target = RotationFromRpy(ToVector(t.rpy()));
-          if (t.has_quaternion()) out.R_WB_target = ToRotation(t.quaternion(), ts, "quaternion");
-          if (!(t.position_tolerance() > 0.0))
-            throw ts.Error("position_tolerance", -1, "must be > 0");
-          if (!(t.orientation_tolerance() > 0.0))
-            throw ts.Error("orientation_tolerance", -1, "must be > 0");
-          out.position_tolerance = t.position_tolerance();
-          out.orientation_tolerance = t.orientation_tolerance();
-          out.from_start = t.from_start();
-          goal.frames.push_back(out);
-        }
+        goal.frames = Targets(g.frames(), site.Nested("frames"), "frames goal");
         break;
-      }
       default:
         break;
     }
+    for (int i = 0; i < g.guide_size(); ++i)
+      goal.guide.push_back(Targets(g.guide(i), site.Nested("guide", i), "guide stage"));
     return goal;
+  }
+
+  std::vector<FrameTarget> Targets(const proto::FramesGoal& frames, const Site& fs,
+                                   const std::string& what) const {
+    if (frames.target_size() == 0) throw fs.Error(what + " lists no target");
+    std::vector<FrameTarget> targets;
+    for (int i = 0; i < frames.target_size(); ++i) {
+      const proto::FrameTarget& t = frames.target(i);
+      const Site ts = fs.Nested("target", i);
+      FrameTarget out;
+      const auto r = system_->FindRobot(t.robot());
+      if (!r) throw ts.Error("robot", -1, "unknown robot '" + t.robot() + "'");
+      out.robot = *r;
+      const auto b = system_->robot(*r).FindBody(t.body());
+      if (!b)
+        throw ts.Error("body", -1, "unknown body '" + t.body() + "' of robot '" + t.robot() + "'");
+      out.body = *b;
+      out.p_BQ = ToVector(t.point());
+      if (!t.has_position()) throw ts.Error("position", -1, "target position is missing");
+      out.p_WQ_target = ToVector(t.position());
+      if (t.has_rpy()) out.R_WB_target = RotationFromRpy(ToVector(t.rpy()));
+      if (t.has_quaternion()) out.R_WB_target = ToRotation(t.quaternion(), ts, "quaternion");
+      if (!(t.position_tolerance() > 0.0)) throw ts.Error("position_tolerance", -1, "must be > 0");
+      if (!(t.orientation_tolerance() > 0.0))
+        throw ts.Error("orientation_tolerance", -1, "must be > 0");
+      out.position_tolerance = t.position_tolerance();
+      out.orientation_tolerance = t.orientation_tolerance();
+      out.from_start = t.from_start();
+      targets.push_back(out);
+    }
+    return targets;
   }
 
   PlannerOptions Options() const {

@@ -140,6 +140,39 @@ TEST(BestFirstStancePlanner, StanceGoalIsReached) {
             sc.options.delta);
 }
 
+// A guide stage off the direct path: the plan passes through it (a sidestep of 0.25 m to the
+// left) before it reaches the goal 1 m ahead, which a plan without the guide never does.
+TEST(BestFirstStancePlanner, GuideStagesArePassedInOrder) {
+  const std::string path = std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_flat.pbtxt";
+  std::string text = ReadTextFile(path);
+  const std::string goal = "\ngoal {\n";
+  ASSERT_NE(text.find(goal), std::string::npos);
+  text.insert(text.find(goal) + goal.size(),
+              "  guide { target { robot: \"hrp2\" body: \"BODY\" position { x: 0.4 y: 0.25 } "
+              "position_tolerance: 0.08 from_start: true } }\n");
+  const std::string dir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
+  const auto load = [&](const std::string& t) {
+    return LoadScenarioText(t, "guided.pbtxt",
+                            [&](const std::string& u) { return ReadTextFile(dir + u); })
+        .scenario;
+  };
+  const Scenario guided = load(text);
+  ASSERT_EQ(guided.goal.guide.size(), 1u);
+  const Scenario plain = LoadScenario("biped_flat.pbtxt");
+  auto max_left = [](const Plan& plan) {
+    double y = -1e9;
+    for (const PlanStep& s : plan.steps) y = std::max(y, s.q[1][1]);
+    return y;
+  };
+  const Plan with_guide = PlanIt(guided);
+  ASSERT_EQ(with_guide.status, PlanStatus::kSolved) << with_guide.message;
+  const Plan without = PlanIt(plain);
+  ASSERT_EQ(without.status, PlanStatus::kSolved) << without.message;
+  const double start_y = with_guide.steps.front().q[1][1];
+  EXPECT_GT(max_left(with_guide) - start_y, 0.25 - 0.08);
+  EXPECT_LT(max_left(without) - start_y, 0.1);
+}
+
 TEST(BestFirstStancePlanner, SameScenarioSamePlan) {
   const Scenario sc = LoadScenario("biped_flat.pbtxt");
   const Plan a = PlanIt(sc);

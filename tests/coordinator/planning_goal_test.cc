@@ -113,5 +113,33 @@ TEST(PlanningGoal, ConfigurationGoalTouchingNothingIsRefused) {
   }
 }
 
+TEST(PlanningGoal, GuideStagesLeadTheCostAndAreAdvancedInOrder) {
+  // Two waypoints for the table's carriers: 0.3 m, then 0.6 m; the goal is 1 m.
+  std::string text = ReadTextFile(kDir + "table_carry.pbtxt");
+  const std::string goal = "\ngoal {\n";
+  const auto stage = [](double x) {
+    return "  guide { target { robot: \"table\" body: \"table\" position { x: " +
+           std::to_string(x) + " } position_tolerance: 0.05 from_start: true } }\n";
+  };
+  text.insert(text.find(goal) + goal.size(), stage(0.3) + stage(0.6));
+  const Scenario sc = LoadScenarioText(text, "guided.pbtxt", [](const std::string& u) {
+                        return ReadTextFile(kDir + u);
+                      }).scenario;
+  const PlanningGoal g(sc);
+  ASSERT_EQ(g.num_stages(), 2);
+  const SystemConfiguration& start = sc.start_configuration;
+  EXPECT_EQ(g.Advance(start, 0), 0);
+  EXPECT_GE(g.Cost(start, 0), 2 * PlanningGoal::kStagePenalty);
+  // Each stage's configuration meets that stage, and only that one: passing it gives stage 1,
+  // never stage 2 at once; the second stage's configuration passes it from stage 1.
+  EXPECT_EQ(g.Advance(g.configuration(0), 0), 1);
+  EXPECT_EQ(g.Advance(g.configuration(1), 0), 0);  // in order: stage 0 first
+  EXPECT_EQ(g.Advance(g.configuration(1), 1), 2);
+  EXPECT_NEAR(g.configuration(1)[1][0] - start[1][0], 0.6, 1e-9);
+  EXPECT_LT(g.Cost(g.configuration(0), 1), g.Cost(start, 0));
+  EXPECT_DOUBLE_EQ(g.Cost(start, 2), g.Cost(start));
+  EXPECT_EQ(&g.configuration(2), &g.configuration());
+}
+
 }  // namespace
 }  // namespace mcsp

@@ -173,5 +173,14 @@ TEST(ScenarioLoader, BadPlannerOption) {
                 "planner.epsilon: must be a positive number");
 }
 
+TEST(ScenarioLoader, GuideStageErrorsNameTheStage) {
+  const std::string empty = Edit("goal {", "goal {\n  guide { }");
+  EXPECT_NE(ErrorOf(empty).find("goal.guide[0]"), std::string::npos) << ErrorOf(empty);
+  EXPECT_NE(ErrorOf(empty).find("guide stage lists no target"), std::string::npos);
+  const std::string unknown =
+      Edit("goal {", "goal {\n  guide { target { robot: \"nobody\" position { x: 1 } } }");
+  EXPECT_NE(ErrorOf(unknown).find("unknown robot 'nobody'"), std::string::npos) << ErrorOf(unknown);
+}
+
 }  // namespace
 }  // namespace mcsp
