@@ -71,6 +71,18 @@ struct BestFirstStancePlanner::Impl {
     return goal.FramesReached(n.step.q);
   }
 
+  // The node a solved query leads to: its stance (sigma without the removed contact, or the
+  // geometry with the added one), posture and guide stage. Look-ahead and merge both use it.
+  StanceTreeNode Child(const StanceTreeNode& node, const InverseStanceQuery& query,
+                       const InverseStanceResult& r) const {
+    StanceTreeNode child;
+    child.step.stance =
+        query.type == QueryType::kType2 ? node.step.stance.Without(query.removed) : r.geometry;
+    child.step.q = r.q;
+    child.stage = goal.Advance(r.q, node.stage);
+    return child;
+  }
+
   InverseStanceQuery BaseQuery(const StanceTreeNode& n) const {
     InverseStanceQuery q;
     q.stance = n.step.stance;
@@ -162,12 +174,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
                                  std::chrono::duration<double>(limits.time_limit_s));
     hints.next_cost = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top().first;
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
-      StanceTreeNode child;
-      child.step.stance = queries[i].type == QueryType::kType2
-                              ? node.step.stance.Without(queries[i].removed)
-                              : r.geometry;
-      child.step.q = r.q;
-      child.stage = im.goal.Advance(r.q, node.stage);
+      const StanceTreeNode child = im.Child(node, queries[i], r);
       return FollowUp{im.goal.Cost(r.q, child.stage), im.ExpansionQueries(child, nullptr)};
     };
     const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries, hints);
@@ -181,13 +188,9 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       stats.solve_time_s += r.solve_time_s;
       if (!r.solved()) continue;
       ++stats.solved;
-      StanceTreeNode child;
+      StanceTreeNode child = im.Child(node, queries[i], r);
       child.parent = id;
-      child.step.stance = queries[i].type == QueryType::kType2
-                              ? node.step.stance.Without(queries[i].removed)
-                              : r.geometry;
       // The same stance further along the guide is a new node: it has passed a waypoint.
-      child.stage = im.goal.Advance(r.q, node.stage);
       double nearest = std::numeric_limits<double>::infinity();
       for (const StanceTreeNode& n : im.tree.nodes()) {
         if (n.stage != child.stage) continue;
@@ -201,7 +204,6 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       child.step.geometry = r.geometry;
       child.step.force_stance = r.force_stance;
       child.step.forces = r.forces;
-      child.step.q = r.q;
       child.step.change = std::string(queries[i].type == QueryType::kType2 ? "remove " : "add ") +
                           sc.system.PairName(changed[i]);
       im.InheritForces(node, queries[i].component, &child.step);

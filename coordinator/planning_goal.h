@@ -36,8 +36,6 @@ class PlanningGoal {
   double Cost(const SystemConfiguration& q) const;
   // For frames goals: every target within its tolerances at q.
   bool FramesReached(const SystemConfiguration& q) const;
-  // The frame targets in world terms (those given from the start resolved).
-  const std::vector<FrameTarget>& frames() const { return final_.targets; }
 
   // The guide (Goal::guide): a stance is at stage k when it has passed stages 0..k-1 in order;
   // stage num_stages() means the whole guide is behind it. Cost and configuration (what the
