@@ -348,9 +348,13 @@ TEST_F(RecorderTest, DdsperfTrafficIsRecordedDecodedAndReplayed) {
   Child sub = Run("/usr/bin/ddsperf",
                   {"-D", "20", "-Qsamples:" + std::to_string(recorded / 2), "sub"}, "ddsperf-sub");
   unsetenv("MCSP_TAG");
-  Child replay = Run(
-      "mcsp-replay",
-      {file, "--tag", tag2, "--topics", "DDSPerfRDataKS", "--wait-for-readers", "20"}, "replay");
+  Child replay =
+      Run("mcsp-replay",
+          {file, "--tag", tag2, "--topics", "DDSPerfRDataKS", "--wait-for-readers", "20",
+           // Both readers: ddsperf's is there first, the recorder's only once it has discovered
+           // the replay's writer; starting on the first would cost the recording its first samples.
+           "--min-readers", "2"},
+          "replay");
   ASSERT_EQ(replay.Wait(120), 0) << replay.Output();
   ASSERT_EQ(Stop(rec2), 0) << rec2.Output();
   sub.Signal(SIGINT);
