@@ -339,10 +339,15 @@ robot {
              ("mx", "position { x: -0.15 } rpy { y: 1.5707963267948966 }"),
              ("py", "position { y: 0.15 } rpy { x: 1.5707963267948966 }"),
              ("my", "position { y: -0.15 } rpy { x: -1.5707963267948966 }")]
+    # Turning the box about y keeps its +-y faces at the sides: the palms squeeze those (the
+    # right hand the -y face, the left the +y face), and the four faces around y are the ones
+    # that can rest on a stand. Other pairings cannot help the turn and would only widen the
+    # search (each candidate is an NLP).
+    mates = {"py": ["hrp2/l_hand"], "my": ["hrp2/r_hand"]}
     for name, frame in faces:
+        rules = "".join('  contact_with: "%s"\n' % m for m in mates.get(name, ["stands/stand_?"]))
         out.append('surface {\n  name: "%s"\n  robot: "box"\n  body: "box"\n  frame { %s }\n%s'
-                   '  friction: 1.0\n  contact_with: "stands/stand_?"\n  contact_with: "hrp2/?_hand"\n}\n'
-                   % (name, frame, rect(0.15, 0.15)))
+                   '  friction: 1.0\n%s}\n' % (name, frame, rect(0.15, 0.15), rules))
     out.append(humanoid_surfaces("hrp2", ["box/*"], sole_mates="stands/floor", palms="side"))
     out.append("\n# Standing in front of stand_1, the box resting on it on its marked face.\n")
     out.append('start_stance { surface1: "hrp2/r_sole" surface2: "stands/floor" }\n')

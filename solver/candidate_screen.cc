@@ -89,6 +89,67 @@ bool Reachable(const RobotSystem& sys, const SurfacePair& p, const SystemConfigu
   return DistanceToPolygon(sys, p.s2, q, o1) <= reach;
 }
 
+// Largest distance from a surface's origin to its polygon's vertices.
+double PatchRadius(const Surface& s) {
+  double r = 0.0;
+  for (const Eigen::Vector2d& v : s.polygon) r = std::max(r, v.norm());
+  return r;
+}
+
+// A new contact of a carried object with the environment. The object has no joints to reach
+// with: it goes only where the contacts it keeps let it, and those keep their placements during
+// the transition. Through a kept contact the object's new surface stays at a fixed distance
+// from the partner surface (one rigid body, one fixed placement); a partner on the environment
+// fixes the object, and one on a free-base robot stays within its chain of each environment
+// contact that robot keeps. Partners on fixed-base robots or other objects give no bound here.
+bool CarriedObjectReachable(const RobotSystem& sys, const SurfacePair& pair, const Stance& stance,
+                            const SystemConfiguration& q) {
+  SurfacePair p = pair;
+  if (sys.robot(p.r1).kind() == RobotKind::kEnvironment) p = {p.r2, p.s2, p.r1, p.s1};
+  if (sys.robot(p.r1).kind() != RobotKind::kRigidObject) return true;
+  if (sys.robot(p.r2).kind() != RobotKind::kEnvironment) return true;
+  const Vector3 o_new = sys.ComputeSurfaceFrameAt(p.s1, q).o;
+  const double landing = PatchRadius(sys.surface(p.s1));  // origin to the touching region
+  for (const Contact& c : stance.contacts()) {
+    int held = -1, partner = -1;
+    if (c.pair.r1 == p.r1) held = c.pair.s1, partner = c.pair.s2;
+    if (c.pair.r2 == p.r1) held = c.pair.s2, partner = c.pair.s1;
+    if (held < 0) continue;
+    const int carrier = sys.surface(partner).robot;
+    const RobotKind kind = sys.robot(carrier).kind();
+    if (kind == RobotKind::kEnvironment) {
+      // A planar contact with a fixed placement fixes the object: the new surface must already
+      // lie on the new partner's plane, facing it (equations (1) and (4)). Patches of a sphere
+      // follow other equations and are left to the NLP.
+      if (sys.surface(held).sphere_radius > 0 || sys.surface(partner).sphere_radius > 0 ||
+          sys.surface(p.s1).sphere_radius > 0)
+        continue;
+      const SurfaceFrame f1 = sys.ComputeSurfaceFrameAt(p.s1, q);
+      const SurfaceFrame f2 = sys.ComputeSurfaceFrameAt(p.s2, q);
+      constexpr double kTolerance = 1e-4;  // the warm start meets the kept contacts to this
+      if (f1.z.dot(f2.z) > -1.0 + kTolerance || std::abs((f1.o - f2.o).dot(f2.z)) > kTolerance ||
+          DistanceToPolygon(sys, p.s2, q, o_new) > landing + kTolerance)
+        return false;
+    } else if (kind == RobotKind::kFreeBase) {
+      for (const Contact& a : stance.contacts()) {
+        int anchor = -1;
+        if (a.pair.r1 == carrier && sys.robot(a.pair.r2).kind() == RobotKind::kEnvironment)
+          anchor = a.pair.s1;
+        if (a.pair.r2 == carrier && sys.robot(a.pair.r1).kind() == RobotKind::kEnvironment)
+          anchor = a.pair.s2;
+        if (anchor < 0) continue;
+        const Vector3 o_held = sys.ComputeSurfaceFrameAt(held, q).o;
+        const Vector3 o_partner = sys.ComputeSurfaceFrameAt(partner, q).o;
+        const double rigid = (o_new - o_held).norm() + (o_held - o_partner).norm();
+        const Vector3 o_anchor = sys.ComputeSurfaceFrameAt(anchor, q).o;
+        const double bound = PathLength(sys, anchor, partner) + rigid + landing;
+        if (DistanceToPolygon(sys, p.s2, q, o_anchor) > bound) return false;
+      }
+    }
+  }
+  return true;
+}
+
 // A new contact of a robot with the environment, while the robot keeps other contacts with
 // the environment: those stay where they are during the transition, so the new surface can
 // get no farther from each of them than the chain between the two.
@@ -153,7 +214,8 @@ std::string ScreenQuery(const RobotSystem& system, const InverseStanceQuery& que
   } else if (query.type == QueryType::kType3) {
     const SurfacePair& p = query.added;
     const SystemConfiguration& q = query.warm_start;
-    if (!Reachable(system, p, q) || !ReachableFromAnchors(system, p, query.stance, q))
+    if (!Reachable(system, p, q) || !ReachableFromAnchors(system, p, query.stance, q) ||
+        !CarriedObjectReachable(system, p, query.stance, q))
       return "screened: " + system.PairName(p) + " is out of reach";
     if (!PlanesAgree(system, p, query.stance, q))
       return "screened: " + system.PairName(p) +

@@ -2,7 +2,9 @@
 // cheap geometric tests that prove a query infeasible. A type 2 query whose removal leaves a
 // free-flying body with mass without a force path to the environment or a fixed base; a type 3
 // query whose new contact is farther than the chains can bring its surfaces (from the robots'
-// roots, and from each environment contact the robot keeps, which stays put); and a new
+// roots, and from each environment contact the robot keeps, which stays put; for a carried
+// object, through the contacts it keeps: resting on the environment it cannot move at all, held
+// by a robot it stays within that robot's chain of the robot's environment contacts); and a new
 // contact for a surface already resting on another one, when the new partner is not coplanar
 // with it and the two partners keep their relative pose (both environment, or one body; two
 // patches of one sphere never agree). Every test is conservative: a screened query has no

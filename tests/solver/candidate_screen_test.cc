@@ -78,3 +78,58 @@ TEST(CandidateScreenBall, AFingertipOnThePatchOfABallTakesNoSecondPatch) {
 
 }  // namespace
 }  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+// box_turn: a carried box goes only where the contacts it keeps let it.
+class CandidateScreenBox : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    sc_ = LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/box_turn.pbtxt").scenario;
+  }
+  SurfacePair Pair(const std::string& a, const std::string& b) const {
+    return sc_.system.MakePair(*sc_.system.FindSurface(a), *sc_.system.FindSurface(b));
+  }
+  Contact Held(const std::string& hand, const std::string& face) const {
+    return {Pair(hand, face), {}};
+  }
+  InverseStanceQuery Add(const Stance& stance, const std::string& a, const std::string& b) const {
+    InverseStanceQuery q;
+    q.type = QueryType::kType3;
+    q.stance = stance;
+    q.warm_start = sc_.start_configuration;
+    q.component = {*sc_.system.FindRobot("box"), *sc_.system.FindRobot("hrp2")};
+    q.added = Pair(a, b);
+    return q;
+  }
+  Scenario sc_;
+};
+
+TEST_F(CandidateScreenBox, ABoxRestingOnAStandCannotTakeAnotherStandOrFace) {
+  // Resting on stand_1 on its marked face, the box is fixed: no other face can reach a stand.
+  const Stance& resting = sc_.start_stance;
+  EXPECT_NE(ScreenQuery(sc_.system, Add(resting, "box/top", "stands/stand_2")).find("out of reach"),
+            std::string::npos);
+  EXPECT_NE(ScreenQuery(sc_.system, Add(resting, "box/px", "stands/stand_1")).find("out of reach"),
+            std::string::npos);
+  // A hand can still come.
+  EXPECT_EQ(ScreenQuery(sc_.system, Add(resting, "hrp2/r_hand", "box/my")), "");
+}
+
+TEST_F(CandidateScreenBox, AHeldBoxReachesNoFartherThanTheCarriersChain) {
+  // Squeezed between the palms and lifted off stand_1.
+  const Stance held = sc_.start_stance.Without(Pair("box/marked", "stands/stand_1"))
+                          .With(Held("hrp2/r_hand", "box/my"))
+                          .With(Held("hrp2/l_hand", "box/py"));
+  EXPECT_EQ(ScreenQuery(sc_.system, Add(held, "box/px", "stands/stand_1")), "");
+  // The same hold 1.5 m further back (robot and box moved together): stand_2, 3.8 m from the
+  // soles, is beyond the chain from sole to palm.
+  InverseStanceQuery far = Add(held, "box/top", "stands/stand_2");
+  EXPECT_EQ(ScreenQuery(sc_.system, far), "") << "2.3 m from the soles is within the bound";
+  for (const char* robot : {"box", "hrp2"}) far.warm_start[*sc_.system.FindRobot(robot)][0] -= 1.5;
+  EXPECT_NE(ScreenQuery(sc_.system, far).find("out of reach"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mcsp
