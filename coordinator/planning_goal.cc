@@ -90,8 +90,10 @@ PlanningGoal::TargetSet PlanningGoal::Resolve(const std::vector<FrameTarget>& ta
   for (int r = 0; r < sys.num_robots(); ++r) {
     if (!targeted[static_cast<size_t>(r)]) continue;
     shift += set.q[static_cast<size_t>(r)].head<3>() - start[static_cast<size_t>(r)].head<3>();
+    set.leaders.push_back(r);
     ++n;
   }
+  set.start = start;
   set.followers.assign(static_cast<size_t>(sys.num_robots()), false);
   if (n == 0) return set;
   // A robot the goal does not name goes along with the targets: otherwise the queries'
@@ -185,11 +187,18 @@ double PlanningGoal::TargetsCost(const TargetSet& set, const SystemConfiguration
     f += (X * t.p_BQ - t.p_WQ_target).norm();
     if (t.R_WB_target) f += scenario_.options.rotation_scale * Angle(X.linear(), *t.R_WB_target);
   }
-  // The robots that follow the targets count by how far their roots are from where they
-  // follow to: otherwise a carried object runs ahead of its carriers, and no step is better
-  // than standing still and stretching.
+  // The robots that follow the targets count by how far they lag behind (or run ahead of) the
+  // targeted roots' displacement so far. Without the term a carried object runs ahead of its
+  // carriers, and stretching is as good as a step; measured against where the followers end
+  // instead, a carrier walking off alone looks like progress while its object stays behind.
+  if (set.leaders.empty()) return f;
+  Vector3 moved = Vector3::Zero();
+  for (int r : set.leaders) {
+    moved += q[static_cast<size_t>(r)].head<3>() - set.start[static_cast<size_t>(r)].head<3>();
+  }
+  moved /= static_cast<double>(set.leaders.size());
   for (size_t r = 0; r < set.followers.size(); ++r) {
-    if (set.followers[r]) f += (q[r].head<3>() - set.q[r].head<3>()).norm();
+    if (set.followers[r]) f += (q[r].head<3>() - set.start[r].head<3>() - moved).norm();
   }
   return f;
 }

@@ -8,8 +8,10 @@
 //     target names move by the targets' mean displacement);
 //   * the queue cost f(q): for every free-flying robot or object, the distance of its root
 //     to q_goal's plus rotation_scale times the angle between their orientations (m); for
-//     frames goals, each target's distance (plus rotation_scale times its angle) plus the
-//     distance of each following robot's root to q_goal's.
+//     frames goals, each target's distance (plus rotation_scale times its angle) plus, for
+//     each following robot, how far its root's displacement from the start differs from the
+//     targeted roots' mean displacement so far: followers count for staying with the targets,
+//     not for getting ahead of them.
 #pragma once
 
 #include <optional>
@@ -51,6 +53,8 @@ class PlanningGoal {
   struct TargetSet {
     std::vector<FrameTarget> targets;
     SystemConfiguration q;
+    SystemConfiguration start;  // where the displacements are measured from
+    std::vector<int> leaders;   // free-flying robots a target names
     std::vector<bool> followers;
   };
   TargetSet Resolve(const std::vector<FrameTarget>& targets,

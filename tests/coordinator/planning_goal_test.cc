@@ -84,6 +84,25 @@ TEST(PlanningGoal, FramesGoalTurnsAnObjectAndTheOthersFollowIt) {
   }
 }
 
+// box_turn: the humanoid follows the box. Walking off alone is no progress, carrying the box
+// along is; the cost counts the follower by how far it is from going along with the box.
+TEST(PlanningGoal, AFollowerCountsForStayingWithItsTargets) {
+  const Scenario sc = LoadScenarioFile(kDir + "box_turn.pbtxt").scenario;
+  const PlanningGoal goal(sc);
+  const size_t box = static_cast<size_t>(*sc.system.FindRobot("box"));
+  const size_t hrp2 = static_cast<size_t>(*sc.system.FindRobot("hrp2"));
+  const SystemConfiguration& start = sc.start_configuration;
+  SystemConfiguration alone = start, together = start, box_only = start;
+  alone[hrp2][0] += 1.0;
+  together[hrp2][0] += 1.0;
+  together[box][0] += 1.0;
+  box_only[box][0] += 1.0;
+  const double c0 = goal.Cost(start);
+  EXPECT_NEAR(goal.Cost(alone) - c0, 1.0, 1e-9);      // 1 m behind, box unmoved
+  EXPECT_NEAR(goal.Cost(together) - c0, -1.0, 1e-9);  // 1 m nearer, nothing behind
+  EXPECT_NEAR(goal.Cost(box_only) - c0, 0.0, 1e-9);   // the box 1 m nearer, the robot 1 m behind
+}
+
 TEST(PlanningGoal, ConfigurationGoalWithoutAPersistentContactIsRefused) {
   const Scenario sc = WithGoal("table_carry.pbtxt",
                                "goal { configuration { robot { robot: \"table\" "

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "coordinator/best_first_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
@@ -15,12 +16,18 @@ namespace {
 
 const std::string kDir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
 
-// The bundled scenario with the first occurrence of `from` (a line of its goal) replaced.
-Scenario Variant(const std::string& file, const std::string& from, const std::string& to) {
+struct Edit {
+  std::string from, to;
+};
+
+// The bundled scenario with the first occurrence of each `from` (a line of its goal) replaced.
+Scenario Variant(const std::string& file, const std::vector<Edit>& edits) {
   std::string text = ReadTextFile(kDir + file);
-  const size_t at = text.find(from, text.find("\ngoal {"));
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
+  for (const Edit& e : edits) {
+    const size_t at = text.find(e.from, text.find("\ngoal {"));
+    EXPECT_NE(at, std::string::npos) << e.from;
+    if (at != std::string::npos) text.replace(at, e.from.size(), e.to);
+  }
   return LoadScenarioText(text, file, [](const std::string& u) { return ReadTextFile(kDir + u); })
       .scenario;
 }
@@ -42,7 +49,8 @@ Plan PlanAndValidate(const Scenario& sc, double time_limit_s) {
 
 // Two humanoids carry the table 0.2 m instead of 1 m: coupled solves of all three bodies.
 TEST(ScenarioVariants, TableCarriedAShortWay) {
-  const Scenario sc = Variant("table_carry.pbtxt", "position { x: 1.0 }", "position { x: 0.2 }");
+  const Scenario sc =
+      Variant("table_carry.pbtxt", {{"position { x: 1.0 }", "position { x: 0.2 }"}});
   const Plan plan = PlanAndValidate(sc, 300);
   ASSERT_GE(plan.steps.size(), 2u);
   // The grasps are persistent: every stance keeps all four.
@@ -54,13 +62,32 @@ TEST(ScenarioVariants, TableCarriedAShortWay) {
 // Four fingers turn the ball by a quarter turn instead of a half: regrasps of coupled queries
 // (every finger contact links its finger to the ball).
 TEST(ScenarioVariants, BallTurnedAQuarter) {
-  const Scenario sc = Variant("dexterous_ball.pbtxt", "quaternion { x: 1 y: 0 z: 0 w: 0 }",
-                              "quaternion { x: 0.707107 y: 0 z: 0 w: 0.707107 }");
+  const Scenario sc = Variant(
+      "dexterous_ball.pbtxt",
+      {{"quaternion { x: 1 y: 0 z: 0 w: 0 }", "quaternion { x: 0.707107 y: 0 z: 0 w: 0.707107 }"}});
   const Plan plan = PlanAndValidate(sc, 400);
   ASSERT_GE(plan.steps.size(), 2u);
   // Turned: the ball's last orientation is within the goal's tolerance of the quarter turn.
   const Eigen::VectorXd& first = plan.steps.front().q[0];
   const Eigen::VectorXd& last = plan.steps.back().q[0];
+  const Eigen::Quaterniond a(first[6], first[3], first[4], first[5]);
+  const Eigen::Quaterniond b(last[6], last[3], last[4], last[5]);
+  EXPECT_GT(a.angularDistance(b), M_PI / 2 - sc.goal.frames.front().orientation_tolerance);
+}
+
+// The humanoid turns the box a quarter turn on stand_1 instead of half a turn 2 m away:
+// squeezed between the palms, lifted off the stand, turned and set down on a side face.
+TEST(ScenarioVariants, BoxTurnedAQuarterOnItsStand) {
+  const Scenario sc = Variant(
+      "box_turn.pbtxt",
+      {{"position { x: 2.4 z: 0.85 }", "position { x: 0.4 z: 0.85 }"},
+       {"quaternion { x: 0 y: 1 z: 0 w: 0 }", "quaternion { x: 0 y: 0.707107 z: 0 w: 0.707107 }"}});
+  const Plan plan = PlanAndValidate(sc, 400);
+  // At least: two palms, the lift, and the box set down or turned in the hands.
+  ASSERT_GE(plan.steps.size(), 4u);
+  const int box = *sc.system.FindRobot("box");
+  const Eigen::VectorXd& first = plan.steps.front().q[box];
+  const Eigen::VectorXd& last = plan.steps.back().q[box];
   const Eigen::Quaterniond a(first[6], first[3], first[4], first[5]);
   const Eigen::Quaterniond b(last[6], last[3], last[4], last[5]);
   EXPECT_GT(a.angularDistance(b), M_PI / 2 - sc.goal.frames.front().orientation_tolerance);
