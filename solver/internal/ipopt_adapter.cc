@@ -4,7 +4,9 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -17,7 +19,8 @@ using Ipopt::Number;
 
 class StanceTnlp : public Ipopt::TNLP {
  public:
-  explicit StanceTnlp(InverseStanceProblem* p) : p_(p) {}
+  StanceTnlp(InverseStanceProblem* p, double feasibility_tolerance)
+      : p_(p), tolerance_(feasibility_tolerance) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -39,6 +42,10 @@ class StanceTnlp : public Ipopt::TNLP {
     p_->ConstraintBounds(&lo, &hi);
     Eigen::Map<Eigen::VectorXd>(g_l, m) = lo;
     Eigen::Map<Eigen::VectorXd>(g_u, m) = hi;
+    x_lo_ = Eigen::Map<Eigen::VectorXd>(x_l, n);
+    x_hi_ = Eigen::Map<Eigen::VectorXd>(x_u, n);
+    g_lo_ = lo;
+    g_hi_ = hi;
     return true;
   }
 
@@ -61,8 +68,11 @@ class StanceTnlp : public Ipopt::TNLP {
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     Eigen::Map<Eigen::VectorXd> gm(g, m);
-    p_->Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), gm);
-    return gm.allFinite();
+    const Eigen::Map<const Eigen::VectorXd> xm(x, n);
+    p_->Constraints(xm, gm);
+    if (!gm.allFinite()) return false;
+    KeepIfFeasible(xm, gm);
+    return true;
   }
 
   bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
@@ -89,10 +99,29 @@ class StanceTnlp : public Ipopt::TNLP {
   Eigen::VectorXd x_;
   double cost_ = 0.0;
   int iterations_ = 0;
+  // The lowest-cost point Ipopt evaluated that meets every constraint and bound to the
+  // tolerance: a posture the planner can use even when Ipopt stops without converging (an
+  // L-BFGS run can sit feasible for hundreds of iterations with its dual error not settling).
+  Eigen::VectorXd feasible_x_;
+  double feasible_cost_ = std::numeric_limits<double>::infinity();
 
  private:
+  void KeepIfFeasible(const Eigen::Map<const Eigen::VectorXd>& x,
+                      const Eigen::Map<Eigen::VectorXd>& g) {
+    const double violation =
+        std::max({(g_lo_ - g).cwiseMax(0.0).maxCoeff(), (g - g_hi_).cwiseMax(0.0).maxCoeff(),
+                  (x_lo_ - x).cwiseMax(0.0).maxCoeff(), (x - x_hi_).cwiseMax(0.0).maxCoeff()});
+    if (violation > tolerance_) return;
+    const double cost = p_->Cost(x);
+    if (!(cost < feasible_cost_)) return;
+    feasible_cost_ = cost;
+    feasible_x_ = x;
+  }
+
   InverseStanceProblem* p_;
+  double tolerance_;
   std::vector<int> rows_, cols_;
+  Eigen::VectorXd x_lo_, x_hi_, g_lo_, g_hi_;
 };
 
 InverseStanceStatus Map(Ipopt::ApplicationReturnStatus s) {
@@ -115,9 +144,11 @@ InverseStanceStatus Map(Ipopt::ApplicationReturnStatus s) {
 
 struct IpoptRunner::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  double feasibility_tolerance = 0.0;
 };
 
 IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->feasibility_tolerance = options.acceptable_constraint_tolerance;
   impl_->app = IpoptApplicationFactory();
   Ipopt::IpoptApplication& app = *impl_->app;
   // MCSP_IPOPT_PRINT_LEVEL (0-12) shows Ipopt's iteration log, for diagnosing a query; it does
@@ -159,13 +190,23 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
 IpoptRunner::~IpoptRunner() = default;
 
 IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
-  Ipopt::SmartPtr<StanceTnlp> tnlp = new StanceTnlp(problem);
+  Ipopt::SmartPtr<StanceTnlp> tnlp = new StanceTnlp(problem, impl_->feasibility_tolerance);
   const Ipopt::ApplicationReturnStatus s = impl_->app->OptimizeTNLP(tnlp);
   IpoptOutcome out;
   out.status = static_cast<int>(s);
   out.mapped = Map(s);
   out.x = tnlp->x_.size() ? tnlp->x_ : problem->InitialPoint();
   out.cost = tnlp->cost_;
+  // Out of iterations or time, but a feasible point was met on the way: that is a posture in
+  // static equilibrium (the validator still checks it); the cost was only a preference.
+  const bool stopped = out.mapped == InverseStanceStatus::kIterationLimit ||
+                       out.mapped == InverseStanceStatus::kTimeLimit;
+  if (stopped && tnlp->feasible_x_.size()) {
+    out.x = tnlp->feasible_x_;
+    out.cost = tnlp->feasible_cost_;
+    out.mapped = InverseStanceStatus::kSolved;
+    out.feasible_fallback = true;
+  }
   out.iterations = tnlp->iterations_;
   if (Ipopt::IsValid(impl_->app->Statistics())) {
     out.iterations = impl_->app->Statistics()->IterationCount();

@@ -50,6 +50,33 @@ TEST_F(HumanoidSolve, Type1HalfSittingForcesCarryTheWeight) {
   std::printf("type 1: %d iterations, %.2f ms\n", r.iterations, 1e3 * r.solve_time_s);
 }
 
+// Ipopt stopped by its iteration limit still answers with the best feasible point it met
+// (which Solve validates like any other): a posture in equilibrium is all the planner needs.
+TEST_F(HumanoidSolve, IterationLimitKeepsTheBestFeasiblePointMet) {
+  constexpr int kMaximumIterationsExceeded = -1;  // Ipopt::ApplicationReturnStatus
+  const InverseStanceResult full = InverseStanceSolver(sc_.system).Solve(Query(QueryType::kType1));
+  ASSERT_TRUE(full.solved());
+  ASSERT_GT(full.iterations, 4);
+  bool cut_short_but_solved = false, cut_short_unsolved = false;
+  for (int limit = 1; limit < full.iterations; ++limit) {
+    SolverOptions options;
+    options.max_iterations = limit;
+    options.active_set_rounds = 0;
+    const InverseStanceResult r =
+        InverseStanceSolver(sc_.system, options).Solve(Query(QueryType::kType1));
+    if (r.ipopt_status != kMaximumIterationsExceeded) continue;
+    if (r.solved()) {
+      cut_short_but_solved = true;  // and validated inside Solve
+    } else {
+      cut_short_unsolved = true;
+      EXPECT_EQ(r.status, InverseStanceStatus::kIterationLimit);
+    }
+  }
+  // Early limits stop before any feasible point, later ones after one.
+  EXPECT_TRUE(cut_short_unsolved);
+  EXPECT_TRUE(cut_short_but_solved);
+}
+
 TEST_F(HumanoidSolve, Type2RemovingAFootMovesTheCoMOverTheOther) {
   InverseStanceSolver solver(sc_.system);
   InverseStanceQuery q = Query(QueryType::kType2);
