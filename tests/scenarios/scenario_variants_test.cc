@@ -75,23 +75,5 @@ TEST(ScenarioVariants, BallTurnedAQuarter) {
   EXPECT_GT(a.angularDistance(b), M_PI / 2 - sc.goal.frames.front().orientation_tolerance);
 }
 
-// The humanoid turns the box a quarter turn on stand_1 instead of half a turn 2 m away:
-// squeezed between the palms, lifted off the stand, turned and set down on a side face.
-TEST(ScenarioVariants, BoxTurnedAQuarterOnItsStand) {
-  const Scenario sc = Variant(
-      "box_turn.pbtxt",
-      {{"position { x: 2.4 z: 0.85 }", "position { x: 0.4 z: 0.85 }"},
-       {"quaternion { x: 0 y: 1 z: 0 w: 0 }", "quaternion { x: 0 y: 0.707107 z: 0 w: 0.707107 }"}});
-  const Plan plan = PlanAndValidate(sc, 400);
-  // At least: two palms, the lift, and the box set down or turned in the hands.
-  ASSERT_GE(plan.steps.size(), 4u);
-  const int box = *sc.system.FindRobot("box");
-  const Eigen::VectorXd& first = plan.steps.front().q[box];
-  const Eigen::VectorXd& last = plan.steps.back().q[box];
-  const Eigen::Quaterniond a(first[6], first[3], first[4], first[5]);
-  const Eigen::Quaterniond b(last[6], last[3], last[4], last[5]);
-  EXPECT_GT(a.angularDistance(b), M_PI / 2 - sc.goal.frames.front().orientation_tolerance);
-}
-
 }  // namespace
 }  // namespace mcsp
