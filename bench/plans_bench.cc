@@ -11,6 +11,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -241,6 +242,13 @@ int main(int argc, char** argv) {
            {"biped_terrain", "dexterous_ball", "table_carry", "box_turn", "monkey_bars"}) {
         o.scenarios.push_back(std::string(MCSP_SOURCE_DIR) + "/scenarios/" + name + ".pbtxt");
       }
+    }
+    if (!o.json_dir.empty()) {
+      // Made up front: an hour of planning should not end on a directory that is not there.
+      std::error_code ec;
+      std::filesystem::create_directories(o.json_dir, ec);
+      if (ec)
+        throw mcsp::InputError("mcsp-bench-plans: --json-dir " + o.json_dir + ": " + ec.message());
     }
     PrintHeader(o);
     for (const std::string& path : o.scenarios) {
