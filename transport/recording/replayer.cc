@@ -39,6 +39,7 @@ struct Replayer::Impl {
   struct Writer {
     dds_entity_t writer = 0;
     std::string topic;
+    bool delivered_once = false;  // its first sample acknowledged by the matched readers
   };
 
   ReplayOptions options;
@@ -204,7 +205,7 @@ ReplayTotals Replayer::Run(const std::atomic<bool>* stop) {
   m.WaitForReaders(stop);
 
   using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
+  auto start = Clock::now();
   const uint64_t base = m.plan.front().first->log_time;
   for (const auto& [s, w] : m.plan) {
     if (stop && *stop) break;
@@ -248,6 +249,16 @@ ReplayTotals Replayer::Run(const std::atomic<bool>* stop) {
               << " refused: " << dds_strretcode(rc) << "\n";
     } else {
       ++totals.samples;
+      // A writer matched to a reader is not yet known to that reader: what it writes before
+      // then reaches the reader only by repair, and a keep-last history may already have
+      // replaced it. Waiting once, on each writer's first sample, for the readers' acks closes
+      // that window; the schedule moves by the wait, keeping the recorded spacing.
+      if (!w->delivered_once) {
+        w->delivered_once = true;
+        const auto before = Clock::now();
+        dds_wait_for_acks(w->writer, DDS_SECS(2));
+        start += Clock::now() - before;
+      }
     }
   }
   // Reliable writers hand over what readers have not acknowledged yet before they go.
