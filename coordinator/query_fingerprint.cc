@@ -44,7 +44,7 @@ std::string QueryFingerprint(const InverseStanceQuery& q) {
   PutConfiguration(&out, q.warm_start);
   PutConfiguration(&out, q.goal);
   for (double v : {q.weights.joint, q.weights.base_position, q.weights.base_orientation,
-                   q.weights.surface_position})
+                   q.weights.surface_position, q.weights.surface_pull_limit})
     Put(&out, v);
   return out;
 }

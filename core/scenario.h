@@ -43,6 +43,8 @@ struct CostWeights {
   double base_position = 0.0;      // A on free-flyer position, m^-2
   double base_orientation = 0.0;   // A on free-flyer orientation, rad^-2
   double surface_position = 10.0;  // B1 = B2, m^-2
+  // m: the surface term's target at most this far from the warm start's surface; 0: no limit
+  double surface_pull_limit = 0.0;
 };
 
 struct PlannerOptions {

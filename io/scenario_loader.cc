@@ -496,6 +496,7 @@ class Builder {
     o.weights.base_position = non_negative("base_position", w.base_position());
     o.weights.base_orientation = non_negative("base_orientation", w.base_orientation());
     o.weights.surface_position = non_negative("surface_position", w.surface_position());
+    o.weights.surface_pull_limit = non_negative("surface_pull_limit", w.surface_pull_limit());
     return o;
   }
 

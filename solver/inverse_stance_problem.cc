@@ -205,7 +205,7 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
     num_rows_ += t->rows();
   }
   cost_ = std::make_unique<PostureCost>(
-      system, layout_, query.goal, query.weights,
+      system, layout_, query.goal, query.warm_start, query.weights,
       query.type == QueryType::kType3 ? query.added : SurfacePair{}, options.force_regularization);
 }
 

@@ -5,8 +5,9 @@
 namespace mcsp {
 
 PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
-                         const SystemConfiguration& goal, const CostWeights& weights,
-                         const SurfacePair& added, double force_regularization)
+                         const SystemConfiguration& goal, const SystemConfiguration& from,
+                         const CostWeights& weights, const SurfacePair& added,
+                         double force_regularization)
     : system_(system), layout_(layout), surface_weight_(weights.surface_position) {
   MCSP_THROW_UNLESS(static_cast<int>(goal.size()) == system.num_robots(),
                     "goal configuration has the wrong number of robots");
@@ -30,7 +31,14 @@ PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
   if (added.s1 >= 0 && surface_weight_ > 0) {
     for (int s : {added.s1, added.s2}) {
       if (!layout.IsFree(system.surface(s).robot)) continue;  // constant term
-      surfaces_.emplace_back(s, system.ComputeSurfaceFrameAt(s, goal).o);
+      Vector3 target = system.ComputeSurfaceFrameAt(s, goal).o;
+      if (weights.surface_pull_limit > 0) {
+        const Vector3 o = system.ComputeSurfaceFrameAt(s, from).o;
+        const double d = (target - o).norm();
+        if (d > weights.surface_pull_limit)
+          target = o + (target - o) * (weights.surface_pull_limit / d);
+      }
+      surfaces_.emplace_back(s, target);
     }
   }
 }

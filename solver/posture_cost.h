@@ -15,9 +15,11 @@ namespace mcsp {
 
 class PostureCost {
  public:
-  // goal: q_goal of every robot. added: the pair of a type 3 query, or s1 = -1.
+  // goal: q_goal of every robot; from: the warm start (where weights.surface_pull_limit is
+  // measured from). added: the pair of a type 3 query, or s1 = -1.
   PostureCost(const RobotSystem& system, const NlpLayout& layout, const SystemConfiguration& goal,
-              const CostWeights& weights, const SurfacePair& added, double force_regularization);
+              const SystemConfiguration& from, const CostWeights& weights, const SurfacePair& added,
+              double force_regularization);
   double Value(const NlpPoint& at) const;
   void Gradient(const NlpPoint& at, Eigen::Ref<Eigen::VectorXd> grad) const;
 
@@ -29,7 +31,8 @@ class PostureCost {
   const NlpLayout& layout_;
   Eigen::VectorXd target_;  // per variable, where the quadratic term pulls
   Eigen::VectorXd weight_;  // per variable
-  // Surface terms: surface, its origin at q_goal.
+  // Surface terms: surface, where its origin is pulled (at q_goal, or that brought within the
+  // pull limit of the warm start's).
   std::vector<std::pair<int, Vector3>> surfaces_;
   double surface_weight_;
 };

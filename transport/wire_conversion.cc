@@ -157,7 +157,7 @@ void ToWire(const SolveRequestMessage& m, mcsp_wire_SolveRequest* w) {
   ConfigurationToWire(q.warm_start, &w->warm_start);
   ConfigurationToWire(q.goal, &w->goal);
   w->weights = {q.weights.joint, q.weights.base_position, q.weights.base_orientation,
-                q.weights.surface_position};
+                q.weights.surface_position, q.weights.surface_pull_limit};
 }
 
 SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
@@ -182,6 +182,7 @@ SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
   q.weights.base_position = Finite(w.weights.base_position, "weights");
   q.weights.base_orientation = Finite(w.weights.base_orientation, "weights");
   q.weights.surface_position = Finite(w.weights.surface_position, "weights");
+  q.weights.surface_pull_limit = Finite(w.weights.surface_pull_limit, "weights");
   return m;
 }
 

@@ -76,7 +76,7 @@ TEST(WireConversion, RequestRoundTrip) {
   m.query.component = {1, 2};
   m.query.warm_start = SomeConfiguration();
   m.query.goal = SomeConfiguration();
-  m.query.weights = {1.5, 0.25, 0.125, 10.0};
+  m.query.weights = {1.5, 0.25, 0.125, 10.0, 0.375};
   const SolveRequestMessage b =
       RoundTrip<SolveRequestMessage, mcsp_wire_SolveRequest>(m, &mcsp_wire_SolveRequest_desc);
   EXPECT_EQ(b.plan_id, "p");
@@ -93,6 +93,7 @@ TEST(WireConversion, RequestRoundTrip) {
   ExpectSameConfiguration(b.query.warm_start, m.query.warm_start);
   ExpectSameConfiguration(b.query.goal, m.query.goal);
   EXPECT_EQ(b.query.weights.base_orientation, 0.125);
+  EXPECT_EQ(b.query.weights.surface_pull_limit, 0.375);
 }
 
 TEST(WireConversion, ResultRoundTrip) {

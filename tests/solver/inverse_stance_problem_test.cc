@@ -103,6 +103,35 @@ TEST(InverseStanceProblem, Type3DerivativesMatchFiniteDifferencesQuadraticCone) 
   CheckDerivatives(&p, RandomPoint(p, &rng));
 }
 
+// The surface term of a type 3 query pulls the new contact's surface towards q_goal, brought
+// within surface_pull_limit of where the warm start holds it: at the warm start the term is
+// w d^2 without the limit and w L^2 with it (d > L); its derivatives stay exact.
+TEST(InverseStanceProblem, SurfacePullLimitBringsTheTargetNear) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = BaseQuery(sc);
+  q.type = QueryType::kType3;
+  q.added = sc.start_stance.contacts()[0].pair;
+  q.stance = sc.start_stance.Without(q.added);
+  q.goal = sc.start_configuration;
+  q.goal[1][0] += 2.0;  // the humanoid 2 m ahead: the sole's goal 2 m from where it is
+  const int sole =
+      sc.system.robot(q.added.r1).kind() == RobotKind::kEnvironment ? q.added.s2 : q.added.s1;
+  const double d = (sc.system.ComputeSurfaceFrameAt(sole, q.goal).o -
+                    sc.system.ComputeSurfaceFrameAt(sole, q.warm_start).o)
+                       .norm();
+  ASSERT_NEAR(d, 2.0, 1e-9);
+  const SolverOptions o;
+  InverseStanceProblem far(sc.system, q, o, nullptr, {});
+  q.weights.surface_pull_limit = 0.25;
+  InverseStanceProblem near(sc.system, q, o, nullptr, {});
+  const Eigen::VectorXd x0 = far.InitialPoint();
+  ASSERT_TRUE(x0.isApprox(near.InitialPoint()));
+  const double w = q.weights.surface_position;
+  EXPECT_NEAR(far.Cost(x0) - near.Cost(x0), w * (d * d - 0.25 * 0.25), 1e-6);
+  std::mt19937 rng(5);
+  CheckDerivatives(&near, RandomPoint(near, &rng));
+}
+
 TEST(InverseStanceProblem, CollisionRowsMatchFiniteDifferences) {
   const Scenario sc = LoadBiped();
   InverseStanceQuery q = BaseQuery(sc);
