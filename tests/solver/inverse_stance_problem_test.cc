@@ -88,12 +88,18 @@ TEST(InverseStanceProblem, Type2DerivativesMatchFiniteDifferences) {
   CheckDerivatives(&p, RandomPoint(p, &rng));
 }
 
-TEST(InverseStanceProblem, Type3DerivativesMatchFiniteDifferencesQuadraticCone) {
-  const Scenario sc = LoadBiped();
+// The first start contact added back to the stance without it.
+InverseStanceQuery Type3Query(const Scenario& sc) {
   InverseStanceQuery q = BaseQuery(sc);
   q.type = QueryType::kType3;
   q.added = sc.start_stance.contacts()[0].pair;
   q.stance = sc.start_stance.Without(q.added);
+  return q;
+}
+
+TEST(InverseStanceProblem, Type3DerivativesMatchFiniteDifferencesQuadraticCone) {
+  const Scenario sc = LoadBiped();
+  const InverseStanceQuery q = Type3Query(sc);
   SolverOptions o;
   o.friction_cone = FrictionCone::kQuadratic;
   InverseStanceProblem p(sc.system, q, o, nullptr, {});
@@ -108,10 +114,7 @@ TEST(InverseStanceProblem, Type3DerivativesMatchFiniteDifferencesQuadraticCone) 
 // w d^2 without the limit and w L^2 with it (d > L); its derivatives stay exact.
 TEST(InverseStanceProblem, SurfacePullLimitBringsTheTargetNear) {
   const Scenario sc = LoadBiped();
-  InverseStanceQuery q = BaseQuery(sc);
-  q.type = QueryType::kType3;
-  q.added = sc.start_stance.contacts()[0].pair;
-  q.stance = sc.start_stance.Without(q.added);
+  InverseStanceQuery q = Type3Query(sc);
   q.goal = sc.start_configuration;
   q.goal[1][0] += 2.0;  // the humanoid 2 m ahead: the sole's goal 2 m from where it is
   const int sole =
