@@ -362,9 +362,10 @@ robot {
                '      position { x: 2.4 z: 0.85 }\n      quaternion { x: 0 y: 1 z: 0 w: 0 }\n'
                '      position_tolerance: 0.05\n      orientation_tolerance: 0.2\n    }\n')
     # base_orientation pulls the box towards its goal orientation in every posture, so that a
-    # lift turns it as far as the hands allow.
+    # lift turns it as far as the hands allow. surface_pull_limit: a foot put down while the
+    # palms hold the box is pulled a step ahead, not 2 m (the NLP did not converge so).
     out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 900\n"
-               "  weights { base_orientation: 1.0 }\n}\n")
+               "  weights { base_orientation: 1.0 surface_pull_limit: 0.25 }\n}\n")
     return "".join(out)
 
 
