@@ -68,7 +68,6 @@ PlanningGoal::TargetSet PlanningGoal::Resolve(const std::vector<FrameTarget>& ta
   // pulls an object towards the orientation the goal asks for, not back to its start.
   std::vector<bool> targeted(static_cast<size_t>(sys.num_robots()), false);
   Vector3 shift = Vector3::Zero();
-  int n = 0;
   for (const FrameTarget& t : set.targets) {
     if (!HasFreeFlyer(sys.robot(t.robot).kind())) continue;
     const RobotModel& m = sys.robot(t.robot);
@@ -91,16 +90,15 @@ PlanningGoal::TargetSet PlanningGoal::Resolve(const std::vector<FrameTarget>& ta
     if (!targeted[static_cast<size_t>(r)]) continue;
     shift += set.q[static_cast<size_t>(r)].head<3>() - start[static_cast<size_t>(r)].head<3>();
     set.leaders.push_back(r);
-    ++n;
   }
   set.start = start;
   set.followers.assign(static_cast<size_t>(sys.num_robots()), false);
-  if (n == 0) return set;
+  if (set.leaders.empty()) return set;
   // A robot the goal does not name goes along with the targets: otherwise the queries'
   // surface terms would pull each new foot back towards where it started.
   for (int r = 0; r < sys.num_robots(); ++r) {
     if (HasFreeFlyer(sys.robot(r).kind()) && !targeted[static_cast<size_t>(r)]) {
-      set.q[static_cast<size_t>(r)].head<3>() += shift / n;
+      set.q[static_cast<size_t>(r)].head<3>() += shift / static_cast<double>(set.leaders.size());
       set.followers[static_cast<size_t>(r)] = true;
     }
   }

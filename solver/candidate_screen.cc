@@ -131,6 +131,9 @@ bool CarriedObjectReachable(const RobotSystem& sys, const SurfacePair& pair, con
           DistanceToPolygon(sys, p.s2, q, o_new) > landing + kTolerance)
         return false;
     } else if (kind == RobotKind::kFreeBase) {
+      const Vector3 o_held = sys.ComputeSurfaceFrameAt(held, q).o;
+      const Vector3 o_partner = sys.ComputeSurfaceFrameAt(partner, q).o;
+      const double rigid = (o_new - o_held).norm() + (o_held - o_partner).norm();
       for (const Contact& a : stance.contacts()) {
         int anchor = -1;
         if (a.pair.r1 == carrier && sys.robot(a.pair.r2).kind() == RobotKind::kEnvironment)
@@ -138,9 +141,6 @@ bool CarriedObjectReachable(const RobotSystem& sys, const SurfacePair& pair, con
         if (a.pair.r2 == carrier && sys.robot(a.pair.r1).kind() == RobotKind::kEnvironment)
           anchor = a.pair.s2;
         if (anchor < 0) continue;
-        const Vector3 o_held = sys.ComputeSurfaceFrameAt(held, q).o;
-        const Vector3 o_partner = sys.ComputeSurfaceFrameAt(partner, q).o;
-        const double rigid = (o_new - o_held).norm() + (o_held - o_partner).norm();
         const Vector3 o_anchor = sys.ComputeSurfaceFrameAt(anchor, q).o;
         const double bound = PathLength(sys, anchor, partner) + rigid + landing;
         if (DistanceToPolygon(sys, p.s2, q, o_anchor) > bound) return false;

@@ -205,7 +205,6 @@ IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
     out.x = tnlp->feasible_x_;
     out.cost = tnlp->feasible_cost_;
     out.mapped = InverseStanceStatus::kSolved;
-    out.feasible_fallback = true;
   }
   out.iterations = tnlp->iterations_;
   if (Ipopt::IsValid(impl_->app->Statistics())) {

@@ -16,8 +16,6 @@ struct IpoptOutcome {
   Eigen::VectorXd x;
   double cost = 0.0;
   int iterations = 0;
-  // Ipopt stopped on its iteration or time limit and x is the best feasible point it met.
-  bool feasible_fallback = false;
 };
 
 class IpoptRunner {
