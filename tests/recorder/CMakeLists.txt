@@ -14,12 +14,15 @@ endif()
 add_dependencies(recorder_test mcsp-record mcsp-replay mcsp-plan mcsp-coordinator mcsp-agent
                  mcsp-solver)
 
-# A DDS application with types mcsp does not know (probe_types.idl), for type discovery.
+# DDS applications with types mcsp does not know (probe_types.idl), for type discovery
+# (probe_publisher) and for samples a recorder cannot keep (rival_writers).
 idlc_generate(TARGET mcsp_probe_types_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/probe_types.idl
               WARNINGS no-implicit-extensibility)
-add_executable(probe_publisher probe_publisher.cc)
-target_link_libraries(probe_publisher PRIVATE mcsp_probe_types_idl CycloneDDS::ddsc)
-target_include_directories(probe_publisher PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_options(probe_publisher PRIVATE ${MCSP_WARNINGS})
-set_target_properties(probe_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-add_dependencies(recorder_test probe_publisher)
+foreach(probe probe_publisher rival_writers)
+  add_executable(${probe} ${probe}.cc)
+  target_link_libraries(${probe} PRIVATE mcsp_probe_types_idl CycloneDDS::ddsc)
+  target_include_directories(${probe} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_compile_options(${probe} PRIVATE ${MCSP_WARNINGS})
+  set_target_properties(${probe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_dependencies(recorder_test ${probe})
+endforeach()

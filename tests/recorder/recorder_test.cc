@@ -31,6 +31,11 @@ namespace {
 // under 5 ms when the machine is idle).
 constexpr double kTimingToleranceS = 0.100;
 
+size_t Count(const std::string& text, const std::string& needle) {
+  size_t n = 0;
+  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
 bool WaitForOutput(const Child& c, const std::string& needle, double timeout_s) {
   return WaitFor([&] { return c.Output().find(needle) != std::string::npos; }, timeout_s);
 }
@@ -375,6 +380,10 @@ TEST_F(RecorderTest, ForeignTypesGetIdlFromTheirTypeObjectsAndReplay) {
   Child rec = StartRecorder(file, tag);
   Child pub = Run(std::string(MCSP_BINARY_DIR) + "/tests/probe_publisher", {tag, "30"}, "probe");
   ASSERT_EQ(pub.Wait(60), 0) << pub.Output();
+  // The disposes of the writers' deletion arrive before the recorder learns that they left.
+  for (const char* topic : {"probe/reading", "probe/settings", "probe/camera", "probe/health"})
+    ASSERT_TRUE(WaitForOutput(rec, std::string("- ") + topic + " writer ", 20)) << topic << "\n"
+                                                                                << rec.Output();
   ASSERT_EQ(Stop(rec), 0) << rec.Output();
   EXPECT_EQ(rec.Output().find("not recording"), std::string::npos) << rec.Output();
   // The bitmask has no omgidl spelling: recorded all the same, without a schema, and said so.
@@ -415,6 +424,39 @@ TEST_F(RecorderTest, ForeignTypesGetIdlFromTheirTypeObjectsAndReplay) {
   // the replayer puts it right.
   EXPECT_NE(replay.Output().find("probe/camera: key-only samples re-sent"), std::string::npos)
       << replay.Output();
+}
+
+// A reader of exclusive-ownership writers keeps only the owner's samples of an instance, and
+// the recorder's reader is one: it records the stronger writer and says how many it lost.
+TEST_F(RecorderTest, SamplesThatTheRecorderCannotKeepAreReportedAsLost) {
+  const std::string file = dir_ + "/owned.mcap";
+  const std::string tag = Tag("owned");
+  Child rec = StartRecorder(file, tag);
+  Child pub = Run(std::string(MCSP_BINARY_DIR) + "/tests/rival_writers", {tag, "5"}, "rivals");
+  ASSERT_EQ(pub.Wait(60), 0) << pub.Output();
+  ASSERT_TRUE(WaitFor([&] { return Count(rec.Output(), "- probe/owned writer ") == 2; }, 20))
+      << rec.Output();
+  ASSERT_EQ(Stop(rec), 0) << rec.Output();
+  EXPECT_NE(rec.Output().find("probe/owned (reliable volatile exclusive reader): 5 samples lost"),
+            std::string::npos)
+      << rec.Output();
+  EXPECT_NE(rec.Output().find(", 5 lost, 0 rejected"), std::string::npos) << rec.Output();
+
+  const mcap::Recording r = mcap::LoadRecording(file);
+  uint64_t lost = 0;
+  for (const mcap::Loss& l : r.losses) {
+    EXPECT_EQ(l.topic, "probe/owned");
+    lost += l.lost;
+  }
+  EXPECT_EQ(lost, 5u);
+  const mcap::StringMap* end = r.FindMetadata("mcsp.recording_end");
+  ASSERT_NE(end, nullptr);
+  EXPECT_EQ(end->at("lost"), "5");
+  EXPECT_EQ(Streams(file).at("probe/owned").payloads.size(), 1u) << "the owner's sample only";
+  Child info = Run("mcsp-replay", {"--info", file}, "info");
+  EXPECT_EQ(info.Wait(30), 0) << info.Output();
+  EXPECT_NE(info.Output().find("5 samples lost, 0 rejected while recording"), std::string::npos)
+      << info.Output();
 }
 
 TEST_F(RecorderTest, DamagedRecordingsGiveClearErrorsAndRecover) {

@@ -92,6 +92,7 @@ struct Recorder::Impl {
     Topic* topic = nullptr;
     ReaderKind kind;
     uint16_t channel = 0;
+    bool left = false;
   };
 
   RecorderOptions options;
@@ -295,6 +296,17 @@ struct Recorder::Impl {
     return &w;
   }
 
+  // Said once per writer, so that whoever stops the recorder can first wait until every writer
+  // it cares about is gone: a deleted writer's last samples (the disposes of its instances) reach
+  // our readers before its DCPSPublication dispose does.
+  void WriterLeft(dds_instance_handle_t handle) {
+    auto it = by_handle.find(handle);
+    if (it == by_handle.end() || it->second->left) return;
+    Writer& w = *it->second;
+    w.left = true;
+    log << "mcsp-record: - " << w.topic->name << " writer " << w.guid_text << " left\n";
+  }
+
   void TakePublications() {
     for (;;) {
       void* buf[16] = {nullptr};
@@ -302,7 +314,11 @@ struct Recorder::Impl {
       const dds_return_t n = dds_take(publications, buf, si, 16, 16);
       Check(n, "DCPSPublication take");
       for (int i = 0; i < n; ++i) {
-        if (!si[i].valid_data || si[i].instance_state != DDS_IST_ALIVE) continue;
+        if (si[i].instance_state != DDS_IST_ALIVE) {
+          WriterLeft(si[i].instance_handle);
+          continue;
+        }
+        if (!si[i].valid_data) continue;
         const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(buf[i]);
         if (std::equal(ep->participant_key.v, ep->participant_key.v + 16, self.v)) continue;
         if (!Wanted(ep->topic_name)) continue;
