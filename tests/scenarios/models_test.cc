@@ -65,7 +65,7 @@ TEST(Objects, MassesOfTheScenarios) {
   EXPECT_NEAR(LoadUrdfModel(Model("table.urdf"), "t", RobotKind::kRigidObject).total_mass(), 10.0,
               1e-9);
   for (const char* env :
-       {"flat_ground.urdf", "hill_terrain.urdf", "monkey_bars.urdf", "stands.urdf"}) {
+       {"flat_ground.urdf", "hill_terrain.urdf", "monkey_bars.urdf", "counter.urdf"}) {
     const RobotModel m = LoadUrdfModel(Model(env), "env", RobotKind::kEnvironment);
     EXPECT_EQ(m.nq(), 0) << env;
     EXPECT_FALSE(m.body(0).geometries.empty()) << env;

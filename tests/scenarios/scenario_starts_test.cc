@@ -39,16 +39,16 @@ INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioStart,
                          ::testing::Values("biped_flat", "biped_terrain", "dexterous_ball",
                                            "table_carry", "box_turn", "monkey_bars"));
 
-// box_turn's hands hold the box off the stand, squeezed between the inner sides of the palms
+// box_turn's hands hold the box off the counter, squeezed between the inner sides of the palms
 // (unilateral, mu = 1): the lift every regrasp of the box needs.
 TEST(ScenarioStart, BoxTurnBoxSqueezedBetweenThePalms) {
   const std::string dir = std::string(MCSP_SOURCE_DIR) + "/scenarios/";
   std::string text = ReadTextFile(dir + "box_turn.pbtxt");
-  const std::string on_stand =
-      "start_stance { surface1: \"box/marked\" surface2: \"stands/stand_1\" }";
-  const size_t at = text.find(on_stand);
+  const std::string on_counter =
+      "start_stance { surface1: \"box/marked\" surface2: \"counter/worktop\" }";
+  const size_t at = text.find(on_counter);
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, on_stand.size(),
+  text.replace(at, on_counter.size(),
                "start_stance { surface1: \"hrp2/r_hand\" surface2: \"box/my\" }\n"
                "start_stance { surface1: \"hrp2/l_hand\" surface2: \"box/py\" }");
   const Scenario sc = LoadScenarioText(text, "box_turn.pbtxt", [&](const std::string& u) {

@@ -75,5 +75,35 @@ TEST(ScenarioVariants, BallTurnedAQuarter) {
   EXPECT_GT(a.angularDistance(b), M_PI / 2 - sc.goal.frames.front().orientation_tolerance);
 }
 
+// The humanoid turns the box a quarter (its mx face down) and sets it down 0.4 m along the
+// counter instead of half a turn 2 m along: lifts between the unilateral palms, the box resting
+// on the worktop between hand placements.
+TEST(ScenarioVariants, BoxTurnedAQuarterAShortWay) {
+  const Scenario sc = Variant(
+      "box_turn.pbtxt",
+      {{"position { x: 0.4 y: 2.0 z: 0.85 }", "position { x: 0.4 y: 0.4 z: 0.85 }"},
+       {"quaternion { x: 0 y: 1 z: 0 w: 0 }", "quaternion { x: 0 y: -0.707107 z: 0 w: 0.707107 }"},
+       {"position_tolerance: 0.05", "position_tolerance: 0.1"}});
+  const Plan plan = PlanAndValidate(sc, 600);
+  ASSERT_GE(plan.steps.size(), 2u);
+  const int box = *sc.system.FindRobot("box");
+  const Eigen::VectorXd& first = plan.steps.front().q[box];
+  const Eigen::VectorXd& last = plan.steps.back().q[box];
+  EXPECT_GT(last[1] - first[1], 0.3);
+  const Eigen::Quaterniond a(first[6], first[3], first[4], first[5]);
+  const Eigen::Quaterniond b(last[6], last[3], last[4], last[5]);
+  EXPECT_GT(a.angularDistance(b), M_PI / 2 - sc.goal.frames.front().orientation_tolerance);
+  // Some stance holds the box between the palms alone, off the worktop.
+  const int worktop = *sc.system.FindSurface("counter/worktop");
+  bool lifted = false;
+  for (const PlanStep& s : plan.steps) {
+    bool resting = false;
+    for (const Contact& c : s.stance.contacts())
+      resting = resting || c.pair.s1 == worktop || c.pair.s2 == worktop;
+    lifted = lifted || !resting;
+  }
+  EXPECT_TRUE(lifted);
+}
+
 }  // namespace
 }  // namespace mcsp

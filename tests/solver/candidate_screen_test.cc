@@ -106,29 +106,28 @@ class CandidateScreenBox : public ::testing::Test {
   Scenario sc_;
 };
 
-TEST_F(CandidateScreenBox, ABoxRestingOnAStandCannotTakeAnotherStandOrFace) {
-  // Resting on stand_1 on its marked face, the box is fixed: no other face can reach a stand.
+TEST_F(CandidateScreenBox, ABoxRestingOnTheCounterCannotTakeAnotherFace) {
+  // Resting on the worktop on its marked face, the box is fixed: no other face can reach it.
   const Stance& resting = sc_.start_stance;
-  EXPECT_NE(ScreenQuery(sc_.system, Add(resting, "box/top", "stands/stand_2")).find("out of reach"),
-            std::string::npos);
-  EXPECT_NE(ScreenQuery(sc_.system, Add(resting, "box/px", "stands/stand_1")).find("out of reach"),
-            std::string::npos);
+  for (const char* face : {"box/top", "box/px"})
+    EXPECT_NE(ScreenQuery(sc_.system, Add(resting, face, "counter/worktop")).find("out of reach"),
+              std::string::npos)
+        << face;
   // A hand can still come.
   EXPECT_EQ(ScreenQuery(sc_.system, Add(resting, "hrp2/r_hand", "box/my")), "");
 }
 
 TEST_F(CandidateScreenBox, AHeldBoxReachesNoFartherThanTheCarriersChain) {
-  // Squeezed between the palms and lifted off stand_1.
-  const Stance held = sc_.start_stance.Without(Pair("box/marked", "stands/stand_1"))
+  // Squeezed between the palms and lifted off the worktop.
+  const Stance held = sc_.start_stance.Without(Pair("box/marked", "counter/worktop"))
                           .With(Held("hrp2/r_hand", "box/my"))
                           .With(Held("hrp2/l_hand", "box/py"));
-  EXPECT_EQ(ScreenQuery(sc_.system, Add(held, "box/px", "stands/stand_1")), "");
-  // The same hold 1.5 m further back (robot and box moved together): stand_2, 3.8 m from the
-  // soles, is beyond the chain from sole to palm.
-  InverseStanceQuery far = Add(held, "box/top", "stands/stand_2");
-  EXPECT_EQ(ScreenQuery(sc_.system, far), "") << "2.3 m from the soles is within the bound";
-  for (const char* robot : {"box", "hrp2"}) far.warm_start[*sc_.system.FindRobot(robot)][0] -= 1.5;
-  EXPECT_NE(ScreenQuery(sc_.system, far).find("out of reach"), std::string::npos);
+  InverseStanceQuery q = Add(held, "box/px", "counter/worktop");
+  EXPECT_EQ(ScreenQuery(sc_.system, q), "");
+  // The same hold 6 m further back (robot and box moved together): the worktop's centre, 6.5 m
+  // from the soles, less the worktop's 1.4 m radius, is beyond the chain from sole to palm.
+  for (const char* robot : {"box", "hrp2"}) q.warm_start[*sc_.system.FindRobot(robot)][0] -= 6.0;
+  EXPECT_NE(ScreenQuery(sc_.system, q).find("out of reach"), std::string::npos);
 }
 
 }  // namespace

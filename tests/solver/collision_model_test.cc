@@ -607,12 +607,12 @@ TEST(CollisionModel, HumanoidOnGroundPairs) {
 
 TEST(CollisionModel, NoEnvironmentEnvironmentPairs) {
   const RobotSystem system(
-      {Ground(), LoadUrdfModel(ModelPath("stands.urdf"), "stands", RobotKind::kEnvironment),
+      {Ground(), LoadUrdfModel(ModelPath("counter.urdf"), "counter", RobotKind::kEnvironment),
        Object("ball", {Geom(Shape::kSphere, Vector3(0.1, 0, 0))})},
       {});
   const CollisionModel m(system);
   const std::vector<CollisionPair> pairs = m.Pairs({});
-  ASSERT_EQ(pairs.size(), 2u);  // ground-ball, stands-ball
+  ASSERT_EQ(pairs.size(), 2u);  // ground-ball, counter-ball
   for (const CollisionPair& p : pairs) EXPECT_EQ(p.b.robot, 2);
 }
 
