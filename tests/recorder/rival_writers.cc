@@ -10,24 +10,13 @@
 #include <string>
 
 #include "dds/dds.h"
+#include "probe_domain.h"
 #include "probe_types.h"
 
 namespace {
 
-int Fail(const char* what, dds_return_t rc) {
-  std::fprintf(stderr, "rival_writers: %s: %s\n", what, dds_strretcode(rc));
-  return 1;
-}
-
-bool WaitMatched(dds_entity_t writer) {
-  for (int i = 0; i < 1000; ++i) {
-    dds_publication_matched_status_t st;
-    if (dds_get_publication_matched_status(writer, &st) == DDS_RETCODE_OK && st.current_count > 0)
-      return true;
-    dds_sleepfor(DDS_MSECS(10));
-  }
-  return false;
-}
+int Fail(const char* what, dds_return_t rc) { return probe::Fail("rival_writers", what, rc); }
+using probe::WaitMatched;
 
 dds_entity_t Writer(dds_entity_t pp, dds_entity_t topic, int32_t strength) {
   dds_qos_t* q = dds_create_qos();
@@ -48,12 +37,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int count = std::atoi(argv[2]);
-  std::string config;
-  if (const char* uri = std::getenv("CYCLONEDDS_URI")) config = std::string(uri) + ",";
-  config += std::string("<Discovery><Tag>") + argv[1] + "</Tag></Discovery>";
-  const dds_entity_t domain = dds_create_domain(0, config.c_str());
+  dds_entity_t domain = 0;
+  const dds_entity_t pp = probe::JoinTagged(argv[1], &domain);
   if (domain < 0) return Fail("dds_create_domain", domain);
-  const dds_entity_t pp = dds_create_participant(0, nullptr, nullptr);
   if (pp < 0) return Fail("dds_create_participant", pp);
   const dds_entity_t topic =
       dds_create_topic(pp, &probe_Settings_desc, "probe/owned", nullptr, nullptr);
