@@ -92,11 +92,12 @@ TEST(PlanningGoal, AFollowerCountsForStayingWithItsTargets) {
   const size_t box = static_cast<size_t>(*sc.system.FindRobot("box"));
   const size_t hrp2 = static_cast<size_t>(*sc.system.FindRobot("hrp2"));
   const SystemConfiguration& start = sc.start_configuration;
+  // The goal lies 2 m along +y (the counter).
   SystemConfiguration alone = start, together = start, box_only = start;
-  alone[hrp2][0] += 1.0;
-  together[hrp2][0] += 1.0;
-  together[box][0] += 1.0;
-  box_only[box][0] += 1.0;
+  alone[hrp2][1] += 1.0;
+  together[hrp2][1] += 1.0;
+  together[box][1] += 1.0;
+  box_only[box][1] += 1.0;
   const double c0 = goal.Cost(start);
   EXPECT_NEAR(goal.Cost(alone) - c0, 1.0, 1e-9);      // 1 m behind, box unmoved
   EXPECT_NEAR(goal.Cost(together) - c0, -1.0, 1e-9);  // 1 m nearer, nothing behind
