@@ -1,5 +1,5 @@
-// What the test's stand-alone DDS applications share: joining domain 0 under the test's
-// discovery tag (on top of CYCLONEDDS_URI) and waiting for a reader to match a writer.
+// What the test's stand-alone DDS applications share: their arguments, joining domain 0 under
+// the test's discovery tag, and waiting for a reader to match a writer.
 #pragma once
 
 #include <cstdio>
@@ -15,14 +15,27 @@ inline int Fail(const char* program, const char* what, dds_return_t rc) {
   return 1;
 }
 
-// The domain (its handle in *domain, to delete last) and a participant in it; negative on error.
-inline dds_entity_t JoinTagged(const char* tag, dds_entity_t* domain) {
+struct Session {
+  dds_entity_t domain = 0, participant = 0;  // delete the participant, then the domain
+  int count = 0;
+};
+
+// Takes the arguments `TAG COUNT` and joins domain 0 under that tag (on top of CYCLONEDDS_URI).
+// 0 on success, otherwise the exit code, after saying why on stderr.
+inline int Start(int argc, char** argv, const char* program, Session* s) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: %s TAG COUNT\n", program);
+    return 2;
+  }
+  s->count = std::atoi(argv[2]);
   std::string config;
   if (const char* uri = std::getenv("CYCLONEDDS_URI")) config = std::string(uri) + ",";
-  config += std::string("<Discovery><Tag>") + tag + "</Tag></Discovery>";
-  *domain = dds_create_domain(0, config.c_str());
-  if (*domain < 0) return *domain;
-  return dds_create_participant(0, nullptr, nullptr);
+  config += std::string("<Discovery><Tag>") + argv[1] + "</Tag></Discovery>";
+  s->domain = dds_create_domain(0, config.c_str());
+  if (s->domain < 0) return Fail(program, "dds_create_domain", s->domain);
+  s->participant = dds_create_participant(0, nullptr, nullptr);
+  if (s->participant < 0) return Fail(program, "dds_create_participant", s->participant);
+  return 0;
 }
 
 // Up to 10 s for a reader: the tests' readiness is a matched status, never a sleep.

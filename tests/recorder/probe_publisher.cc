@@ -20,15 +20,10 @@ using probe::WaitMatched;
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: probe_publisher TAG COUNT\n");
-    return 2;
-  }
-  const int count = std::atoi(argv[2]);
-  dds_entity_t domain = 0;
-  const dds_entity_t pp = probe::JoinTagged(argv[1], &domain);
-  if (domain < 0) return Fail("dds_create_domain", domain);
-  if (pp < 0) return Fail("dds_create_participant", pp);
+  probe::Session session;
+  if (const int rc = probe::Start(argc, argv, "probe_publisher", &session)) return rc;
+  const dds_entity_t domain = session.domain, pp = session.participant;
+  const int count = session.count;
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);

@@ -32,15 +32,10 @@ dds_entity_t Writer(dds_entity_t pp, dds_entity_t topic, int32_t strength) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: rival_writers TAG COUNT\n");
-    return 2;
-  }
-  const int count = std::atoi(argv[2]);
-  dds_entity_t domain = 0;
-  const dds_entity_t pp = probe::JoinTagged(argv[1], &domain);
-  if (domain < 0) return Fail("dds_create_domain", domain);
-  if (pp < 0) return Fail("dds_create_participant", pp);
+  probe::Session session;
+  if (const int rc = probe::Start(argc, argv, "rival_writers", &session)) return rc;
+  const dds_entity_t domain = session.domain, pp = session.participant;
+  const int count = session.count;
   const dds_entity_t topic =
       dds_create_topic(pp, &probe_Settings_desc, "probe/owned", nullptr, nullptr);
   if (topic < 0) return Fail("dds_create_topic", topic);
