@@ -309,23 +309,35 @@ TEST_F(RecorderTest, ReplayRateWindowAndTopics) {
   ASSERT_EQ(replay.Wait(120), 0) << replay.Output();
   ASSERT_EQ(Stop(rec), 0) << rec.Output();
   const auto b = Streams(again);
-  std::vector<std::string> expected;
-  std::vector<double> offsets;
-  for (size_t i = 0; i < status.payloads.size(); ++i) {
-    const double t = static_cast<double>(status.log_times[i] - a0) * 1e-9;
-    if (t >= 0.5 && t <= 1.5) {
-      expected.push_back(status.payloads[i]);
-      offsets.push_back(t);
+  // Per writer (their relative order is a reader's, see TopicStream): the recorded messages
+  // inside the window, with their offsets into the recording.
+  std::vector<WriterStream> expected;
+  double first = 1e300;
+  for (const WriterStream& w : status.Writers()) {
+    WriterStream in;
+    for (size_t i = 0; i < w.payloads.size(); ++i) {
+      const double t = static_cast<double>(w.log_times[i] - a0) * 1e-9;
+      if (t < 0.5 || t > 1.5) continue;
+      in.payloads.push_back(w.payloads[i]);
+      in.log_times.push_back(w.log_times[i]);
+      first = std::min(first, t);
     }
+    if (!in.payloads.empty()) expected.push_back(in);
   }
+  std::sort(expected.begin(), expected.end());
   if (expected.empty()) GTEST_SKIP() << "no worker status between 0.5 s and 1.5 s";
   ASSERT_EQ(b.size(), 1u) << "only mcsp/worker_status";
-  const TopicStream& y = b.at("mcsp/worker_status");
-  EXPECT_EQ(PayloadDifference(y.payloads, expected), "");
-  for (size_t i = 1; i < expected.size() && i < y.log_times.size(); ++i) {
-    const double want = (offsets[i] - offsets[0]) / 2;
-    const double got = static_cast<double>(y.log_times[i] - y.log_times[0]) * 1e-9;
-    EXPECT_NEAR(got, want, kTimingToleranceS) << i;
+  const std::vector<WriterStream> got = b.at("mcsp/worker_status").Writers();
+  ASSERT_EQ(got.size(), expected.size()) << "writers with messages in the window";
+  const uint64_t b0 = FirstLogTime(b);
+  for (size_t k = 0; k < expected.size(); ++k) {
+    ASSERT_EQ(PayloadDifference(got[k].payloads, expected[k].payloads), "") << "writer " << k;
+    for (size_t i = 0; i < expected[k].log_times.size(); ++i) {
+      const double t = static_cast<double>(expected[k].log_times[i] - a0) * 1e-9;
+      const double want = (t - first) / 2;
+      const double at = static_cast<double>(got[k].log_times[i] - b0) * 1e-9;
+      EXPECT_NEAR(at, want, kTimingToleranceS) << "writer " << k << " message " << i;
+    }
   }
 }
 
