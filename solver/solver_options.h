@@ -39,6 +39,12 @@ struct SolverOptions {
   double acceptable_constraint_tolerance = 1e-6;  // m, rad and N: well inside the validator's
   double constraint_tolerance = 1e-7;
   double max_cpu_time_s = 10.0;
+  // An L-BFGS run can sit feasible for hundreds of iterations while its cost creeps down by
+  // fractions of a percent: once a feasible point is known and the lowest feasible cost has not
+  // dropped by stall_improvement (relative) within stall_iterations iterations, stop there and
+  // return that point. stall_iterations = 0 runs to Ipopt's own convergence or max_iterations.
+  int stall_iterations = 30;
+  double stall_improvement = 1e-3;
 };
 
 }  // namespace mcsp

@@ -19,8 +19,11 @@ using Ipopt::Number;
 
 class StanceTnlp : public Ipopt::TNLP {
  public:
-  StanceTnlp(InverseStanceProblem* p, double feasibility_tolerance)
-      : p_(p), tolerance_(feasibility_tolerance) {}
+  StanceTnlp(InverseStanceProblem* p, const SolverOptions& options)
+      : p_(p),
+        tolerance_(options.acceptable_constraint_tolerance),
+        stall_iterations_(options.stall_iterations),
+        stall_improvement_(options.stall_improvement) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -96,6 +99,18 @@ class StanceTnlp : public Ipopt::TNLP {
     iterations_ = data ? data->iter_count() : 0;
   }
 
+  // Ends the run (User_Requested_Stop) once the lowest feasible cost has stalled.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iteration_ = iter;
+    if (stall_iterations_ <= 0 || feasible_x_.size() == 0) return true;
+    stalled_ = iter - improved_at_ >= stall_iterations_;
+    return !stalled_;
+  }
+
+  bool stalled_ = false;
+
   Eigen::VectorXd x_;
   double cost_ = 0.0;
   int iterations_ = 0;
@@ -114,12 +129,23 @@ class StanceTnlp : public Ipopt::TNLP {
     if (violation > tolerance_) return;
     const double cost = p_->Cost(x);
     if (!(cost < feasible_cost_)) return;
+    // The stall clock restarts on the first feasible point and on every drop that counts.
+    if (feasible_x_.size() == 0 ||
+        cost < reference_cost_ - stall_improvement_ * std::abs(reference_cost_)) {
+      reference_cost_ = cost;
+      improved_at_ = iteration_;
+    }
     feasible_cost_ = cost;
     feasible_x_ = x;
   }
 
   InverseStanceProblem* p_;
   double tolerance_;
+  int stall_iterations_;
+  double stall_improvement_;
+  Index iteration_ = 0;
+  Index improved_at_ = 0;
+  double reference_cost_ = std::numeric_limits<double>::infinity();
   std::vector<int> rows_, cols_;
   Eigen::VectorXd x_lo_, x_hi_, g_lo_, g_hi_;
 };
@@ -144,11 +170,11 @@ InverseStanceStatus Map(Ipopt::ApplicationReturnStatus s) {
 
 struct IpoptRunner::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-  double feasibility_tolerance = 0.0;
+  SolverOptions options;
 };
 
 IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<Impl>()) {
-  impl_->feasibility_tolerance = options.acceptable_constraint_tolerance;
+  impl_->options = options;
   impl_->app = IpoptApplicationFactory();
   Ipopt::IpoptApplication& app = *impl_->app;
   // MCSP_IPOPT_PRINT_LEVEL (0-12) shows Ipopt's iteration log, for diagnosing a query; it does
@@ -190,17 +216,17 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
 IpoptRunner::~IpoptRunner() = default;
 
 IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
-  Ipopt::SmartPtr<StanceTnlp> tnlp = new StanceTnlp(problem, impl_->feasibility_tolerance);
+  Ipopt::SmartPtr<StanceTnlp> tnlp = new StanceTnlp(problem, impl_->options);
   const Ipopt::ApplicationReturnStatus s = impl_->app->OptimizeTNLP(tnlp);
   IpoptOutcome out;
   out.status = static_cast<int>(s);
   out.mapped = Map(s);
   out.x = tnlp->x_.size() ? tnlp->x_ : problem->InitialPoint();
   out.cost = tnlp->cost_;
-  // Out of iterations or time, but a feasible point was met on the way: that is a posture in
-  // static equilibrium (the validator still checks it); the cost was only a preference.
+  // Out of iterations or time, or stalled, with a feasible point met on the way: that is a posture
+  // in static equilibrium (the validator still checks it); the cost was only a preference.
   const bool stopped = out.mapped == InverseStanceStatus::kIterationLimit ||
-                       out.mapped == InverseStanceStatus::kTimeLimit;
+                       out.mapped == InverseStanceStatus::kTimeLimit || tnlp->stalled_;
   if (stopped && tnlp->feasible_x_.size()) {
     out.x = tnlp->feasible_x_;
     out.cost = tnlp->feasible_cost_;

@@ -161,6 +161,35 @@ TEST(HumanoidStep, Type3PlacesTheRightFootOnTheStep) {
               1e3 * r.solve_time_s, f.o.x(), f.o.y(), f.o.z());
 }
 
+// A run whose lowest feasible cost has stopped dropping ends there (solver_options.h): with a
+// deliberately impatient rule (3 iterations, 50 %) the run stops soon after its first feasible
+// point and answers that point (validated inside Solve like any other), its cost near the one
+// of a run let go on to convergence (here the feasible point met on the way may even be a hair
+// lower than the converged one: Ipopt's end point meets the constraints to its own tolerance).
+TEST(HumanoidStep, AStalledCostEndsTheRunAtItsBestFeasiblePoint) {
+  const Scenario sc = LoadData("biped_step.pbtxt");
+  SolverOptions patient;
+  patient.stall_iterations = 0;
+  InverseStanceSolver full_solver(sc.system, patient);
+  const InverseStanceResult full = full_solver.Solve(StepQuery(sc, &full_solver));
+  ASSERT_TRUE(full.solved()) << ToString(full.status);
+  SolverOptions impatient;
+  impatient.stall_iterations = 3;
+  impatient.stall_improvement = 0.5;
+  InverseStanceSolver solver(sc.system, impatient);
+  const InverseStanceResult r = solver.Solve(StepQuery(sc, &solver));
+  ASSERT_TRUE(r.solved()) << ToString(r.status) << " " << r.message;
+  constexpr int kUserRequestedStop = 5;  // Ipopt::ApplicationReturnStatus
+  EXPECT_EQ(r.ipopt_status, kUserRequestedStop);
+  EXPECT_LT(r.iterations, full.iterations);
+  EXPECT_NEAR(r.cost, full.cost, 0.05 * full.cost);
+  const SurfaceFrame f =
+      sc.system.ComputeSurfaceFrameAt(*sc.system.FindSurface("hrp2/r_sole"), r.q);
+  EXPECT_NEAR(f.o.z(), 0.05, 1e-5);
+  std::printf("stalled after %d iterations at cost %.6g; run to the end: %d iterations, %.6g\n",
+              r.iterations, r.cost, full.iterations, full.cost);
+}
+
 TEST(HumanoidStep, StepOutOfReachIsNotSolved) {
   // The same step surface moved 3 m ahead.
   const Scenario sc =
