@@ -105,7 +105,8 @@ class Worker {
           if (!found)
             Log("plan " + plan_id + " has no robot " + options_.robot + "; overflow only");
         }
-        ctx->solver = std::make_unique<InverseStanceSolver>(system);
+        ctx->solver = std::make_unique<InverseStanceSolver>(
+            system, SolverOptionsFor(ctx->loaded->scenario.options));
         plans_[plan_id] = std::move(ctx);
         Log("plan " + plan_id + " loaded: " + r.value.source);
       } catch (const InputError& e) {

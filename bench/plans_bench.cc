@@ -61,7 +61,7 @@ std::string JsonPath(const BenchOptions& o, const mcsp::Scenario& sc) {
 }
 
 mcsp::Plan PlanInProcess(const BenchOptions& o, const mcsp::Scenario& sc) {
-  const mcsp::SolverOptions options;
+  const mcsp::SolverOptions options = mcsp::SolverOptionsFor(sc.options);
   mcsp::InProcessEvaluator evaluator(sc.system, options);
   mcsp::PlannerRunOptions run;
   run.time_limit_s = o.time_limit;

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     const mcsp::LoadedScenario loaded = mcsp::LoadScenarioFile(args.scenario);
     const mcsp::Scenario& sc = loaded.scenario;
     if (args.in_process) {
-      mcsp::InProcessEvaluator evaluator(sc.system, mcsp::SolverOptions());
+      mcsp::InProcessEvaluator evaluator(sc.system, mcsp::SolverOptionsFor(sc.options));
       return mcsp::RunPlanCommand(args, sc, &evaluator, nullptr);
     }
     mcsp::LocalFleetOptions fleet;

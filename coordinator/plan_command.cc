@@ -141,7 +141,7 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
 
 int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* evaluator,
                    const std::function<void(const PlanProgress&)>& on_progress, Plan* plan_out) {
-  const SolverOptions solver_options;
+  const SolverOptions solver_options = SolverOptionsFor(sc.options);
   PlannerRunOptions run;
   run.time_limit_s = args.time_limit;
   run.max_expansions = args.max_expansions;

@@ -56,6 +56,7 @@ struct PlannerOptions {
   double discrete_grid_step = 0.15;      // m, Algorithm 1's E_finite
   double discrete_cost_increment = 0.5;  // added to a failed transition's cost
   CostWeights weights;
+  int posture_stall_iterations = 0;  // see SolverOptions::stall_iterations; 0: off
 };
 
 // Where a robot's model came from. The viewer draws robots from the URDF itself, so plan JSON

@@ -485,6 +485,10 @@ class Builder {
     o.max_expansions = p.max_expansions();
     o.discrete_grid_step = positive("discrete_grid_step", p.discrete_grid_step());
     o.discrete_cost_increment = positive("discrete_cost_increment", p.discrete_cost_increment());
+    if (p.posture_stall_iterations() < 0)
+      throw site.Error("posture_stall_iterations", -1,
+                       "must be >= 0, got " + std::to_string(p.posture_stall_iterations()));
+    o.posture_stall_iterations = p.posture_stall_iterations();
     const proto::CostWeights& w = p.weights();
     const Site ws = site.Nested("weights");
     auto non_negative = [&](const char* field, double v) {

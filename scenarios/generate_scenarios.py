@@ -13,6 +13,11 @@ PI = "3.141592653589793"
 HALF_SITTING_LEGS = [("JOINT2", -0.453786), ("JOINT3", 0.872665), ("JOINT4", -0.418879)]
 
 
+STALL_COMMENT = (
+    "# posture_stall_iterations: stop a posture solve 30 Ipopt iterations after its cost stops\n"
+    "# dropping (by 0.1 %); measured faster on this scenario (README).\n")
+
+
 def fmt(v):
     return ("%.6f" % v).rstrip("0").rstrip(".") if v != 0 else "0"
 
@@ -141,7 +146,8 @@ robot {
                '      from_start: true\n    }\n')
     # base_orientation keeps the table level (and the carriers upright) in every posture: with
     # no weight on it, the first posture already tips the table by 0.3 rad.
-    out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 600\n"
+    out.append("  }\n}\n\n" + STALL_COMMENT + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
+               "  time_limit_s: 600\n  posture_stall_iterations: 30\n"
                "  weights { base_orientation: 1.0 }\n}\n")
     return "".join(out)
 
@@ -243,10 +249,13 @@ goal {
   }
 }
 
+# posture_stall_iterations: stop a posture solve 30 Ipopt iterations after its cost stops
+# dropping (by 0.1 %); measured faster on this scenario (README).
 planner {
   epsilon: 0.015
   delta: 0.02
   time_limit_s: 900
+  posture_stall_iterations: 30
   weights { joint: 0.01 base_orientation: 1.0 surface_position: 1.0 }
 }
 """)
@@ -287,7 +296,8 @@ robot {
     out.append("\n# Goal: the same posture on the last patch.\ngoal {\n  configuration {\n")
     block = humanoid_configuration("hrp2", 4.2, 0.0, 0.0, arm, block="robot")
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
-    out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 600\n}\n")
+    out.append("  }\n}\n\n" + STALL_COMMENT + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
+               "  time_limit_s: 600\n  posture_stall_iterations: 30\n}\n")
     return "".join(out)
 
 

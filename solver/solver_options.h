@@ -2,6 +2,8 @@
 // scenarios; Ipopt's own options are set in one place, internal/ipopt_adapter.cc, from these.
 #pragma once
 
+#include "core/scenario.h"
+
 namespace mcsp {
 
 // Coulomb friction at each polygon vertex.
@@ -43,8 +45,17 @@ struct SolverOptions {
   // fractions of a percent: once a feasible point is known and the lowest feasible cost has not
   // dropped by stall_improvement (relative) within stall_iterations iterations, stop there and
   // return that point. stall_iterations = 0 runs to Ipopt's own convergence or max_iterations.
-  int stall_iterations = 30;
+  // The scenario chooses (PlannerOptions::posture_stall_iterations): the postures differ a
+  // little, and so does the search that follows from them.
+  int stall_iterations = 0;
   double stall_improvement = 1e-3;
 };
+
+// The solver options a scenario's plan runs with: the defaults and what its planner options set.
+inline SolverOptions SolverOptionsFor(const PlannerOptions& planner) {
+  SolverOptions o;
+  o.stall_iterations = planner.posture_stall_iterations;
+  return o;
+}
 
 }  // namespace mcsp

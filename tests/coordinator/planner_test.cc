@@ -20,7 +20,7 @@ Scenario LoadScenario(const std::string& name) {
 }
 
 Plan PlanIt(const Scenario& sc) {
-  const SolverOptions options;
+  const SolverOptions options = SolverOptionsFor(sc.options);
   InProcessEvaluator evaluator(sc.system, options);
   BestFirstStancePlanner planner(sc, &evaluator, options);
   PlannerRunOptions run;
@@ -191,7 +191,7 @@ TEST(BestFirstStancePlanner, SameScenarioSamePlan) {
 // the placements of its finite contact set.
 TEST(DiscreteStancePlanner, BipedFlatPlansAndValidates) {
   const Scenario sc = LoadScenario("biped_flat.pbtxt");
-  const SolverOptions options;
+  const SolverOptions options = SolverOptionsFor(sc.options);
   InProcessEvaluator evaluator(sc.system, options);
   DiscreteStancePlanner planner(sc, &evaluator, options);
   EXPECT_GT(planner.FiniteContactCount(), 1000);

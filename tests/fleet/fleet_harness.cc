@@ -132,7 +132,7 @@ std::vector<pid_t> ProcessesWith(const std::string& needle) {
 }
 
 Plan PlanInProcess(const Scenario& sc) {
-  const SolverOptions options;
+  const SolverOptions options = SolverOptionsFor(sc.options);
   InProcessEvaluator evaluator(sc.system, options);
   BestFirstStancePlanner planner(sc, &evaluator, options);
   PlannerRunOptions run;

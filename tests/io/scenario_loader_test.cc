@@ -173,6 +173,16 @@ TEST(ScenarioLoader, BadPlannerOption) {
                 "planner.epsilon: must be a positive number");
 }
 
+TEST(ScenarioLoader, NegativeStallIterationsRejected) {
+  const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  posture_stall_iterations: -5");
+  ExpectLocated(ErrorOf(text), LineOf(text, "posture_stall_iterations"),
+                "planner.posture_stall_iterations: must be >= 0, got -5");
+  EXPECT_EQ(LoadText(Edit("epsilon: 0.02", "posture_stall_iterations: 12 epsilon: 0.02"))
+                .scenario.options.posture_stall_iterations,
+            12);
+  EXPECT_EQ(LoadText(SmallText()).scenario.options.posture_stall_iterations, 0) << "off unless set";
+}
+
 TEST(ScenarioLoader, GuideStageErrorsNameTheStage) {
   const std::string empty = Edit("goal {", "goal {\n  guide { }");
   EXPECT_NE(ErrorOf(empty).find("goal.guide[0]"), std::string::npos) << ErrorOf(empty);

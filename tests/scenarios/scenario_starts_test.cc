@@ -16,7 +16,7 @@ class ScenarioStart : public ::testing::TestWithParam<const char*> {};
 
 // The type 1 query of the scenario's start stance solves, and its posture passes the validator.
 void ExpectStartSolvesAndValidates(const Scenario& sc) {
-  const SolverOptions options;
+  const SolverOptions options = SolverOptionsFor(sc.options);
   InProcessEvaluator evaluator(sc.system, options);
   PlanStatistics stats;
   PlanStep start;

@@ -33,7 +33,7 @@ Scenario Variant(const std::string& file, const std::vector<Edit>& edits) {
 }
 
 Plan PlanAndValidate(const Scenario& sc, double time_limit_s) {
-  const SolverOptions options;
+  const SolverOptions options = SolverOptionsFor(sc.options);
   InProcessEvaluator evaluator(sc.system, options);
   BestFirstStancePlanner planner(sc, &evaluator, options);
   PlannerRunOptions run;

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   }
   try {
     const mcsp::Scenario sc = mcsp::LoadScenarioFile(argv[1]).scenario;
-    const mcsp::SolverOptions options;
+    const mcsp::SolverOptions options = mcsp::SolverOptionsFor(sc.options);
     mcsp::InProcessEvaluator evaluator(sc.system, options);
     mcsp::Plan plan;
     mcsp::PlanStep start;
