@@ -57,6 +57,7 @@ struct PlannerOptions {
   double discrete_cost_increment = 0.5;  // added to a failed transition's cost
   CostWeights weights;
   int posture_stall_iterations = 0;  // see SolverOptions::stall_iterations; 0: off
+  int posture_max_iterations = 300;  // SolverOptions::max_iterations
 };
 
 // Where a robot's model came from. The viewer draws robots from the URDF itself, so plan JSON

@@ -489,6 +489,10 @@ class Builder {
       throw site.Error("posture_stall_iterations", -1,
                        "must be >= 0, got " + std::to_string(p.posture_stall_iterations()));
     o.posture_stall_iterations = p.posture_stall_iterations();
+    if (p.posture_max_iterations() <= 0)
+      throw site.Error("posture_max_iterations", -1,
+                       "must be > 0, got " + std::to_string(p.posture_max_iterations()));
+    o.posture_max_iterations = p.posture_max_iterations();
     const proto::CostWeights& w = p.weights();
     const Site ws = site.Nested("weights");
     auto non_negative = [&](const char* field, double v) {

@@ -18,6 +18,12 @@ STALL_COMMENT = (
     "# dropping (by 0.1 %); measured faster on this scenario (README).\n")
 
 
+def max_iterations_comment(limit):
+    return ("# posture_max_iterations: %d (default 300): a posture query with no feasible posture\n"
+            "# fails after %d Ipopt iterations; measured faster on this scenario (README).\n"
+            % (limit, limit))
+
+
 def fmt(v):
     return ("%.6f" % v).rstrip("0").rstrip(".") if v != 0 else "0"
 
@@ -146,8 +152,9 @@ robot {
                '      from_start: true\n    }\n')
     # base_orientation keeps the table level (and the carriers upright) in every posture: with
     # no weight on it, the first posture already tips the table by 0.3 rad.
-    out.append("  }\n}\n\n" + STALL_COMMENT + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n  posture_stall_iterations: 30\n"
+    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(120) +
+               "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
+               "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 120\n"
                "  weights { base_orientation: 1.0 }\n}\n")
     return "".join(out)
 
@@ -296,8 +303,9 @@ robot {
     out.append("\n# Goal: the same posture on the last patch.\ngoal {\n  configuration {\n")
     block = humanoid_configuration("hrp2", 4.2, 0.0, 0.0, arm, block="robot")
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
-    out.append("  }\n}\n\n" + STALL_COMMENT + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n  posture_stall_iterations: 30\n}\n")
+    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(150) +
+               "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
+               "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 150\n}\n")
     return "".join(out)
 
 
@@ -415,7 +423,9 @@ robot {
     out.append("\n# Goal: the same posture on the end platform.\ngoal {\n  configuration {\n")
     block = humanoid_configuration("hrp2", 2.4, 0.0, 0.0, arms_up, block="robot", z=0.998702)
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
-    out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 900\n}\n")
+    out.append("  }\n}\n\n" + max_iterations_comment(200) +
+               "planner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 900\n"
+               "  posture_max_iterations: 200\n}\n")
     return "".join(out)
 
 

@@ -55,6 +55,7 @@ struct SolverOptions {
 inline SolverOptions SolverOptionsFor(const PlannerOptions& planner) {
   SolverOptions o;
   o.stall_iterations = planner.posture_stall_iterations;
+  o.max_iterations = planner.posture_max_iterations;
   return o;
 }
 

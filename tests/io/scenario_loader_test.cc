@@ -9,6 +9,7 @@
 #include "core/contact_equations.h"
 #include "core/error.h"
 #include "io/urdf_loader.h"
+#include "solver/solver_options.h"
 
 namespace mcsp {
 namespace {
@@ -181,6 +182,17 @@ TEST(ScenarioLoader, NegativeStallIterationsRejected) {
                 .scenario.options.posture_stall_iterations,
             12);
   EXPECT_EQ(LoadText(SmallText()).scenario.options.posture_stall_iterations, 0) << "off unless set";
+}
+
+TEST(ScenarioLoader, NonPositiveMaxIterationsRejected) {
+  const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  posture_max_iterations: 0");
+  ExpectLocated(ErrorOf(text), LineOf(text, "posture_max_iterations"),
+                "planner.posture_max_iterations: must be > 0, got 0");
+  const Scenario sc =
+      LoadText(Edit("epsilon: 0.02", "posture_max_iterations: 120 epsilon: 0.02")).scenario;
+  EXPECT_EQ(SolverOptionsFor(sc.options).max_iterations, 120);
+  EXPECT_EQ(SolverOptionsFor(LoadText(SmallText()).scenario.options).max_iterations,
+            SolverOptions().max_iterations);
 }
 
 TEST(ScenarioLoader, GuideStageErrorsNameTheStage) {
