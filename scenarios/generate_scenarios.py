@@ -256,9 +256,7 @@ goal {
   }
 }
 
-# posture_stall_iterations: stop a posture solve 30 Ipopt iterations after its cost stops
-# dropping (by 0.1 %); measured faster on this scenario (README).
-planner {
+""" + STALL_COMMENT + """planner {
   epsilon: 0.015
   delta: 0.02
   time_limit_s: 900
