@@ -179,7 +179,7 @@ TEST_F(FleetTest, RogueSamplesAreRejectedAndThePlanIsUnchanged) {
   std::atomic<bool> done{false};
   std::atomic<int> sent{0};
   std::thread rogue_thread([&] {
-    bool sent_requests = false;
+    bool sent_scenario = false;
     while (!done) {
       rogue.Wait(0.02);
       for (auto& r : rogue.TakeRequests()) {
@@ -203,13 +203,16 @@ TEST_F(FleetTest, RogueSamplesAreRejectedAndThePlanIsUnchanged) {
         m.plan_id = "no-such-plan";
         rogue.Write(m);  // unknown plan
         sent += 4;
-        if (!sent_requests) {
-          sent_requests = true;
-          transport::SolveRequestMessage bad = r.value;
-          bad.request_id += 2000000000ULL;
-          bad.worker_id = "solver-1";
-          bad.query.warm_start.pop_back();
-          rogue.Write(bad);  // wrong sizes, to a worker
+        // A malformed request to a worker with every request heard, not only the first: the
+        // request topic is volatile, so one written before discovery has matched our writer
+        // with the worker's reader is lost (a loaded CI machine showed that).
+        transport::SolveRequestMessage bad = r.value;
+        bad.request_id += 2000000000ULL;
+        bad.worker_id = "solver-1";
+        bad.query.warm_start.pop_back();
+        rogue.Write(bad);  // wrong sizes, to a worker
+        if (!sent_scenario) {
+          sent_scenario = true;
           transport::ScenarioMessage broken;
           broken.plan_id = "rogue-plan";
           broken.source = "rogue.pbtxt";
