@@ -47,6 +47,13 @@ struct CostWeights {
   double surface_pull_limit = 0.0;
 };
 
+// How the posture solver's L-BFGS Hessian enters each Newton step's linear system. Extended
+// factors one system with the stored pairs as extra rows; the low-rank update factors the
+// system without them and corrects each solve with one more solve per pair. On the humanoid
+// scenarios the extended system is about twice as fast per solve (sparse-solver calls have a
+// fixed cost that the many small solves of the update pay over and over).
+enum class LbfgsSystem { kExtended, kLowRankUpdate };
+
 struct PlannerOptions {
   double epsilon = 0.03;        // reject a stance closer than this to the tree (DISTANCE units)
   double delta = 0.05;          // goal reached when DISTANCE(sigma_goal, V) < delta
@@ -58,6 +65,7 @@ struct PlannerOptions {
   CostWeights weights;
   int posture_stall_iterations = 0;  // see SolverOptions::stall_iterations; 0: off
   int posture_max_iterations = 300;  // SolverOptions::max_iterations
+  LbfgsSystem posture_lbfgs_system = LbfgsSystem::kExtended;  // SolverOptions::lbfgs_system
 };
 
 // Where a robot's model came from. The viewer draws robots from the URDF itself, so plan JSON

@@ -18,6 +18,10 @@ STALL_COMMENT = (
     "# dropping (by 0.1 %); measured faster on this scenario (README).\n")
 
 
+def low_rank_comment(why):
+    return ("# posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE (default LBFGS_EXTENDED): %s\n" % why)
+
+
 def max_iterations_comment(limit):
     return ("# posture_max_iterations: %d (default 300): a posture query with no feasible posture\n"
             "# fails after %d Ipopt iterations; measured faster on this scenario (README).\n"
@@ -152,9 +156,12 @@ robot {
                '      from_start: true\n    }\n')
     # base_orientation keeps the table level (and the carriers upright) in every posture: with
     # no weight on it, the first posture already tips the table by 0.3 rad.
-    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(120) +
+    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(120) + low_rank_comment(
+                   "with the extended\n# system the start posture took 152 iterations, and the "
+                   "solves were no faster (README).") +
                "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
                "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 120\n"
+               "  posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE\n"
                "  weights { base_orientation: 1.0 }\n}\n")
     return "".join(out)
 
@@ -256,11 +263,14 @@ goal {
   }
 }
 
-""" + STALL_COMMENT + """planner {
+""" + STALL_COMMENT + low_rank_comment(
+    "the extended system\n# solved 1.5x faster but led to a search of 36 steps and a tree of 704, "
+    "not 15 and 284\n# (README).") + """planner {
   epsilon: 0.015
   delta: 0.02
   time_limit_s: 900
   posture_stall_iterations: 30
+  posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE
   weights { joint: 0.01 base_orientation: 1.0 surface_position: 1.0 }
 }
 """)

@@ -49,6 +49,7 @@ struct SolverOptions {
   // little, and so does the search that follows from them.
   int stall_iterations = 0;
   double stall_improvement = 1e-3;
+  LbfgsSystem lbfgs_system = LbfgsSystem::kExtended;  // see core/scenario.h
 };
 
 // The solver options a scenario's plan runs with: the defaults and what its planner options set.
@@ -56,6 +57,7 @@ inline SolverOptions SolverOptionsFor(const PlannerOptions& planner) {
   SolverOptions o;
   o.stall_iterations = planner.posture_stall_iterations;
   o.max_iterations = planner.posture_max_iterations;
+  o.lbfgs_system = planner.posture_lbfgs_system;
   return o;
 }
 

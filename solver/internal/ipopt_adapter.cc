@@ -185,6 +185,9 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   // First derivatives are analytic; second derivatives are approximated (L-BFGS).
   app.Options()->SetStringValue("hessian_approximation", "limited-memory");
   app.Options()->SetIntegerValue("limited_memory_max_history", 10);
+  app.Options()->SetStringValue(
+      "limited_memory_aug_solver",
+      options.lbfgs_system == LbfgsSystem::kExtended ? "extended" : "sherman-morrison");
   app.Options()->SetStringValue("linear_solver", "mumps");
   app.Options()->SetStringValue("mu_strategy", "adaptive");
   app.Options()->SetNumericValue("tol", options.tolerance);

@@ -195,6 +195,17 @@ TEST(ScenarioLoader, NonPositiveMaxIterationsRejected) {
             SolverOptions().max_iterations);
 }
 
+TEST(ScenarioLoader, LbfgsSystemIsReadAndAnUnknownOneNamesItsLine) {
+  EXPECT_EQ(SolverOptionsFor(LoadText(SmallText()).scenario.options).lbfgs_system,
+            LbfgsSystem::kExtended);
+  const Scenario sc =
+      LoadText(Edit("epsilon: 0.02", "posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE epsilon: 0.02"))
+          .scenario;
+  EXPECT_EQ(SolverOptionsFor(sc.options).lbfgs_system, LbfgsSystem::kLowRankUpdate);
+  const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  posture_lbfgs_system: DENSE");
+  ExpectLocated(ErrorOf(text), LineOf(text, "posture_lbfgs_system"), "DENSE");
+}
+
 TEST(ScenarioLoader, GuideStageErrorsNameTheStage) {
   const std::string empty = Edit("goal {", "goal {\n  guide { }");
   EXPECT_NE(ErrorOf(empty).find("goal.guide[0]"), std::string::npos) << ErrorOf(empty);

@@ -190,6 +190,37 @@ TEST(HumanoidStep, AStalledCostEndsTheRunAtItsBestFeasiblePoint) {
               r.iterations, r.cost, full.iterations, full.cost);
 }
 
+// The two ways of putting the L-BFGS Hessian into Ipopt's linear system take the same steps up
+// to rounding: the same posture, to the solver's tolerances.
+TEST(HumanoidStep, BothLbfgsSystemsReachTheSamePosture) {
+  const Scenario sc = LoadData("biped_step.pbtxt");
+  SolverOptions extended;
+  extended.lbfgs_system = LbfgsSystem::kExtended;
+  InverseStanceSolver a(sc.system, extended);
+  const InverseStanceResult ra = a.Solve(StepQuery(sc, &a));
+  SolverOptions low_rank;
+  low_rank.lbfgs_system = LbfgsSystem::kLowRankUpdate;
+  InverseStanceSolver b(sc.system, low_rank);
+  const InverseStanceResult rb = b.Solve(StepQuery(sc, &b));
+  ASSERT_TRUE(ra.solved()) << ToString(ra.status);
+  ASSERT_TRUE(rb.solved()) << ToString(rb.status);
+  EXPECT_NEAR(ra.cost, rb.cost, 0.01 * rb.cost);
+  ASSERT_EQ(ra.q.size(), rb.q.size());
+  double largest = 0.0;
+  bool identical = true;
+  for (size_t r = 0; r < ra.q.size(); ++r) {
+    ASSERT_EQ(ra.q[r].size(), rb.q[r].size());
+    if (ra.q[r].size() == 0) continue;  // an environment
+    largest = std::max(largest, (ra.q[r] - rb.q[r]).cwiseAbs().maxCoeff());
+    identical = identical && ra.q[r] == rb.q[r];
+  }
+  EXPECT_LT(largest, 1e-2) << "rad or m";
+  // Bit-identical postures would mean the option never reached Ipopt.
+  EXPECT_FALSE(identical);
+  std::printf("extended: %d iterations, cost %.6g; low-rank update: %d, %.6g; largest |dq| %.2g\n",
+              ra.iterations, ra.cost, rb.iterations, rb.cost, largest);
+}
+
 TEST(HumanoidStep, StepOutOfReachIsNotSolved) {
   // The same step surface moved 3 m ahead.
   const Scenario sc =
