@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "solver/internal/heap_reuse.h"
 
 namespace mcsp::internal {
 namespace {
@@ -174,6 +175,7 @@ struct IpoptRunner::Impl {
 };
 
 IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<Impl>()) {
+  KeepFreedHeapForReuse();
   impl_->options = options;
   impl_->app = IpoptApplicationFactory();
   Ipopt::IpoptApplication& app = *impl_->app;
