@@ -47,12 +47,13 @@ struct CostWeights {
   double surface_pull_limit = 0.0;
 };
 
-// How the posture solver's L-BFGS Hessian enters each Newton step's linear system. Extended
-// factors one system with the stored pairs as extra rows; the low-rank update factors the
-// system without them and corrects each solve with one more solve per pair. On the humanoid
-// scenarios the extended system is about twice as fast per solve (sparse-solver calls have a
-// fixed cost that the many small solves of the update pay over and over).
-enum class LbfgsSystem { kExtended, kLowRankUpdate };
+// How the posture solver's L-BFGS Hessian enters each Newton step's linear system. The low-rank
+// update factors the system without the stored pairs and corrects each solve with one more
+// solve per pair; extended factors one system with the pairs as extra rows. On a humanoid alone
+// the extended system is about twice as fast per solve (a sparse-solver call has a fixed cost,
+// paid again by each small solve of the update); elsewhere it was not faster, and the postures
+// it rounds to differently led some searches astray, so it is the scenario's choice.
+enum class LbfgsSystem { kLowRankUpdate, kExtended };
 
 struct PlannerOptions {
   double epsilon = 0.03;        // reject a stance closer than this to the tree (DISTANCE units)
@@ -65,7 +66,7 @@ struct PlannerOptions {
   CostWeights weights;
   int posture_stall_iterations = 0;  // see SolverOptions::stall_iterations; 0: off
   int posture_max_iterations = 300;  // SolverOptions::max_iterations
-  LbfgsSystem posture_lbfgs_system = LbfgsSystem::kExtended;  // SolverOptions::lbfgs_system
+  LbfgsSystem posture_lbfgs_system = LbfgsSystem::kLowRankUpdate;  // SolverOptions::lbfgs_system
 };
 
 // Where a robot's model came from. The viewer draws robots from the URDF itself, so plan JSON

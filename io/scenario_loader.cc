@@ -493,9 +493,9 @@ class Builder {
       throw site.Error("posture_max_iterations", -1,
                        "must be > 0, got " + std::to_string(p.posture_max_iterations()));
     o.posture_max_iterations = p.posture_max_iterations();
-    o.posture_lbfgs_system = p.posture_lbfgs_system() == proto::LBFGS_LOW_RANK_UPDATE
-                                 ? LbfgsSystem::kLowRankUpdate
-                                 : LbfgsSystem::kExtended;
+    o.posture_lbfgs_system = p.posture_lbfgs_system() == proto::LBFGS_EXTENDED
+                                 ? LbfgsSystem::kExtended
+                                 : LbfgsSystem::kLowRankUpdate;
     const proto::CostWeights& w = p.weights();
     const Site ws = site.Nested("weights");
     auto non_negative = [&](const char* field, double v) {

@@ -18,8 +18,9 @@ STALL_COMMENT = (
     "# dropping (by 0.1 %); measured faster on this scenario (README).\n")
 
 
-def low_rank_comment(why):
-    return ("# posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE (default LBFGS_EXTENDED): %s\n" % why)
+def extended_comment(measured):
+    return ("# posture_lbfgs_system: LBFGS_EXTENDED (default LBFGS_LOW_RANK_UPDATE): the L-BFGS pairs\n"
+            "# in the linear system Ipopt factors; %s (README).\n" % measured)
 
 
 def max_iterations_comment(limit):
@@ -156,12 +157,9 @@ robot {
                '      from_start: true\n    }\n')
     # base_orientation keeps the table level (and the carriers upright) in every posture: with
     # no weight on it, the first posture already tips the table by 0.3 rad.
-    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(120) + low_rank_comment(
-                   "with the extended\n# system the start posture took 152 iterations, and the "
-                   "solves were no faster (README).") +
+    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(120) +
                "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
                "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 120\n"
-               "  posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE\n"
                "  weights { base_orientation: 1.0 }\n}\n")
     return "".join(out)
 
@@ -263,14 +261,11 @@ goal {
   }
 }
 
-""" + STALL_COMMENT + low_rank_comment(
-    "the extended system\n# solved 1.5x faster but led to a search of 36 steps and a tree of 704, "
-    "not 15 and 284\n# (README).") + """planner {
+""" + STALL_COMMENT + """planner {
   epsilon: 0.015
   delta: 0.02
   time_limit_s: 900
   posture_stall_iterations: 30
-  posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE
   weights { joint: 0.01 base_orientation: 1.0 surface_position: 1.0 }
 }
 """)
@@ -312,8 +307,10 @@ robot {
     block = humanoid_configuration("hrp2", 4.2, 0.0, 0.0, arm, block="robot")
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
     out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(150) +
+               extended_comment("the same plan, solved twice as fast") +
                "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 150\n}\n")
+               "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 150\n"
+               "  posture_lbfgs_system: LBFGS_EXTENDED\n}\n")
     return "".join(out)
 
 
@@ -432,8 +429,10 @@ robot {
     block = humanoid_configuration("hrp2", 2.4, 0.0, 0.0, arms_up, block="robot", z=0.998702)
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
     out.append("  }\n}\n\n" + max_iterations_comment(200) +
+               extended_comment("solves 1.8x as fast,\n# and a plan of 18 steps "
+                                "(tree 68) for 16 (tree 55)") +
                "planner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 900\n"
-               "  posture_max_iterations: 200\n}\n")
+               "  posture_max_iterations: 200\n  posture_lbfgs_system: LBFGS_EXTENDED\n}\n")
     return "".join(out)
 
 

@@ -49,7 +49,7 @@ struct SolverOptions {
   // little, and so does the search that follows from them.
   int stall_iterations = 0;
   double stall_improvement = 1e-3;
-  LbfgsSystem lbfgs_system = LbfgsSystem::kExtended;  // see core/scenario.h
+  LbfgsSystem lbfgs_system = LbfgsSystem::kLowRankUpdate;  // see core/scenario.h
 };
 
 // The solver options a scenario's plan runs with: the defaults and what its planner options set.

@@ -197,11 +197,11 @@ TEST(ScenarioLoader, NonPositiveMaxIterationsRejected) {
 
 TEST(ScenarioLoader, LbfgsSystemIsReadAndAnUnknownOneNamesItsLine) {
   EXPECT_EQ(SolverOptionsFor(LoadText(SmallText()).scenario.options).lbfgs_system,
-            LbfgsSystem::kExtended);
+            LbfgsSystem::kLowRankUpdate);
   const Scenario sc =
-      LoadText(Edit("epsilon: 0.02", "posture_lbfgs_system: LBFGS_LOW_RANK_UPDATE epsilon: 0.02"))
+      LoadText(Edit("epsilon: 0.02", "posture_lbfgs_system: LBFGS_EXTENDED epsilon: 0.02"))
           .scenario;
-  EXPECT_EQ(SolverOptionsFor(sc.options).lbfgs_system, LbfgsSystem::kLowRankUpdate);
+  EXPECT_EQ(SolverOptionsFor(sc.options).lbfgs_system, LbfgsSystem::kExtended);
   const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  posture_lbfgs_system: DENSE");
   ExpectLocated(ErrorOf(text), LineOf(text, "posture_lbfgs_system"), "DENSE");
 }
