@@ -49,10 +49,11 @@ struct CostWeights {
 
 // How the posture solver's L-BFGS Hessian enters each Newton step's linear system. The low-rank
 // update factors the system without the stored pairs and corrects each solve with one more
-// solve per pair; extended factors one system with the pairs as extra rows. On a humanoid alone
-// the extended system is about twice as fast per solve (a sparse-solver call has a fixed cost,
-// paid again by each small solve of the update); elsewhere it was not faster, and the postures
-// it rounds to differently led some searches astray, so it is the scenario's choice.
+// solve per pair; extended factors one system with the pairs as extra rows. A sparse-solver call
+// has a fixed cost, paid again by each small solve of the update: the extended system solved
+// the humanoid scenarios' queries about twice as fast, the ball's 1.5x, the table's no faster;
+// and the postures it rounds to differently led the ball's and the box's searches astray. So it
+// is the scenario's choice.
 enum class LbfgsSystem { kLowRankUpdate, kExtended };
 
 struct PlannerOptions {

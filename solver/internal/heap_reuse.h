@@ -6,9 +6,10 @@ namespace mcsp::internal {
 // MUMPS allocates its work arrays at every factorization and solve and frees them on return.
 // glibc by default gives the top of the heap back to the kernel whenever more than 128 KiB of
 // it is free, so every Ipopt iteration paid for shrinking and regrowing the heap and for the
-// kernel zeroing the pages again: 30 % of a humanoid posture solve (mcsp-bench-solver, the same
-// iterations either way). This keeps up to 256 MiB of freed heap for reuse instead. It applies
-// to the whole process, once, and is harmless to the rest of it; a no-op off glibc.
+// kernel zeroing the pages again. Keeping up to 256 MiB of freed heap for reuse instead took a
+// humanoid posture solve from about 130 page faults to 20 and made it about a sixth faster, in
+// the same iterations (README, "The inverse stance solver"). It applies to the whole process,
+// once, and is harmless to the rest of it; a no-op off glibc.
 void KeepFreedHeapForReuse();
 
 }  // namespace mcsp::internal
