@@ -13,9 +13,9 @@ PI = "3.141592653589793"
 HALF_SITTING_LEGS = [("JOINT2", -0.453786), ("JOINT3", 0.872665), ("JOINT4", -0.418879)]
 
 
-STALL_COMMENT = (
-    "# posture_stall_iterations: stop a posture solve 30 Ipopt iterations after its cost stops\n"
-    "# dropping (by 0.1 %); measured faster on this scenario (README).\n")
+def stall_comment(iterations):
+    return ("# posture_stall_iterations: stop a posture solve %d Ipopt iterations after its cost stops\n"
+            "# dropping (by 0.1 %%); measured faster on this scenario (README).\n" % iterations)
 
 
 def extended_comment(measured):
@@ -157,9 +157,9 @@ robot {
                '      from_start: true\n    }\n')
     # base_orientation keeps the table level (and the carriers upright) in every posture: with
     # no weight on it, the first posture already tips the table by 0.3 rad.
-    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(120) +
+    out.append("  }\n}\n\n" + stall_comment(20) + max_iterations_comment(120) +
                "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 120\n"
+               "  time_limit_s: 600\n  posture_stall_iterations: 20\n  posture_max_iterations: 120\n"
                "  weights { base_orientation: 1.0 }\n}\n")
     return "".join(out)
 
@@ -261,7 +261,7 @@ goal {
   }
 }
 
-""" + STALL_COMMENT + """planner {
+""" + stall_comment(30) + """planner {
   epsilon: 0.015
   delta: 0.02
   time_limit_s: 900
@@ -306,7 +306,7 @@ robot {
     out.append("\n# Goal: the same posture on the last patch.\ngoal {\n  configuration {\n")
     block = humanoid_configuration("hrp2", 4.2, 0.0, 0.0, arm, block="robot")
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
-    out.append("  }\n}\n\n" + STALL_COMMENT + max_iterations_comment(150) +
+    out.append("  }\n}\n\n" + stall_comment(30) + max_iterations_comment(150) +
                extended_comment("the same plan, solved twice as fast") +
                "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
                "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 150\n"
