@@ -13,20 +13,26 @@ PI = "3.141592653589793"
 HALF_SITTING_LEGS = [("JOINT2", -0.453786), ("JOINT3", 0.872665), ("JOINT4", -0.418879)]
 
 
-def stall_comment(iterations):
-    return ("# posture_stall_iterations: stop a posture solve %d Ipopt iterations after its cost stops\n"
-            "# dropping (by 0.1 %%); measured faster on this scenario (README).\n" % iterations)
-
-
-def extended_comment(measured):
-    return ("# posture_lbfgs_system: LBFGS_EXTENDED (default LBFGS_LOW_RANK_UPDATE): the L-BFGS pairs\n"
-            "# in the linear system Ipopt factors; %s (README).\n" % measured)
-
-
-def max_iterations_comment(limit):
-    return ("# posture_max_iterations: %d (default 300): a posture query with no feasible posture\n"
-            "# fails after %d Ipopt iterations; measured faster on this scenario (README).\n"
-            % (limit, limit))
+def posture_options(stall=None, max_iterations=None, extended=None):
+    """The posture-solve options a scenario sets: (comment lines before its planner block, option
+    lines inside it). extended: what was measured with LBFGS_EXTENDED, or None to keep the
+    default."""
+    comments, lines = "", ""
+    if stall is not None:
+        comments += ("# posture_stall_iterations: stop a posture solve %d Ipopt iterations after its "
+                     "cost stops\n# dropping (by 0.1 %%); measured faster on this scenario (README).\n"
+                     % stall)
+        lines += "  posture_stall_iterations: %d\n" % stall
+    if max_iterations is not None:
+        comments += ("# posture_max_iterations: %d (default 300): a posture query with no feasible "
+                     "posture\n# fails after %d Ipopt iterations; measured faster on this scenario "
+                     "(README).\n" % (max_iterations, max_iterations))
+        lines += "  posture_max_iterations: %d\n" % max_iterations
+    if extended is not None:
+        comments += ("# posture_lbfgs_system: LBFGS_EXTENDED (default LBFGS_LOW_RANK_UPDATE): the "
+                     "L-BFGS pairs\n# in the linear system Ipopt factors; %s (README).\n" % extended)
+        lines += "  posture_lbfgs_system: LBFGS_EXTENDED\n"
+    return comments, lines
 
 
 def fmt(v):
@@ -157,10 +163,9 @@ robot {
                '      from_start: true\n    }\n')
     # base_orientation keeps the table level (and the carriers upright) in every posture: with
     # no weight on it, the first posture already tips the table by 0.3 rad.
-    out.append("  }\n}\n\n" + stall_comment(20) + max_iterations_comment(120) +
-               "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n  posture_stall_iterations: 20\n  posture_max_iterations: 120\n"
-               "  weights { base_orientation: 1.0 }\n}\n")
+    comments, lines = posture_options(stall=20, max_iterations=120)
+    out.append("  }\n}\n\n" + comments + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
+               "  time_limit_s: 600\n" + lines + "  weights { base_orientation: 1.0 }\n}\n")
     return "".join(out)
 
 
@@ -243,6 +248,7 @@ robot {
         out.append('start_configuration {\n  robot: "%s"\n%s}\n'
                    % (name, "".join('  joint { name: "%s" value: %s }\n' % (j, fmt(v))
                                     for j, v in zip(joints, values))))
+    comments, posture_lines = posture_options(stall=30)
     out.append("""
 # Goal: the ball turned upside down (half a turn about x) within 0.3 rad, its centre within
 # 3 cm of where the start holds it. A frames goal: which patch each finger ends on is left to
@@ -261,12 +267,11 @@ goal {
   }
 }
 
-""" + stall_comment(30) + """planner {
+""" + comments + """planner {
   epsilon: 0.015
   delta: 0.02
   time_limit_s: 900
-  posture_stall_iterations: 30
-  weights { joint: 0.01 base_orientation: 1.0 surface_position: 1.0 }
+""" + posture_lines + """  weights { joint: 0.01 base_orientation: 1.0 surface_position: 1.0 }
 }
 """)
     return "".join(out)
@@ -306,11 +311,10 @@ robot {
     out.append("\n# Goal: the same posture on the last patch.\ngoal {\n  configuration {\n")
     block = humanoid_configuration("hrp2", 4.2, 0.0, 0.0, arm, block="robot")
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
-    out.append("  }\n}\n\n" + stall_comment(30) + max_iterations_comment(150) +
-               extended_comment("the same plan, solved twice as fast") +
-               "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n  posture_stall_iterations: 30\n  posture_max_iterations: 150\n"
-               "  posture_lbfgs_system: LBFGS_EXTENDED\n}\n")
+    comments, lines = posture_options(stall=30, max_iterations=150,
+                                      extended="the same plan, solved twice as fast")
+    out.append("  }\n}\n\n" + comments + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
+               "  time_limit_s: 600\n" + lines + "}\n")
     return "".join(out)
 
 
@@ -428,11 +432,11 @@ robot {
     out.append("\n# Goal: the same posture on the end platform.\ngoal {\n  configuration {\n")
     block = humanoid_configuration("hrp2", 2.4, 0.0, 0.0, arms_up, block="robot", z=0.998702)
     out.append("".join("    " + l + "\n" for l in block.splitlines()))
-    out.append("  }\n}\n\n" + max_iterations_comment(200) +
-               extended_comment("solves 1.8x as fast,\n# and a plan of 18 steps "
-                                "(tree 68) for 16 (tree 55)") +
-               "planner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 900\n"
-               "  posture_max_iterations: 200\n  posture_lbfgs_system: LBFGS_EXTENDED\n}\n")
+    comments, lines = posture_options(
+        max_iterations=200,
+        extended="solves 1.8x as fast,\n# and a plan of 18 steps (tree 68) for 16 (tree 55)")
+    out.append("  }\n}\n\n" + comments + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
+               "  time_limit_s: 900\n" + lines + "}\n")
     return "".join(out)
 
 
