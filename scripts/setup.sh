@@ -14,8 +14,9 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools libddsc0debian
   # math, optimisation, models, collision, files
   libeigen3-dev coinor-libipopt-dev liburdfdom-dev liburdfdom-tools libfcl-dev
-  # an optimised BLAS for MUMPS' dense fronts (it replaces the reference libblas.so.3)
-  libopenblas0-serial
+  # Ipopt's pkg-config link line asks for -llapack -lblas: their development files (liblapack.so,
+  # libblas.so); at run time an optimised BLAS for MUMPS' dense fronts takes libblas.so.3
+  liblapack-dev libblas-dev libopenblas0-serial
   libprotobuf-dev protobuf-compiler
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
@@ -58,8 +59,8 @@ if [ "${#viewer_missing[@]}" -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${viewer_missing[@]}"
 fi
 node_major=$(node -p 'process.versions.node.split(".")[0]')
-if [ "$node_major" -lt 20 ]; then
-  echo "mcsp setup: warning: node $(node --version) is older than 20, which playwright-core needs" >&2
+if [ "$node_major" -lt 18 ]; then
+  echo "mcsp setup: warning: node $(node --version) is older than 18, which playwright-core needs" >&2
 fi
 viewer_dir="$(cd "$(dirname "$0")/.." && pwd)/viewer"
 # npm ci installs exactly package-lock.json; skipped when node_modules already matches it (npm

@@ -35,6 +35,12 @@ if [ "$(id -u)" -ne 0 ] || ! ip netns add "$nsa" 2>/dev/null; then
   echo "SKIP: cannot create network namespaces here (needs root and CAP_NET_ADMIN)"
   exit 77
 fi
+# Made but not enterable: in a chroot whose / is no mount point, ip netns exec cannot remount
+# /sys inside the namespace ("mount --make-rslave / failed").
+if ! why=$(ip netns exec "$nsa" true 2>&1); then
+  echo "SKIP: cannot enter a network namespace here: $why"
+  exit 77
+fi
 ip netns add "$nsb" || fail "second namespace"
 ip link add "$va" type veth peer name "$vb" || fail "veth pair"
 ip link set "$va" netns "$nsa" && ip link set "$vb" netns "$nsb" || fail "veth into namespaces"
