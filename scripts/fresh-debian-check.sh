@@ -99,6 +99,7 @@ if command -v npm >/dev/null 2>&1; then
   done
   cafile="$(npm config get cafile 2>/dev/null || true)"
   if [ -n "$cafile" ] && [ "$cafile" != null ] && [ "$cafile" != undefined ] && [ -f "$cafile" ]; then
+    mkdir -p "$target/etc/ssl"
     cp "$cafile" "$target/etc/ssl/host-npm-ca.crt"
     echo "cafile=/etc/ssl/host-npm-ca.crt" >>"$npmrc"
   fi
