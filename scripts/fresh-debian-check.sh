@@ -118,10 +118,12 @@ bind() {
   mount "$@" || fail "mount $*"
   mounted+=("${*: -1}")
 }
+# The host's /dev is not bound in: debootstrap made the device nodes a build needs, and an
+# `rm -rf` of the root can then never reach the host's devices.
 bind -t proc proc "$target/proc"
 bind -t sysfs sysfs "$target/sys"
-bind --rbind /dev "$target/dev"
-mount --make-rslave "$target/dev"
+bind -t devpts -o newinstance,ptmxmode=0666 devpts "$target/dev/pts"
+bind -t tmpfs tmpfs "$target/dev/shm"
 bind -t tmpfs tmpfs "$target/run"
 
 in_root() {
