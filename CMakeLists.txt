@@ -22,6 +22,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(fcl 0.7 REQUIRED)
 find_package(CycloneDDS 0.10 REQUIRED)
+find_package(assimp 5 REQUIRED)  # collision meshes (STL, COLLADA, OBJ)
+find_package(Qhull REQUIRED)     # their convex hulls (Qhull::qhull_r, the reentrant C library)
 
 set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
 

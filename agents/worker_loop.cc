@@ -91,13 +91,27 @@ class Worker {
       for (const auto& u : r.value.urdfs) urdfs[u.path] = u.text;
       try {
         auto ctx = std::make_unique<PlanContext>();
+        ScenarioReaders readers;
+        readers.read_urdf = [&](const std::string& path) {
+          auto it = urdfs.find(path);
+          if (it == urdfs.end())
+            throw InputError(r.value.source + ": URDF '" + path + "' is not in the message");
+          return it->second;
+        };
+        // The coordinator's hulls, as sent: no mesh file is read here.
+        std::vector<MeshHullRecord> hulls;
+        for (const auto& h : r.value.mesh_hulls) {
+          MeshHullRecord record;
+          record.urdf = h.urdf;
+          record.filename = h.filename;
+          record.scale = h.scale;
+          record.hull = std::make_shared<const ConvexHull>(h.hull);
+          hulls.push_back(std::move(record));
+        }
+        const MeshHullReader recorded = RecordedMeshHulls(std::move(hulls));
+        readers.mesh_hulls = [&](const std::string&, const MeshHullOptions&) { return recorded; };
         ctx->loaded = std::make_unique<LoadedScenario>(
-            LoadScenarioText(r.value.text, r.value.source, [&](const std::string& path) {
-              auto it = urdfs.find(path);
-              if (it == urdfs.end())
-                throw InputError(r.value.source + ": URDF '" + path + "' is not in the message");
-              return it->second;
-            }));
+            LoadScenarioText(r.value.text, r.value.source, readers));
         const RobotSystem& system = ctx->loaded->scenario.system;
         if (options_.role == transport::WorkerRole::kAgent && !options_.robot.empty()) {
           bool found = false;

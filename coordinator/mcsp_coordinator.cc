@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
     scenario_msg.source = args.scenario;
     scenario_msg.text = sources.text;
     for (const auto& [path, text] : sources.urdfs) scenario_msg.urdfs.push_back({path, text});
+    for (const mcsp::MeshHullRecord& h : sources.mesh_hulls)
+      scenario_msg.mesh_hulls.push_back({h.urdf, h.filename, h.scale, *h.hull});
     participant.Write(scenario_msg);
 
     mcsp::DdsEvaluatorOptions eo;

@@ -7,6 +7,7 @@ add_library(mcsp_core STATIC
   contact_component.cc
   contact_equations.cc
   contact_patch.cc
+  convex_hull.cc
   curved_surface.cc
   kinematics.cc
   plan.cc

@@ -1,17 +1,24 @@
-// Collision primitives attached to bodies. Meshes are not supported yet; loaders skip them and
-// say so.
+// Collision shapes attached to bodies: the URDF primitives, and convex hulls of mesh files.
 #pragma once
 
+#include <memory>
+#include <string>
+
+#include "core/convex_hull.h"
 #include "core/spatial.h"
 
 namespace mcsp {
 
 struct CollisionGeometry {
-  enum class Shape { kBox, kCylinder, kSphere };
+  enum class Shape { kBox, kCylinder, kSphere, kConvex };
   Shape shape = Shape::kBox;
   // Box: full side lengths; cylinder: (radius, length along local z, unused); sphere: (radius).
   Vector3 size = Vector3::Zero();
   Isometry3 X_BG = Isometry3::Identity();  // geometry frame G in body frame B
+  // kConvex: the hull in G (the mesh's own frame, scale applied), shared by copies of a model.
+  std::shared_ptr<const ConvexHull> hull;
+  // kConvex: the mesh file it was made from, as the URDF names it (for messages).
+  std::string mesh;
 };
 
 }  // namespace mcsp

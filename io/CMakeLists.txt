@@ -1,11 +1,17 @@
-# mcsp::io — URDF -> RobotModel (urdfdom) and scenario / plan files (protobuf text format).
+# mcsp::io — URDF -> RobotModel (urdfdom), collision meshes -> convex hulls (assimp, qhull), and
+# scenario / plan files (protobuf text format).
 add_library(mcsp_io STATIC
+  convex_hull_builder.cc
+  mesh_file.cc
+  mesh_hulls.cc
+  package_path.cc
   plan_io.cc
   scenario_loader.cc
   urdf_loader.cc
 )
 add_library(mcsp::io ALIAS mcsp_io)
-target_link_libraries(mcsp_io PUBLIC mcsp::core PRIVATE mcsp::proto urdfdom::urdfdom_model)
+target_link_libraries(mcsp_io PUBLIC mcsp::core
+  PRIVATE mcsp::proto urdfdom::urdfdom_model assimp::assimp Qhull::qhull_r)
 target_compile_options(mcsp_io PRIVATE ${MCSP_WARNINGS})
 
 add_executable(mcsp-check mcsp_check.cc)

@@ -31,7 +31,45 @@ const char* GoalKindName(mcsp::Goal::Kind k) {
   return "?";
 }
 
-void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
+// Per robot, what collision checks will see: shapes by kind, bodies with none, and for every
+// mesh how its hull was made and how far the hull may lie inside the mesh.
+void PrintCollisionShapes(const mcsp::RobotSystem& sys, const mcsp::ScenarioSources& sources) {
+  using Shape = mcsp::CollisionGeometry::Shape;
+  std::printf("collision shapes:\n");
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    const mcsp::RobotModel& m = sys.robot(r);
+    int counts[4] = {0, 0, 0, 0};
+    size_t hull_vertices = 0;
+    std::string bare;
+    int num_bare = 0;
+    for (const mcsp::Body& b : m.bodies()) {
+      for (const mcsp::CollisionGeometry& g : b.geometries) {
+        ++counts[static_cast<int>(g.shape)];
+        if (g.shape == Shape::kConvex) hull_vertices += g.hull->vertices.size();
+      }
+      if (b.geometries.empty()) {
+        bare += (num_bare++ == 0 ? "" : ", ") + b.name;
+      }
+    }
+    std::printf("  %-14s %d boxes, %d cylinders, %d spheres, %d mesh hulls (%zu vertices)",
+                m.name().c_str(), counts[0], counts[1], counts[2], counts[3], hull_vertices);
+    if (num_bare > 0) std::printf("; %d bodies without geometry: %s", num_bare, bare.c_str());
+    std::printf("\n");
+  }
+  for (const mcsp::MeshHullRecord& h : sources.mesh_hulls) {
+    std::printf("  mesh %s (%s): %d triangles, hull %d vertices", h.filename.c_str(),
+                h.path.c_str(), h.mesh_triangles, h.full_hull_vertices);
+    if (static_cast<int>(h.hull->vertices.size()) < h.full_hull_vertices) {
+      std::printf(", kept %zu, lies up to %.1f mm inside", h.hull->vertices.size(),
+                  1e3 * h.max_deviation);
+    }
+    if (h.flat) std::printf(", flat: given a thickness");
+    std::printf("\n");
+  }
+}
+
+void PrintSummary(const mcsp::LoadedScenario& loaded, const mcsp::ScenarioSources& sources,
+                  bool list_pairs) {
   const mcsp::Scenario& sc = loaded.scenario;
   const mcsp::RobotSystem& sys = sc.system;
   std::printf("scenario %s (%s)\n", sc.name.c_str(), sc.source_file.c_str());
@@ -42,6 +80,7 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, bool list_pairs) {
                 m.name().c_str(), std::string(mcsp::ToString(m.kind())).c_str(), m.nv(), m.nq(),
                 m.num_bodies(), m.num_joint_dofs(), m.total_mass());
   }
+  PrintCollisionShapes(sys, sources);
   std::printf("surfaces: %d\n", sys.num_surfaces());
   for (int s = 0; s < sys.num_surfaces(); ++s) {
     const mcsp::Surface& surf = sys.surface(s);
@@ -132,7 +171,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    PrintSummary(mcsp::LoadScenarioFile(path), list_pairs);
+    mcsp::ScenarioSources sources;
+    const mcsp::LoadedScenario loaded = mcsp::LoadScenarioFile(path, &sources);
+    PrintSummary(loaded, sources, list_pairs);
   } catch (const mcsp::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

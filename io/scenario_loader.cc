@@ -133,8 +133,8 @@ RobotKind ToKind(proto::RobotKind k) {
 
 class Builder {
  public:
-  Builder(const proto::Scenario& msg, const Site& root, const UrdfReader& read_urdf)
-      : msg_(msg), root_(root), read_urdf_(read_urdf) {}
+  Builder(const proto::Scenario& msg, const Site& root, const ScenarioReaders& readers)
+      : msg_(msg), root_(root), readers_(readers) {}
 
   LoadedScenario Build(const std::string& source) {
     LoadedScenario out;
@@ -165,8 +165,31 @@ class Builder {
   }
 
  private:
+  MeshHullOptions MeshOptions() const {
+    MeshHullOptions o;
+    const proto::Meshes& m = msg_.meshes();
+    const Site site = root_.Nested("meshes");
+    for (int i = 0; i < m.package_path_size(); ++i) {
+      if (m.package_path(i).empty()) throw site.Error("package_path", i, "empty folder");
+      o.search.roots.push_back(m.package_path(i));
+    }
+    for (int i = 0; i < m.package_size(); ++i) {
+      const Site p = site.Nested("package", i);
+      if (m.package(i).name().empty()) throw p.Error("name", -1, "a package needs a name");
+      if (m.package(i).path().empty()) throw p.Error("path", -1, "a package needs a folder");
+      o.search.packages.emplace_back(m.package(i).name(), m.package(i).path());
+    }
+    if (m.max_hull_vertices() < 4 || m.max_hull_vertices() > kMaxHullVertices) {
+      throw site.Error("max_hull_vertices", -1,
+                       "must lie in [4, " + std::to_string(kMaxHullVertices) + "]");
+    }
+    o.hull.max_vertices = m.max_hull_vertices();
+    return o;
+  }
+
   // Environment robots are numbered first (Definition 1 with several environment pieces).
   void BuildRobots() {
+    const MeshHullOptions mesh_options = MeshOptions();
     std::set<std::string> names;
     for (bool env_pass : {true, false}) {
       for (int i = 0; i < msg_.robot_size(); ++i) {
@@ -185,8 +208,11 @@ class Builder {
         UrdfBodies parsed;
         std::string urdf_text;
         try {
-          urdf_text = read_urdf_(r.urdf());
-          parsed = ParseUrdf(urdf_text, r.urdf());
+          urdf_text = readers_.read_urdf(r.urdf());
+          UrdfOptions urdf_options;
+          if (readers_.mesh_hulls)
+            urdf_options.read_mesh = readers_.mesh_hulls(r.urdf(), mesh_options);
+          parsed = ParseUrdf(urdf_text, r.urdf(), urdf_options);
         } catch (const InputError& e) {
           throw site.Error("urdf", -1, e.what());
         }
@@ -513,7 +539,7 @@ class Builder {
 
   const proto::Scenario& msg_;
   Site root_;
-  const UrdfReader& read_urdf_;
+  const ScenarioReaders& readers_;
   std::vector<RobotModel> robots_;
   std::vector<bool> self_contact_;
   std::vector<RobotSource> sources_;  // parallel to robots_
@@ -535,6 +561,13 @@ void ParseScenarioProto(const std::string& text, const std::string& source, prot
 
 LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
                                 const UrdfReader& read_urdf) {
+  ScenarioReaders readers;
+  readers.read_urdf = read_urdf;
+  return LoadScenarioText(text, source, readers);
+}
+
+LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
+                                const ScenarioReaders& readers) {
   proto::Scenario msg;
   CollectErrors errors(source);
   Tree tree;
@@ -547,7 +580,7 @@ LoadedScenario LoadScenarioText(const std::string& text, const std::string& sour
   const Site root(&source, &tree, proto::Scenario::descriptor(), "",
                   pb::TextFormat::ParseLocation(0, 0));
   if (msg.robot_size() == 0) throw root.Error("robot", -1, "the scenario lists no robot");
-  Builder builder(msg, root, read_urdf);
+  Builder builder(msg, root, readers);
   return builder.Build(source);
 }
 
@@ -557,12 +590,22 @@ LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* source
   if (sources) {
     sources->text = text;
     sources->urdfs.clear();
+    sources->mesh_hulls.clear();
   }
-  return LoadScenarioText(text, path, [&](const std::string& urdf) {
-    std::string urdf_text = ReadTextFile(!urdf.empty() && urdf[0] == '/' ? urdf : dir + "/" + urdf);
+  auto in_dir = [&](const std::string& p) { return !p.empty() && p[0] == '/' ? p : dir + "/" + p; };
+  ScenarioReaders readers;
+  readers.read_urdf = [&](const std::string& urdf) {
+    std::string urdf_text = ReadTextFile(in_dir(urdf));
     if (sources) sources->urdfs.emplace_back(urdf, urdf_text);
     return urdf_text;
-  });
+  };
+  readers.mesh_hulls = [&](const std::string& urdf, const MeshHullOptions& options) {
+    MeshHullOptions on_disk = options;
+    for (std::string& root : on_disk.search.roots) root = in_dir(root);
+    for (auto& package : on_disk.search.packages) package.second = in_dir(package.second);
+    return DiskMeshHulls(in_dir(urdf), on_disk, sources ? &sources->mesh_hulls : nullptr);
+  };
+  return LoadScenarioText(text, path, readers);
 }
 
 }  // namespace mcsp

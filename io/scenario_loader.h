@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/scenario.h"
+#include "io/mesh_hulls.h"
 
 namespace mcsp {
 
@@ -25,11 +26,23 @@ struct LoadedScenario {
 // Reads a URDF given the path written in the scenario (relative to the scenario's folder).
 using UrdfReader = std::function<std::string(const std::string& urdf_path)>;
 
-// The texts a scenario was built from: the file's text and every URDF it read, by the path
-// written in the scenario. Enough to build the same scenario on another host.
+// The collision hulls of one URDF's meshes (the URDF named as the scenario writes it), found
+// with the scenario's mesh options (package paths as the scenario writes them).
+using MeshHullsFactory =
+    std::function<MeshHullReader(const std::string& urdf, const MeshHullOptions& options)>;
+
+struct ScenarioReaders {
+  UrdfReader read_urdf;
+  MeshHullsFactory mesh_hulls;  // null: a collision mesh is an error
+};
+
+// What a scenario was built from: the file's text, every URDF it read, by the path written in
+// the scenario, and the hull of every collision mesh. Enough to build the same scenario on
+// another host, which needs no files.
 struct ScenarioSources {
   std::string text;
   std::vector<std::pair<std::string, std::string>> urdfs;  // (path as written, text)
+  std::vector<MeshHullRecord> mesh_hulls;
 };
 
 // Loads a scenario file; URDF paths are resolved relative to its folder. If sources is given,
@@ -40,6 +53,9 @@ LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* source
 // from text carried inside a DDS message, so remote hosts need no files).
 LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
                                 const UrdfReader& read_urdf);
+// The same, with mesh hulls (e.g. RecordedMeshHulls of the hulls a DDS message carried).
+LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
+                                const ScenarioReaders& readers);
 
 // Parses the text only (syntax errors as file:line:col); no meaning checks.
 void ParseScenarioProto(const std::string& text, const std::string& source, proto::Scenario* out);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/mesh_hulls.h"
 
 namespace mcsp {
 namespace {
@@ -69,8 +70,28 @@ void FillInertial(const urdf::Link& link, Body* body) {
   body->inertia = X.linear() * I * X.linear().transpose();
 }
 
-void FillGeometry(const urdf::Link& link, Body* body, std::vector<std::string>* notes) {
+// 1-based line of the k-th <collision> of the link named `link` (0 if not found).
+int LineOfCollision(const std::string& xml, const std::string& link, int k) {
+  const int link_line = LineOfNamedElement(xml, link);
+  if (link_line == 0) return 0;
+  size_t pos = 0;
+  for (int line = 1; line < link_line && pos != std::string::npos; ++line) {
+    pos = xml.find('\n', pos);
+    if (pos != std::string::npos) ++pos;
+  }
+  for (int i = 0; i <= k && pos != std::string::npos; ++i) {
+    pos = xml.find("<collision", pos);
+    if (pos != std::string::npos && i < k) ++pos;
+  }
+  if (pos == std::string::npos) return link_line;
+  return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(pos), '\n'));
+}
+
+void FillGeometry(const urdf::Link& link, const std::string& xml, const std::string& source,
+                  const UrdfOptions& options, Body* body) {
+  int index = -1;
   for (const urdf::CollisionSharedPtr& c : link.collision_array) {
+    ++index;
     if (!c || !c->geometry) continue;
     CollisionGeometry g;
     g.X_BG = ToIsometry(c->origin);
@@ -93,9 +114,28 @@ void FillGeometry(const urdf::Link& link, Body* body, std::vector<std::string>* 
         g.size = Vector3(s.radius, 0.0, 0.0);
         break;
       }
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(*c->geometry);
+        MeshRequest request;
+        request.urdf = source;
+        request.filename = m.filename;
+        request.scale = Vector3(m.scale.x, m.scale.y, m.scale.z);
+        request.where = source + ":" + std::to_string(LineOfCollision(xml, link.name, index)) +
+                        ": link '" + link.name + "'";
+        MCSP_THROW_UNLESS(request.scale.allFinite() && request.scale.minCoeff() > 0.0,
+                          request.where + ": <mesh scale> must be positive");
+        MCSP_THROW_UNLESS(options.read_mesh != nullptr, request.where + ": mesh '" + m.filename +
+                                                            "': this loader reads no mesh files");
+        g.shape = CollisionGeometry::Shape::kConvex;
+        g.hull = options.read_mesh(request);
+        MCSP_THROW_UNLESS(g.hull != nullptr,
+                          request.where + ": mesh '" + m.filename + "' gave no collision hull");
+        CheckConvexHull(*g.hull, request.where + ": mesh '" + m.filename + "'");
+        g.mesh = m.filename;
+        break;
+      }
       default:
-        notes->push_back("link '" + link.name + "': mesh collision geometry skipped");
-        continue;
+        throw InputError(source + ": link '" + link.name + "': unknown collision geometry");
     }
     body->geometries.push_back(g);
   }
@@ -111,7 +151,8 @@ std::string ReadTextFile(const std::string& path) {
   return s.str();
 }
 
-UrdfBodies ParseUrdf(const std::string& xml, const std::string& source) {
+UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
+                     const UrdfOptions& options) {
   urdf::ModelInterfaceSharedPtr model;
   CapturingHandler handler;
   {
@@ -155,7 +196,7 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source) {
     body.name = link.name;
     body.parent = item.parent;
     FillInertial(link, &body);
-    FillGeometry(link, &body, &out.notes);
+    FillGeometry(link, xml, source, options, &body);
     if (item.parent >= 0) {
       const urdf::Joint& j = *link.parent_joint;
       const std::string where = Locate(xml, source, "joint [" + j.name + "]");
@@ -202,7 +243,11 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source) {
   return out;
 }
 
-UrdfBodies ParseUrdfFile(const std::string& path) { return ParseUrdf(ReadTextFile(path), path); }
+UrdfBodies ParseUrdfFile(const std::string& path) {
+  UrdfOptions options;
+  options.read_mesh = DiskMeshHulls(path, MeshHullOptions{}, nullptr);
+  return ParseUrdf(ReadTextFile(path), path, options);
+}
 
 RobotModel LoadUrdfModel(const std::string& path, const std::string& name, RobotKind kind,
                          const Isometry3& X_WB) {

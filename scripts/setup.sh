@@ -14,6 +14,8 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools libddsc0debian
   # math, optimisation, models, collision, files
   libeigen3-dev coinor-libipopt-dev liburdfdom-dev liburdfdom-tools libfcl-dev
+  # collision meshes of URDFs (STL, COLLADA, OBJ) and their convex hulls
+  libassimp-dev libqhull-dev
   # Ipopt's pkg-config link line asks for -llapack -lblas: their development files (liblapack.so,
   # libblas.so); at run time an optimised BLAS for MUMPS' dense fronts takes libblas.so.3
   liblapack-dev libblas-dev libopenblas0-serial

@@ -1,6 +1,7 @@
 #include "solver/collision_model.h"
 
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -37,6 +38,11 @@ struct Geometry {
   Shape shape = Shape::kBox;
   Vector3 size = Vector3::Zero();
   Isometry3 X_BG = Isometry3::Identity();
+  std::shared_ptr<const ConvexHull> hull;  // kConvex
+  // kConvex: distinct unit face normals in G, seeds of the search for the deepest direction,
+  // and distinct edge directions in G, across which the overlap has a crease.
+  std::vector<Vector3> face_normals;
+  std::vector<Vector3> edge_directions;
   std::shared_ptr<const fcl::CollisionGeometryd> fcl_shape;
   double bounding_radius = 0.0;  // about the geometry origin
 };
@@ -61,6 +67,8 @@ double SupportValue(const Placed& s, const Vector3& u) {
              size.x() * std::sqrt(v.x() * v.x() + v.y() * v.y());
     case Shape::kSphere:
       return centre + size.x();
+    case Shape::kConvex:
+      return centre + HullSupport(*s.g->hull, v);
   }
   return centre;
 }
@@ -126,6 +134,30 @@ Feature SupportFeature(const Placed& s, const Vector3& u) {
     case Shape::kSphere:
       f.a = s.X_WG.translation() + size.x() * u;
       return f;
+    case Shape::kConvex: {
+      // The vertices within a tie of the maximum: one is a point, two an edge, more a face.
+      const std::vector<Vector3>& vs = s.g->hull->vertices;
+      const double top = HullSupport(*s.g->hull, v);
+      const double tie = kTie * std::max(1.0, s.g->bounding_radius);
+      int count = 0;
+      Vector3 sum = Vector3::Zero();
+      for (const Vector3& p : vs) {
+        if (v.dot(p) < top - tie) continue;
+        if (count == 0) f.a = p;
+        if (count == 1) f.b = p;
+        sum += p;
+        ++count;
+      }
+      if (count >= 3) {
+        f.dim = 2;
+        f.a = s.X_WG * Vector3(sum / count);
+      } else {
+        f.dim = count - 1;
+        f.a = s.X_WG * f.a;
+        f.b = s.X_WG * f.b;
+      }
+      return f;
+    }
   }
   return f;
 }
@@ -222,6 +254,10 @@ void AddShapeAxes(const Placed& s, std::vector<Vector3>* faces, std::vector<Vect
       break;
     case Shape::kSphere:
       break;
+    case Shape::kConvex:
+      for (const Vector3& n : s.g->face_normals) faces->push_back(R * n);
+      for (const Vector3& e : s.g->edge_directions) edges->push_back(R * e);
+      break;
   }
 }
 
@@ -238,6 +274,9 @@ void AddCreaseAxes(const Placed& s, std::vector<Vector3>* axes) {
     for (int i = 0; i < 3; ++i) axes->push_back(R.col(i));
   } else if (s.g->shape == Shape::kCylinder) {
     axes->push_back(R.col(2));
+  } else if (s.g->shape == Shape::kConvex) {
+    // The support vertex changes where u is perpendicular to an edge.
+    for (const Vector3& e : s.g->edge_directions) axes->push_back(R * e);
   }
 }
 
@@ -315,8 +354,10 @@ CollisionDistance SearchDistance(const Placed& A, const Placed& B,
       AddIfDirection(result.getContact(i).normal, &seeds);
     }
     // FCL's sphere routines are closed forms, so their contact normal is already the optimum.
-    exact_sphere_normal =
-        result.numContacts() > 0 && (A.g->shape == Shape::kSphere || B.g->shape == Shape::kSphere);
+    // (Not for a hull: FCL answers sphere-convex with a general GJK method.)
+    exact_sphere_normal = result.numContacts() > 0 &&
+                          (A.g->shape == Shape::kSphere || B.g->shape == Shape::kSphere) &&
+                          A.g->shape != Shape::kConvex && B.g->shape != Shape::kConvex;
   }
   AddIfDirection(B.X_WG.translation() - A.X_WG.translation(), &seeds);
   std::vector<Vector3> faces_a, edges_a, faces_b, edges_b;
@@ -332,6 +373,13 @@ CollisionDistance SearchDistance(const Placed& A, const Placed& B,
     const Vector3 axis = cyl->X_WG.linear().col(2);
     const Vector3 w = other->X_WG.translation() - cyl->X_WG.translation();
     AddIfDirection(w - w.dot(axis) * axis, &seeds);
+    // A hull's vertex against the cylinder's side: radially out of the axis towards it.
+    if (other->g->shape == Shape::kConvex) {
+      for (const Vector3& v : other->g->hull->vertices) {
+        const Vector3 wv = other->X_WG * v - cyl->X_WG.translation();
+        AddIfDirection(wv - wv.dot(axis) * axis, &seeds);
+      }
+    }
   }
 
   Vector3 best = Vector3::UnitZ();
@@ -345,13 +393,45 @@ CollisionDistance SearchDistance(const Placed& A, const Placed& B,
       }
     }
   }
-  // Two boxes that no SAT axis separates intersect, and then the SAT minimum is the exact
-  // depth; separated boxes have their distance along a direction that is no SAT axis.
-  const bool sat_exact =
-      A.g->shape == Shape::kBox && B.g->shape == Shape::kBox && best_overlap >= 0.0;
+  // Two polytopes (boxes, hulls) that no SAT axis separates intersect, and then the SAT
+  // minimum (face normals of both, cross products of their edges) is the exact depth;
+  // separated ones have their distance along a direction that is no SAT axis.
+  auto polytope = [](const Placed& s) {
+    return s.g->shape == Shape::kBox || s.g->shape == Shape::kConvex;
+  };
+  const bool sat_exact = polytope(A) && polytope(B) && best_overlap >= 0.0;
   const bool two_spheres = A.g->shape == Shape::kSphere && B.g->shape == Shape::kSphere;
   if (!sat_exact && !two_spheres && !exact_sphere_normal) {
-    RefineAxis(A, B, &best, &best_overlap);
+    const bool hull = A.g->shape == Shape::kConvex || B.g->shape == Shape::kConvex;
+    if (!hull) {
+      RefineAxis(A, B, &best, &best_overlap);
+    } else {
+      // A hull's overlap has many creases and so several local minima: refine from the three
+      // best distinct seeds and keep the lowest.
+      std::vector<std::pair<double, Vector3>> ranked;
+      for (const Vector3& s : seeds) {
+        for (const Vector3& u : {Vector3(s), Vector3(-s)}) ranked.push_back({Overlap(A, B, u), u});
+      }
+      std::sort(ranked.begin(), ranked.end(),
+                [](const auto& x, const auto& y) { return x.first < y.first; });
+      int started = 0;
+      std::vector<Vector3> starts;
+      for (const auto& [o, u] : ranked) {
+        if (started == 3) break;
+        const bool near = std::any_of(starts.begin(), starts.end(),
+                                      [&](const Vector3& v) { return v.dot(u) > 0.999; });
+        if (near) continue;
+        starts.push_back(u);
+        ++started;
+        Vector3 axis = u;
+        double overlap = o;
+        RefineAxis(A, B, &axis, &overlap);
+        if (overlap < best_overlap) {
+          best_overlap = overlap;
+          best = axis;
+        }
+      }
+    }
   }
   return FromAxis(A, B, best);
 }
@@ -393,7 +473,31 @@ FclAnswer CertifiedFclDistance(const Placed& A, const Placed& B, fcl::GJKSolverT
   return FclAnswer::kCertified;
 }
 
+// A sphere and a hull, exactly: through the point of the hull's surface nearest to the centre.
+// Separated or not, the distance is the signed distance of the centre from the hull's surface
+// minus the radius, along the line through that point.
+CollisionDistance SphereHullDistance(const Placed& sphere, const Placed& hull, bool sphere_is_a) {
+  const Vector3 c_W = sphere.X_WG.translation();
+  const double radius = sphere.g->size.x();
+  const HullSurfacePoint q = NearestHullSurfacePoint(*hull.g->hull, hull.X_WG.inverse() * c_W);
+  const Vector3 u = hull.X_WG.linear() * q.normal;  // from the hull towards the sphere
+  const Vector3 on_hull = hull.X_WG * q.point;
+  CollisionDistance r;
+  r.distance = (q.inside ? -q.distance : q.distance) - radius;
+  const Vector3 on_sphere = c_W - radius * u;
+  r.normal_W = sphere_is_a ? Vector3(-u) : u;
+  r.p_WA = sphere_is_a ? on_sphere : on_hull;
+  r.p_WB = sphere_is_a ? on_hull : on_sphere;
+  return r;
+}
+
 CollisionDistance GeometryDistance(const Placed& A, const Placed& B) {
+  if (A.g->shape == Shape::kSphere && B.g->shape == Shape::kConvex) {
+    return SphereHullDistance(A, B, true);
+  }
+  if (A.g->shape == Shape::kConvex && B.g->shape == Shape::kSphere) {
+    return SphereHullDistance(B, A, false);
+  }
   // Unsigned queries on purpose: with enable_signed_distance FCL would run libccd's EPA, and
   // would also lose its closed forms for spheres. GST_INDEP first: libccd fails more often on
   // the axis-aligned and symmetric poses robots are usually put in.
@@ -431,6 +535,44 @@ Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {
       g.fcl_shape = std::make_shared<fcl::Sphered>(cg.size.x());
       g.bounding_radius = cg.size.x();
       break;
+    case Shape::kConvex: {
+      MCSP_THROW_UNLESS(cg.hull != nullptr, where + ": convex geometry without a hull");
+      const std::string name = where + (cg.mesh.empty() ? "" : ", mesh '" + cg.mesh + "'");
+      CheckConvexHull(*cg.hull, name);
+      g.hull = cg.hull;
+      g.bounding_radius = HullRadius(*cg.hull);
+      auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(cg.hull->vertices.begin(),
+                                                                   cg.hull->vertices.end());
+      auto faces = std::make_shared<std::vector<int>>();
+      faces->reserve(4 * cg.hull->triangles.size());
+      for (const std::array<int, 3>& t : cg.hull->triangles) {
+        faces->push_back(3);
+        faces->insert(faces->end(), t.begin(), t.end());
+        const Vector3& a = cg.hull->vertices[static_cast<size_t>(t[0])];
+        const Vector3 n = (cg.hull->vertices[static_cast<size_t>(t[1])] - a)
+                              .cross(cg.hull->vertices[static_cast<size_t>(t[2])] - a)
+                              .normalized();
+        const bool known = std::any_of(g.face_normals.begin(), g.face_normals.end(),
+                                       [&](const Vector3& m) { return m.dot(n) > 1.0 - 1e-9; });
+        if (!known) g.face_normals.push_back(n);
+        for (size_t k = 0; k < 3; ++k) {
+          const Vector3 e = (cg.hull->vertices[static_cast<size_t>(t[(k + 1) % 3])] -
+                             cg.hull->vertices[static_cast<size_t>(t[k])])
+                                .normalized();
+          const bool seen =
+              std::any_of(g.edge_directions.begin(), g.edge_directions.end(),
+                          [&](const Vector3& m) { return std::abs(m.dot(e)) > 1.0 - 1e-9; });
+          if (!seen) g.edge_directions.push_back(e);
+        }
+      }
+      try {
+        g.fcl_shape = std::make_shared<fcl::Convexd>(
+            vertices, static_cast<int>(cg.hull->triangles.size()), faces, true);
+      } catch (const std::exception& e) {
+        throw InputError(name + ": FCL refuses the hull: " + e.what());
+      }
+      break;
+    }
   }
   return g;
 }

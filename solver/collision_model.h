@@ -23,6 +23,15 @@
 //     directions in all of 600 random cylinder-box and cylinder-cylinder penetrations. The same
 //     search serves, as a last resort, separated shapes whose FCL distance was not certified.
 //
+//   * Convex hulls (from meshes): separated distances as above (GJK on FCL's Convex, certified
+//     by the hull's support function). Penetration with a box or another hull is exact: the
+//     SAT over both shapes' face normals and the cross products of their edge directions,
+//     whose cost grows with the product of the edge counts (two 40-vertex hulls: about 13000
+//     axes). A sphere and a hull use the hull's surface point nearest to the centre, exact
+//     either way. A cylinder and a hull use the search from the three best seeds (hull face
+//     normals, edge crosses with the axis, radial directions to the hull's vertices); its
+//     depth is a tight upper bound along its normal but its derivative is not yet checked.
+//
 // Contract of CollisionDistance, in every case: p_WB - p_WA = distance * normal_W, and
 //   d(distance) = normal_W . (dp_B - dp_A)
 // to first order, where dp is the motion of a witness point held fixed on its body. Where the
@@ -87,8 +96,9 @@ struct CollisionPairOptions {
 
 class CollisionModel {
  public:
-  // Builds the FCL shape of every CollisionGeometry (box, cylinder, sphere) of every body.
-  // Bodies without geometry are ignored. Throws InputError on a non-positive shape dimension.
+  // Builds the FCL shape of every CollisionGeometry (box, cylinder, sphere, convex hull) of
+  // every body. Bodies without geometry are ignored. Throws InputError on a non-positive shape
+  // dimension or a hull that is not a closed convex polytope (CheckConvexHull).
   explicit CollisionModel(const RobotSystem& system);
 
   // Every pair worth checking: self pairs of one robot whose bodies are not adjacent

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/convex_hull.h"
 #include "core/plan.h"
 #include "solver/inverse_stance_query.h"
 
@@ -18,11 +19,20 @@ struct UrdfText {
   std::string text;
 };
 
+// A collision mesh's hull, named as the scenario and its URDF name the mesh.
+struct MeshHullText {
+  std::string urdf;      // as written in the scenario
+  std::string filename;  // as written in the URDF
+  Vector3 scale = Vector3::Ones();
+  ConvexHull hull;
+};
+
 struct ScenarioMessage {
   std::string plan_id;
   std::string source;  // the scenario file's name
   std::string text;    // the scenario file's protobuf text
   std::vector<UrdfText> urdfs;
+  std::vector<MeshHullText> mesh_hulls;
 };
 
 struct SolveRequestMessage {

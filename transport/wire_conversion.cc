@@ -128,6 +128,21 @@ void ToWire(const ScenarioMessage& m, mcsp_wire_Scenario* w) {
     u[i].path = Dup(m.urdfs[i].path);
     u[i].text = Dup(m.urdfs[i].text);
   }
+  mcsp_wire_MeshHull* h = Resize(&w->mesh_hulls, m.mesh_hulls.size());
+  for (size_t i = 0; i < m.mesh_hulls.size(); ++i) {
+    const MeshHullText& t = m.mesh_hulls[i];
+    h[i].urdf = Dup(t.urdf);
+    h[i].filename = Dup(t.filename);
+    for (int k = 0; k < 3; ++k) h[i].scale[k] = t.scale[k];
+    double* v = Resize(&h[i].vertices, 3 * t.hull.vertices.size());
+    for (size_t j = 0; j < t.hull.vertices.size(); ++j) {
+      for (int k = 0; k < 3; ++k) v[3 * j + static_cast<size_t>(k)] = t.hull.vertices[j][k];
+    }
+    int32_t* tri = Resize(&h[i].triangles, 3 * t.hull.triangles.size());
+    for (size_t j = 0; j < t.hull.triangles.size(); ++j) {
+      for (size_t k = 0; k < 3; ++k) tri[3 * j + k] = t.hull.triangles[j][k];
+    }
+  }
 }
 
 ScenarioMessage FromWire(const mcsp_wire_Scenario& w) {
@@ -137,6 +152,30 @@ ScenarioMessage FromWire(const mcsp_wire_Scenario& w) {
   m.text = Str(w.text);
   for (uint32_t i = 0; i < w.urdfs._length; ++i)
     m.urdfs.push_back({Str(w.urdfs._buffer[i].path), Str(w.urdfs._buffer[i].text)});
+  // Sizes bounded here; the loader checks each hull's shape (CheckConvexHull) before use.
+  if (w.mesh_hulls._length > kMaxMeshHulls)
+    throw WireError("scenario: " + std::to_string(w.mesh_hulls._length) +
+                    " mesh hulls, more than " + std::to_string(kMaxMeshHulls));
+  for (uint32_t i = 0; i < w.mesh_hulls._length; ++i) {
+    const mcsp_wire_MeshHull& h = w.mesh_hulls._buffer[i];
+    const char* field = "scenario: mesh hull";
+    if (h.vertices._length % 3 != 0 || h.triangles._length % 3 != 0)
+      throw WireError("scenario: mesh hull " + std::to_string(i) + " is not made of triples");
+    if (h.vertices._length / 3 > static_cast<uint32_t>(kMaxHullVertices) ||
+        h.triangles._length / 3 > static_cast<uint32_t>(kMaxHullTriangles))
+      throw WireError("scenario: mesh hull " + std::to_string(i) + " is larger than a hull may be");
+    MeshHullText t;
+    t.urdf = Str(h.urdf);
+    t.filename = Str(h.filename);
+    for (int k = 0; k < 3; ++k) t.scale[k] = Finite(h.scale[k], field);
+    t.hull.vertices.resize(h.vertices._length / 3);
+    for (uint32_t j = 0; j < h.vertices._length; ++j)
+      t.hull.vertices[j / 3][static_cast<int>(j % 3)] = Finite(h.vertices._buffer[j], field);
+    t.hull.triangles.resize(h.triangles._length / 3);
+    for (uint32_t j = 0; j < h.triangles._length; ++j)
+      t.hull.triangles[j / 3][j % 3] = h.triangles._buffer[j];
+    m.mesh_hulls.push_back(std::move(t));
+  }
   return m;
 }
 

@@ -5,6 +5,7 @@
 // against a particular robot system are checked by transport/message_checks.h.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,9 @@ class WireError : public std::runtime_error {
  public:
   explicit WireError(const std::string& what) : std::runtime_error(what) {}
 };
+
+// Most mesh hulls one scenario sample may carry (each within core's hull bounds).
+inline constexpr uint32_t kMaxMeshHulls = 4096;
 
 // A zero-initialised wire sample whose contents are freed with its type's descriptor.
 template <class W>

@@ -31,7 +31,7 @@
       <geometry><sphere radius="0.04"/></geometry>
     </collision>
     <collision>
-      <geometry><mesh filename="package://nowhere/slider.stl"/></geometry>
+      <geometry><mesh filename="mcsp_test_meshes/unit_cube.stl" scale="0.05 0.05 0.05"/></geometry>
     </collision>
   </link>
   <link name="tool"/>

@@ -51,7 +51,14 @@ void ExpectSameConfiguration(const SystemConfiguration& a, const SystemConfigura
 }
 
 TEST(WireConversion, ScenarioRoundTrip) {
-  ScenarioMessage m{"plan-1", "a.pbtxt", "name: \"a\"", {{"m/x.urdf", "<robot/>"}, {"y", ""}}};
+  ScenarioMessage m{"plan-1", "a.pbtxt", "name: \"a\"", {{"m/x.urdf", "<robot/>"}, {"y", ""}}, {}};
+  MeshHullText hull;
+  hull.urdf = "m/x.urdf";
+  hull.filename = "package://p/foot.stl";
+  hull.scale = Vector3(0.001, 0.002, 0.003);
+  hull.hull.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  hull.hull.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  m.mesh_hulls.push_back(hull);
   const ScenarioMessage b =
       RoundTrip<ScenarioMessage, mcsp_wire_Scenario>(m, &mcsp_wire_Scenario_desc);
   EXPECT_EQ(b.plan_id, m.plan_id);
@@ -60,6 +67,28 @@ TEST(WireConversion, ScenarioRoundTrip) {
   ASSERT_EQ(b.urdfs.size(), 2u);
   EXPECT_EQ(b.urdfs[0].path, "m/x.urdf");
   EXPECT_EQ(b.urdfs[0].text, "<robot/>");
+  ASSERT_EQ(b.mesh_hulls.size(), 1u);
+  EXPECT_EQ(b.mesh_hulls[0].urdf, hull.urdf);
+  EXPECT_EQ(b.mesh_hulls[0].filename, hull.filename);
+  EXPECT_EQ(b.mesh_hulls[0].scale, hull.scale);
+  EXPECT_EQ(b.mesh_hulls[0].hull.vertices, hull.hull.vertices);
+  EXPECT_EQ(b.mesh_hulls[0].hull.triangles, hull.hull.triangles);
+  EXPECT_NO_THROW(CheckConvexHull(b.mesh_hulls[0].hull, "round trip"));
+}
+
+TEST(WireConversion, MalformedMeshHullsAreRejected) {
+  ScenarioMessage m{"plan-1", "a.pbtxt", "", {}, {}};
+  MeshHullText hull;
+  hull.hull.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  hull.hull.triangles = {{0, 2, 1}};
+  m.mesh_hulls.push_back(hull);
+  WireSample<mcsp_wire_Scenario> w(&mcsp_wire_Scenario_desc);
+  ToWire(m, w.get());
+  w.get()->mesh_hulls._buffer[0].vertices._length = 11;  // not triples
+  EXPECT_THROW(FromWire(*w), WireError);
+  w.get()->mesh_hulls._buffer[0].vertices._length = 12;
+  w.get()->mesh_hulls._buffer[0].vertices._buffer[4] = std::nan("");
+  EXPECT_THROW(FromWire(*w), WireError);
 }
 
 TEST(WireConversion, RequestRoundTrip) {

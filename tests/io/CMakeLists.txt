@@ -1,5 +1,5 @@
 mcsp_add_test(io_test
-  SOURCES urdf_loader_test.cc scenario_loader_test.cc plan_json_test.cc
+  SOURCES urdf_loader_test.cc scenario_loader_test.cc plan_json_test.cc mesh_test.cc
   DEPS mcsp::io)
 
 add_test(NAME mcsp_check_cli

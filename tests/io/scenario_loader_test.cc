@@ -19,9 +19,12 @@ const std::string kDataDir = std::string(MCSP_SOURCE_DIR) + "/tests/data";
 std::string SmallText() { return ReadTextFile(kDataDir + "/small.pbtxt"); }
 
 LoadedScenario LoadText(const std::string& text) {
-  return LoadScenarioText(text, "small.pbtxt", [](const std::string& urdf) {
-    return ReadTextFile(kDataDir + "/" + urdf);
-  });
+  ScenarioReaders readers;
+  readers.read_urdf = [](const std::string& urdf) { return ReadTextFile(kDataDir + "/" + urdf); };
+  readers.mesh_hulls = [](const std::string& urdf, const MeshHullOptions& options) {
+    return DiskMeshHulls(kDataDir + "/" + urdf, options, nullptr);
+  };
+  return LoadScenarioText(text, "small.pbtxt", readers);
 }
 
 // The text with the first occurrence of from replaced by to.
@@ -80,7 +83,7 @@ TEST(ScenarioLoader, LoadsTheSmallScenario) {
   EXPECT_EQ(sc.goal.kind, Goal::Kind::kFrames);
   EXPECT_NEAR(sc.options.epsilon, 0.02, 0);
   EXPECT_NEAR(sc.options.time_limit_s, 600.0, 0);  // default
-  EXPECT_EQ(loaded.notes.size(), 1u);              // the skipped mesh
+  EXPECT_TRUE(loaded.notes.empty());
 }
 
 TEST(ScenarioLoader, GivenPlacementInOtherOrderIsSwapped) {

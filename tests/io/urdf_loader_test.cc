@@ -35,16 +35,22 @@ TEST(UrdfLoader, LoadsJointsMassesLimitsAndGeometry) {
   EXPECT_EQ(arm.geometries[0].shape, CollisionGeometry::Shape::kCylinder);
   const Body& slider = m.body(*m.FindBody("slider"));
   EXPECT_EQ(slider.joint.type, JointType::kPrismatic);
-  EXPECT_EQ(slider.geometries.size(), 1u);  // the mesh is skipped
+  ASSERT_EQ(slider.geometries.size(), 2u);  // the sphere and the mesh
+  EXPECT_EQ(slider.geometries[1].shape, CollisionGeometry::Shape::kConvex);
   EXPECT_EQ(m.body(*m.FindBody("tool")).joint.type, JointType::kFixed);
   // Parents come first.
   for (int i = 1; i < m.num_bodies(); ++i) EXPECT_LT(m.body(i).parent, i);
 }
 
-TEST(UrdfLoader, SkippedMeshIsNoted) {
-  const UrdfBodies parsed = ParseUrdfFile(Data("two_link.urdf"));
-  ASSERT_EQ(parsed.notes.size(), 1u);
-  EXPECT_NE(parsed.notes[0].find("slider"), std::string::npos);
+TEST(UrdfLoader, MeshWithoutAMeshReaderIsAnErrorNamingItsLine) {
+  try {
+    ParseUrdf(ReadTextFile(Data("two_link.urdf")), "two_link.urdf");
+    ADD_FAILURE() << "a mesh was silently skipped";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two_link.urdf:33: link 'slider': mesh"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(UrdfLoader, JointWithoutLimitsNamesFileLineAndJoint) {
