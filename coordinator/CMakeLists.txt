@@ -1,6 +1,6 @@
 # mcsp::planner — the stance search (Algorithm 2), the Evaluator seam and its in-process
 # implementation. mcsp::fleet_coordinator — the DDS evaluator and the local fleet launcher.
-# Programs: mcsp-plan, mcsp-coordinator, mcsp-validate.
+# Programs: mcsp-plan, mcsp-coordinator, mcsp-check, mcsp-validate.
 add_library(mcsp_planner STATIC
   best_first_stance_planner.cc
   discrete_stance_planner.cc
@@ -26,6 +26,12 @@ target_compile_definitions(mcsp-plan PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_D
 add_executable(mcsp-coordinator mcsp_coordinator.cc)
 target_link_libraries(mcsp-coordinator PRIVATE mcsp_plan_command)
 target_compile_options(mcsp-coordinator PRIVATE ${MCSP_WARNINGS})
+
+# mcsp-check lives here, not in io/: it reports what the planner will see (the goal's stance,
+# the collision pairs), which needs the layers above io.
+add_executable(mcsp-check mcsp_check.cc)
+target_link_libraries(mcsp-check PRIVATE mcsp::io mcsp::planner)
+target_compile_options(mcsp-check PRIVATE ${MCSP_WARNINGS})
 
 add_executable(mcsp-validate mcsp_validate.cc)
 target_link_libraries(mcsp-validate PRIVATE mcsp::planner mcsp::io)

@@ -240,6 +240,7 @@ ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
   }
   ValidationReport all;
   all.min_distance = std::numeric_limits<double>::infinity();
+  all.collision_pairs = std::numeric_limits<int>::max();
   auto fail = [&](size_t i, const std::string& what) {
     all.ok = false;
     all.failures.push_back("step " + std::to_string(i) + ": " + what);
@@ -266,6 +267,7 @@ ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
         std::max(all.max_joint_limit_violation, rep.max_joint_limit_violation);
     all.max_torque_violation = std::max(all.max_torque_violation, rep.max_torque_violation);
     all.min_distance = std::min(all.min_distance, rep.min_distance);
+    all.collision_pairs = std::min(all.collision_pairs, rep.collision_pairs);
     if (i == 0) continue;
     // Definition 4: sigma_i is sigma_{i-1} with one contact added or removed, and the
     // transition closes their union and loads their intersection.

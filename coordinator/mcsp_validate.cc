@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
                 tol.torque);
     std::printf("minimum distance      %.4f m (margin %.3f)\n", r.min_distance,
                 mcsp::SolverOptions().collision_margin);
+    std::printf("collision pairs       %d checked at each step, at least\n",
+                plan.steps.empty() ? 0 : r.collision_pairs);
     for (const std::string& f : r.failures) std::printf("FAIL %s\n", f.c_str());
     std::printf("%s\n", r.ok ? "valid" : "INVALID");
     return r.ok ? 0 : 1;

@@ -166,11 +166,29 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
 
   rep.min_distance = std::numeric_limits<double>::infinity();
   if (in.collisions) {
-    std::string pair;
-    rep.min_distance = in.collisions->MinimumDistance(q, *in.geometry, in.robots, &pair);
+    const CollisionCheck check = in.collisions->Check(q, *in.geometry, in.robots);
+    rep.min_distance = check.min_distance;
     if (rep.min_distance < in.collision_margin - tol.collision) {
-      Fail(&rep, "collision " + pair + ": distance", rep.min_distance,
+      Fail(&rep, "collision " + check.pair + ": distance", rep.min_distance,
            in.collision_margin - tol.collision);
+    }
+    rep.collision_pairs = check.pairs;
+    // "Collision-free" must not be said of a robot whose geometry was checked against nothing.
+    for (int r = 0; r < system.num_robots(); ++r) {
+      if (!in.robots.empty() && std::find(in.robots.begin(), in.robots.end(), r) == in.robots.end())
+        continue;
+      const RobotModel& m = system.robot(r);
+      if (m.kind() == RobotKind::kEnvironment) continue;
+      bool has_geometry = false;
+      for (const Body& b : m.bodies()) has_geometry = has_geometry || !b.geometries.empty();
+      const int checked = r < static_cast<int>(check.pairs_per_robot.size())
+                              ? check.pairs_per_robot[static_cast<size_t>(r)]
+                              : 0;
+      if (has_geometry && checked == 0) {
+        rep.ok = false;
+        rep.failures.push_back("robot " + m.name() +
+                               " has collision geometry but no pair of it was checked");
+      }
     }
   }
   return rep;

@@ -25,15 +25,23 @@ struct ValidationTolerances {
   double collision = 1e-4;    // m of penetration below the margin
 };
 
+// What a collision check saw at one configuration.
+struct CollisionCheck {
+  double min_distance = 0.0;  // +inf when no pair was checked
+  std::string pair;           // the closest pair, "robot/body - robot/body"
+  int pairs = 0;              // pairs checked
+  // Per robot of the system, how many checked pairs involve one of its bodies.
+  std::vector<int> pairs_per_robot;
+};
+
 // Answers the collision question for the validator; implemented in solver/ with FCL.
 class CollisionChecker {
  public:
   virtual ~CollisionChecker() = default;
-  // Smallest signed distance between any checked pair of bodies at q, bodies touching through a
-  // contact of `geometry` exempt for that pair; names the pair in *pair.
-  // Only pairs involving one of `robots` count (empty: all).
-  virtual double MinimumDistance(const SystemConfiguration& q, const Stance& geometry,
-                                 const std::vector<int>& robots, std::string* pair) const = 0;
+  // Signed distances of the checked pairs of bodies at q, bodies touching through a contact of
+  // `geometry` exempt for that pair. Only pairs involving one of `robots` count (empty: all).
+  virtual CollisionCheck Check(const SystemConfiguration& q, const Stance& geometry,
+                               const std::vector<int>& robots) const = 0;
 };
 
 struct ValidationInput {
@@ -56,6 +64,7 @@ struct ValidationReport {
   double max_joint_limit_violation = 0.0;
   double max_torque_violation = 0.0;
   double min_distance = 0.0;  // +inf if collisions were not checked
+  int collision_pairs = 0;    // pairs checked (the fewest of any step, over a plan)
 };
 
 // tau = g(q) - sum_k J_k^T w_k of every robot under the forces of the force-bearing stance

@@ -14,6 +14,3 @@ target_link_libraries(mcsp_io PUBLIC mcsp::core
   PRIVATE mcsp::proto urdfdom::urdfdom_model assimp::assimp Qhull::qhull_r)
 target_compile_options(mcsp_io PRIVATE ${MCSP_WARNINGS})
 
-add_executable(mcsp-check mcsp_check.cc)
-target_link_libraries(mcsp-check PRIVATE mcsp::io mcsp::planner)
-target_compile_options(mcsp-check PRIVATE ${MCSP_WARNINGS})

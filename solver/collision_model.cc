@@ -12,11 +12,13 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/error.h"
+#include "core/kinematics.h"
 
 namespace mcsp {
 namespace {
@@ -579,12 +581,46 @@ Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {
 
 CollisionPair Ordered(const CollisionPair& p) { return p.b < p.a ? CollisionPair{p.b, p.a} : p; }
 
+// Whether any geometry of one body overlaps any of the other (FCL's boolean test).
+bool BodiesOverlap(const std::vector<Geometry>& ga, const Isometry3& X_WA,
+                   const std::vector<Geometry>& gb, const Isometry3& X_WB) {
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  for (const Geometry& a : ga) {
+    for (const Geometry& b : gb) {
+      fcl::CollisionResultd result;
+      try {
+        fcl::collide(a.fcl_shape.get(), Isometry3(X_WA * a.X_BG), b.fcl_shape.get(),
+                     Isometry3(X_WB * b.X_BG), request, result);
+      } catch (const std::exception&) {
+        return true;  // undecided: treat as touching, which only drops the pair
+      }
+      if (result.isCollision()) return true;
+    }
+  }
+  return false;
+}
+
+// A deterministic configuration of the robot's joints, uniform within their limits (unbounded
+// joints within one turn); the root stays at the origin, which self pairs do not see.
+Eigen::VectorXd SampleJoints(const RobotModel& m, std::mt19937* rng) {
+  Eigen::VectorXd q = m.NeutralConfiguration();
+  for (int b : m.moving_joint_bodies()) {
+    const Joint& j = m.body(b).joint;
+    const double lo = std::isfinite(j.limits.lower) ? j.limits.lower : -M_PI;
+    const double hi = std::isfinite(j.limits.upper) ? j.limits.upper : M_PI;
+    q[j.q_index] = std::uniform_real_distribution<double>(lo, hi)(*rng);
+  }
+  return q;
+}
+
 }  // namespace
 
 struct CollisionModel::Impl {
   // geometries[robot][body]
   std::vector<std::vector<std::vector<Geometry>>> geometries;
   std::vector<CollisionPair> all_pairs;  // sorted, before exclusions
+  std::vector<TouchingPair> touching;    // self pairs left out of all_pairs
 
   const std::vector<Geometry>* Find(const BodyRef& b) const {
     if (b.robot < 0 || b.robot >= static_cast<int>(geometries.size())) return nullptr;
@@ -643,8 +679,51 @@ CollisionModel::CollisionModel(const RobotSystem& system) {
       }
     }
   }
+  // Self pairs that touch at the neutral configuration or in every sampled one are parts
+  // that overlap by design (a motor housing inside the next link's shell): no posture can
+  // separate them, so checking them would only make every posture infeasible.
+  for (int r = 0; r < num_robots; ++r) {
+    const RobotModel& model = system.robot(r);
+    if (model.num_joint_dofs() == 0) continue;
+    std::vector<size_t> self;
+    for (size_t k = 0; k < impl->all_pairs.size(); ++k) {
+      if (impl->all_pairs[k].a.robot == r && impl->all_pairs[k].b.robot == r) self.push_back(k);
+    }
+    if (self.empty()) continue;
+    RobotData data = model.MakeData();
+    std::mt19937 rng(12345);
+    std::vector<int> touching(self.size(), 0);
+    std::vector<bool> at_neutral(self.size(), false);
+    for (int sample = 0; sample <= kTouchSamples; ++sample) {
+      const Eigen::VectorXd q =
+          sample == 0 ? model.NeutralConfiguration() : SampleJoints(model, &rng);
+      ForwardKinematics(model, q, &data);
+      for (size_t i = 0; i < self.size(); ++i) {
+        const CollisionPair& p = impl->all_pairs[self[i]];
+        const bool hit = BodiesOverlap(*impl->Find(p.a), data.X_WB[static_cast<size_t>(p.a.body)],
+                                       *impl->Find(p.b), data.X_WB[static_cast<size_t>(p.b.body)]);
+        if (sample == 0) at_neutral[i] = hit;
+        if (hit && sample > 0) ++touching[i];
+      }
+    }
+    for (size_t i = 0; i < self.size(); ++i) {
+      if (at_neutral[i] || touching[i] == kTouchSamples) {
+        impl->touching.push_back({impl->all_pairs[self[i]], at_neutral[i]
+                                                                ? TouchingReason::kAtNeutral
+                                                                : TouchingReason::kAlways});
+      }
+    }
+  }
+  auto is_touching = [&](const CollisionPair& p) {
+    return std::any_of(impl->touching.begin(), impl->touching.end(),
+                       [&](const TouchingPair& t) { return t.pair.a == p.a && t.pair.b == p.b; });
+  };
+  impl->all_pairs.erase(std::remove_if(impl->all_pairs.begin(), impl->all_pairs.end(), is_touching),
+                        impl->all_pairs.end());
   impl_ = std::move(impl);
 }
+
+const std::vector<TouchingPair>& CollisionModel::TouchingPairs() const { return impl_->touching; }
 
 std::vector<CollisionPair> CollisionModel::Pairs(const CollisionPairOptions& options) const {
   std::vector<CollisionPair> excluded;

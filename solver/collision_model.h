@@ -88,6 +88,19 @@ struct CollisionDistance {
   Vector3 normal_W = Vector3::UnitZ();
 };
 
+// Why a self pair of a robot is never checked (beyond adjacency).
+enum class TouchingReason {
+  kAtNeutral,  // its bodies overlap at the robot's neutral configuration
+  kAlways,     // they overlap in every sampled configuration within the joint limits
+};
+struct TouchingPair {
+  CollisionPair pair;
+  TouchingReason reason = TouchingReason::kAtNeutral;
+};
+// Sampled configurations (besides the neutral one) that decide kAlways; seeded, so every
+// process that builds the model leaves out the same pairs.
+inline constexpr int kTouchSamples = 20;
+
 struct CollisionPairOptions {
   // Pairs of bodies that must not be checked (e.g. two bodies touching through a contact);
   // order-insensitive.
@@ -102,10 +115,14 @@ class CollisionModel {
   explicit CollisionModel(const RobotSystem& system);
 
   // Every pair worth checking: self pairs of one robot whose bodies are not adjacent
-  // (RobotModel::AreAdjacent), every body pair between two different robots except between two
-  // environment robots; only bodies with geometry; minus options.excluded. Each pair has
-  // a < b, and pairs are sorted by (a, b).
+  // (RobotModel::AreAdjacent) and not touching (TouchingPairs), every body pair between two
+  // different robots except between two environment robots; only bodies with geometry; minus
+  // options.excluded. Each pair has a < b, and pairs are sorted by (a, b).
   std::vector<CollisionPair> Pairs(const CollisionPairOptions& options) const;
+
+  // The self pairs left out because their bodies overlap by design (MoveIt's set-up assistant
+  // leaves out the same kinds): sorted by (a, b).
+  const std::vector<TouchingPair>& TouchingPairs() const;
 
   // Signed distance between the bodies of pair posed at X_WA, X_WB (world poses of the body
   // frames): the minimum over their geometry pairs, with that pair's witness points and normal.

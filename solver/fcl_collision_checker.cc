@@ -67,25 +67,27 @@ std::vector<CollisionDistance> FclCollisionChecker::Distances(
   return out;
 }
 
-double FclCollisionChecker::MinimumDistance(const SystemConfiguration& q, const Stance& geometry,
-                                            const std::vector<int>& robots,
-                                            std::string* pair) const {
+CollisionCheck FclCollisionChecker::Check(const SystemConfiguration& q, const Stance& geometry,
+                                          const std::vector<int>& robots) const {
   const std::vector<CollisionPair> pairs = PairsFor(geometry, robots);
   const std::vector<CollisionDistance> d = Distances(q, pairs);
-  double best = std::numeric_limits<double>::infinity();
+  CollisionCheck out;
+  out.min_distance = std::numeric_limits<double>::infinity();
+  out.pairs_per_robot.assign(static_cast<size_t>(system_.num_robots()), 0);
+  out.pairs = static_cast<int>(pairs.size());
   for (size_t i = 0; i < d.size(); ++i) {
-    if (d[i].distance < best) {
-      best = d[i].distance;
-      if (pair) {
-        const CollisionPair& p = pairs[i];
-        *pair = system_.robot(p.a.robot).name() + "/" +
-                system_.robot(p.a.robot).body(p.a.body).name + " - " +
-                system_.robot(p.b.robot).name() + "/" +
-                system_.robot(p.b.robot).body(p.b.body).name;
-      }
+    const CollisionPair& p = pairs[i];
+    ++out.pairs_per_robot[static_cast<size_t>(p.a.robot)];
+    if (p.b.robot != p.a.robot) ++out.pairs_per_robot[static_cast<size_t>(p.b.robot)];
+    if (d[i].distance < out.min_distance) {
+      out.min_distance = d[i].distance;
+      out.pair = system_.robot(p.a.robot).name() + "/" +
+                 system_.robot(p.a.robot).body(p.a.body).name + " - " +
+                 system_.robot(p.b.robot).name() + "/" +
+                 system_.robot(p.b.robot).body(p.b.body).name;
     }
   }
-  return best;
+  return out;
 }
 
 }  // namespace mcsp

@@ -22,8 +22,8 @@ class FclCollisionChecker : public CollisionChecker {
   // Pairs to check at this stance that involve at least one of `robots` (empty: all).
   std::vector<CollisionPair> PairsFor(const Stance& geometry, const std::vector<int>& robots) const;
 
-  double MinimumDistance(const SystemConfiguration& q, const Stance& geometry,
-                         const std::vector<int>& robots, std::string* pair) const override;
+  CollisionCheck Check(const SystemConfiguration& q, const Stance& geometry,
+                       const std::vector<int>& robots) const override;
 
   // Distances of the pairs at q (kinematics computed here).
   std::vector<CollisionDistance> Distances(const SystemConfiguration& q,

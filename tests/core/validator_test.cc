@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <utility>
+
 #include "core/robot_system.h"
 #include "tests/core/test_robots.h"
 
@@ -44,12 +47,14 @@ class CubeOnGround : public ::testing::Test {
     bottom.friction = 0.5;
     return {top, bottom};
   }
-  ValidationReport Check() const {
+  ValidationReport Check(const CollisionChecker* collisions = nullptr) const {
     ValidationInput in;
     in.geometry = &stance_;
     in.forces = &stance_;
     in.contact_forces = &forces_;
     in.q = &q_;
+    in.collisions = collisions;
+    in.collision_margin = 0.005;
     return Validate(system_, in);
   }
   RobotSystem system_;
@@ -101,6 +106,42 @@ TEST_F(CubeOnGround, PlacementOutsideTheGroundPolygonIsCaught) {
   const ValidationReport r = Check();
   EXPECT_FALSE(r.ok);
   EXPECT_NEAR(r.max_inclusion_violation, 0.15, 1e-9);
+}
+
+// Answers with a fixed check, whatever the configuration: the validator's side alone.
+class ScriptedCollisions : public CollisionChecker {
+ public:
+  explicit ScriptedCollisions(CollisionCheck answer) : answer_(std::move(answer)) {}
+  CollisionCheck Check(const SystemConfiguration&, const Stance&,
+                       const std::vector<int>&) const override {
+    return answer_;
+  }
+
+ private:
+  CollisionCheck answer_;
+};
+
+TEST_F(CubeOnGround, CollisionBelowTheMarginIsCaughtAndPairsAreCounted) {
+  const ScriptedCollisions clear({0.1, "cube/cube - ground/ground", 3, {3, 3}});
+  const ValidationReport ok = Check(&clear);
+  EXPECT_TRUE(ok.ok) << (ok.failures.empty() ? "" : ok.failures.front());
+  EXPECT_EQ(ok.collision_pairs, 3);
+  EXPECT_NEAR(ok.min_distance, 0.1, 0);
+  const ScriptedCollisions deep({-0.01, "cube/cube - ground/ground", 3, {3, 3}});
+  const ValidationReport bad = Check(&deep);
+  EXPECT_FALSE(bad.ok);
+  ASSERT_EQ(bad.failures.size(), 1u);
+  EXPECT_NE(bad.failures[0].find("collision cube/cube - ground/ground"), std::string::npos);
+}
+
+TEST_F(CubeOnGround, RobotWithGeometryButNoPairCheckedFails) {
+  // The cube has a box; a check that saw no pair of it has not shown it collision-free.
+  const ScriptedCollisions nothing({std::numeric_limits<double>::infinity(), "", 0, {0, 0}});
+  const ValidationReport r = Check(&nothing);
+  EXPECT_FALSE(r.ok);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_NE(r.failures[0].find("robot cube has collision geometry but no pair"), std::string::npos)
+      << r.failures[0];
 }
 
 }  // namespace

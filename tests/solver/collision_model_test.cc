@@ -667,6 +667,46 @@ TEST(CollisionModel, HumanoidOnGroundPairs) {
   }
 }
 
+TEST(CollisionModel, SelfPairsThatOverlapByDesignAreLeftOutAndListed) {
+  // A chain base - upper - lower on two revolute joints. base and lower are not adjacent;
+  // lower's geometry is pulled back onto base, so they overlap at the neutral configuration.
+  auto link = [](const std::string& name, int parent, const Vector3& joint_at,
+                 std::vector<CollisionGeometry> geometries) {
+    Body b;
+    b.name = name;
+    b.parent = parent;
+    b.mass = 1.0;
+    b.inertia = Matrix3::Identity();
+    b.geometries = std::move(geometries);
+    if (parent >= 0) {
+      b.joint.name = name + "_joint";
+      b.joint.type = JointType::kRevolute;
+      b.joint.X_PJ = At(joint_at);
+      b.joint.axis = Vector3::UnitY();
+      b.joint.limits.lower = -2.0;
+      b.joint.limits.upper = 2.0;
+      b.joint.limits.effort = 10.0;
+    }
+    return b;
+  };
+  std::vector<Body> bodies = {
+      link("base", -1, Vector3::Zero(), {Geom(Shape::kBox, Vector3(0.2, 0.2, 0.2))}),
+      link("upper", 0, Vector3(0, 0, 0.3),
+           {Geom(Shape::kBox, Vector3(0.1, 0.1, 0.1), At({0, 0, 0.4}))}),
+      link("lower", 1, Vector3(0, 0, 0.6),
+           {Geom(Shape::kSphere, Vector3(0.05, 0, 0), At({0, 0, -0.9}))})};
+  const RobotSystem system({RobotModel("chain", RobotKind::kFixedBase, bodies)}, {});
+  const CollisionModel m(system);
+  ASSERT_EQ(m.TouchingPairs().size(), 1u);
+  const TouchingPair& t = m.TouchingPairs()[0];
+  EXPECT_EQ(t.pair.a, (BodyRef{0, 0}));
+  EXPECT_EQ(t.pair.b, (BodyRef{0, 2}));
+  EXPECT_EQ(t.reason, TouchingReason::kAtNeutral);
+  for (const CollisionPair& p : m.Pairs({})) EXPECT_FALSE(SameBodies(p, t.pair));
+  // The humanoid overlaps nowhere by design.
+  EXPECT_TRUE(CollisionModel(RobotSystem({Ground(), Humanoid()}, {})).TouchingPairs().empty());
+}
+
 TEST(CollisionModel, NoEnvironmentEnvironmentPairs) {
   const RobotSystem system(
       {Ground(), LoadUrdfModel(ModelPath("counter.urdf"), "counter", RobotKind::kEnvironment),

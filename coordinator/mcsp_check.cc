@@ -1,4 +1,5 @@
-// mcsp-check SCENARIO: loads a scenario file with every check of meaning and prints a summary.
+// mcsp-check SCENARIO: loads a scenario file with every check of meaning and prints a summary,
+// the collision shapes and pairs among it.
 // Exit status: 0 when the scenario is sound, 2 on bad input (the message names file:line:col).
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "core/contact_patch.h"
 #include "core/error.h"
 #include "io/scenario_loader.h"
+#include "solver/collision_model.h"
 
 namespace {
 
@@ -55,6 +57,27 @@ void PrintCollisionShapes(const mcsp::RobotSystem& sys, const mcsp::ScenarioSour
                 m.name().c_str(), counts[0], counts[1], counts[2], counts[3], hull_vertices);
     if (num_bare > 0) std::printf("; %d bodies without geometry: %s", num_bare, bare.c_str());
     std::printf("\n");
+  }
+  // The pairs the solver and the validator check (before a stance exempts its contacts).
+  const mcsp::CollisionModel model(sys);
+  const std::vector<mcsp::CollisionPair> pairs = model.Pairs({});
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    int self = 0;
+    int others = 0;
+    for (const mcsp::CollisionPair& p : pairs) {
+      if (p.a.robot == r && p.b.robot == r) ++self;
+      if ((p.a.robot == r) != (p.b.robot == r)) ++others;
+    }
+    std::printf("  %-14s checks %d self pairs and %d pairs with other robots\n",
+                sys.robot(r).name().c_str(), self, others);
+  }
+  for (const mcsp::TouchingPair& t : model.TouchingPairs()) {
+    const mcsp::RobotModel& m = sys.robot(t.pair.a.robot);
+    std::printf("  not checked: %s/%s - %s (%s)\n", m.name().c_str(),
+                m.body(t.pair.a.body).name.c_str(), m.body(t.pair.b.body).name.c_str(),
+                t.reason == mcsp::TouchingReason::kAtNeutral
+                    ? "they overlap at the neutral configuration"
+                    : "they overlap in every sampled configuration");
   }
   for (const mcsp::MeshHullRecord& h : sources.mesh_hulls) {
     std::printf("  mesh %s (%s): %d triangles, hull %d vertices", h.filename.c_str(),
