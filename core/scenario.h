@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/robot_system.h"
@@ -75,6 +76,9 @@ struct PlannerOptions {
 struct RobotSource {
   std::string urdf;       // path as written in the scenario (relative to its folder)
   std::string urdf_text;  // the URDF text the model was built from
+  // Every mesh file the URDF names (visual and collision), as (filename as the URDF writes
+  // it, the file it was found at); empty where the scenario was loaded without files.
+  std::vector<std::pair<std::string, std::string>> mesh_files;
 };
 
 struct Scenario {

@@ -443,7 +443,15 @@ void SystemJson(const Scenario& sc, Json* j) {
     } else {
       j->raw("null");
     }
-    j->raw("}");
+    // Where the URDF's meshes are on this host, so that mcsp-view can serve them.
+    j->raw(",\n     \"mesh_files\": {");
+    if (has_source) {
+      const auto& files = sc.robot_sources[static_cast<size_t>(r)].mesh_files;
+      for (size_t k = 0; k < files.size(); ++k) {
+        j->raw(k ? ", " : "").str(files[k].first).raw(": ").str(files[k].second);
+      }
+    }
+    j->raw("}}");
   }
   j->raw("\n  ],\n  \"surfaces\": [");
   for (int k = 0; k < sys.num_surfaces(); ++k) {

@@ -3,7 +3,9 @@
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -233,7 +235,14 @@ class Builder {
           throw site.Error("urdf", -1, e.what());
         }
         self_contact_.push_back(r.self_contact());
-        sources_.push_back(RobotSource{r.urdf(), std::move(urdf_text)});
+        RobotSource source{r.urdf(), std::move(urdf_text), {}};
+        if (readers_.mesh_files) {
+          for (const std::string& f : parsed.mesh_filenames) {
+            const std::string path = readers_.mesh_files(r.urdf(), f, mesh_options);
+            if (!path.empty()) source.mesh_files.emplace_back(f, path);
+          }
+        }
+        sources_.push_back(std::move(source));
       }
     }
   }
@@ -604,6 +613,22 @@ LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* source
     for (std::string& root : on_disk.search.roots) root = in_dir(root);
     for (auto& package : on_disk.search.packages) package.second = in_dir(package.second);
     return DiskMeshHulls(in_dir(urdf), on_disk, sources ? &sources->mesh_hulls : nullptr);
+  };
+  readers.mesh_files = [&](const std::string& urdf, const std::string& filename,
+                           const MeshHullOptions& options) -> std::string {
+    PackageSearch search = options.search;
+    for (std::string& root : search.roots) root = in_dir(root);
+    for (auto& package : search.packages) package.second = in_dir(package.second);
+    try {
+      std::string path = ResolveMeshPath(filename, in_dir(urdf), search, urdf);
+      if (char* real = ::realpath(path.c_str(), nullptr)) {
+        path = real;
+        std::free(real);
+      }
+      return path;
+    } catch (const InputError&) {
+      return "";  // a visual mesh that is not there: the viewer says so
+    }
   };
   return LoadScenarioText(text, path, readers);
 }

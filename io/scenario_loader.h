@@ -31,9 +31,14 @@ using UrdfReader = std::function<std::string(const std::string& urdf_path)>;
 using MeshHullsFactory =
     std::function<MeshHullReader(const std::string& urdf, const MeshHullOptions& options)>;
 
+// Where a mesh file the URDF names is, for the viewer; "" when it cannot be found.
+using MeshFileResolver = std::function<std::string(
+    const std::string& urdf, const std::string& filename, const MeshHullOptions& options)>;
+
 struct ScenarioReaders {
   UrdfReader read_urdf;
   MeshHullsFactory mesh_hulls;  // null: a collision mesh is an error
+  MeshFileResolver mesh_files;  // null: RobotSource::mesh_files stay empty
 };
 
 // What a scenario was built from: the file's text, every URDF it read, by the path written in

@@ -3,6 +3,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <fstream>
 #include <mutex>
 #include <regex>
@@ -197,6 +198,16 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
     body.parent = item.parent;
     FillInertial(link, &body);
     FillGeometry(link, xml, source, options, &body);
+    auto note_mesh = [&](const urdf::GeometrySharedPtr& g) {
+      if (!g || g->type != urdf::Geometry::MESH) return;
+      const std::string& f = static_cast<const urdf::Mesh&>(*g).filename;
+      if (std::find(out.mesh_filenames.begin(), out.mesh_filenames.end(), f) ==
+          out.mesh_filenames.end())
+        out.mesh_filenames.push_back(f);
+    };
+    for (const urdf::VisualSharedPtr& v : link.visual_array) note_mesh(v ? v->geometry : nullptr);
+    for (const urdf::CollisionSharedPtr& c : link.collision_array)
+      note_mesh(c ? c->geometry : nullptr);
     if (item.parent >= 0) {
       const urdf::Joint& j = *link.parent_joint;
       const std::string where = Locate(xml, source, "joint [" + j.name + "]");

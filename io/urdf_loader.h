@@ -16,6 +16,8 @@ struct UrdfBodies {
   std::string robot_name;          // the <robot name="...">
   std::vector<Body> bodies;        // root first, parents before children
   std::vector<std::string> notes;  // things worth telling, e.g. a dropped world link
+  // Every <mesh filename> of the URDF, visual and collision, once each, in URDF order.
+  std::vector<std::string> mesh_filenames;
 };
 
 // A collision <mesh> of a URDF, as the URDF writes it.

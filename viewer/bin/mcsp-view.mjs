@@ -182,6 +182,16 @@ async function renderPngs(a, plan) {
       e.exitCode = EXIT_RENDER;
       throw e;
     }
+    const { warnings, emptyRobots } = await view.page.evaluate(() => ({
+      warnings: window.mcspViewer.warnings,
+      emptyRobots: window.mcspViewer.emptyRobots,
+    }));
+    for (const w of warnings) console.error(`mcsp-view: warning: ${w}`);
+    if (emptyRobots.length > 0) {
+      const e = new Error(`nothing to draw of robot ${emptyRobots.map((n) => `'${n}'`).join(', ')}`);
+      e.exitCode = EXIT_RENDER;
+      throw e;
+    }
     const pngs = [];
     for (const i of steps) {
       await view.page.evaluate((n) => window.mcspViewer.setStep(n), i);

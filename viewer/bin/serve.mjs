@@ -1,6 +1,7 @@
-// A small static server for the viewer: dist/ at /, and the plan file at /plan.json (read on
-// every request, so a plan written again shows on reload). Loopback only: the viewer is a local
-// tool, nothing here is meant to be reachable from other hosts.
+// A small static server for the viewer: dist/ at /, the plan file at /plan.json (read on every
+// request, so a plan written again shows on reload), and at /mesh?robot=R&uri=U the mesh file
+// the plan's robot R lists for the URI U in its mesh_files (no other file is served). Loopback
+// only: the viewer is a local tool, nothing here is meant to be reachable from other hosts.
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, sep } from 'node:path';
@@ -32,6 +33,22 @@ export function startServer({ distDir, planPath, port = 0, host = '127.0.0.1' })
         } catch (e) {
           return send(404, 'text/plain', `cannot read ${planPath}: ${e.code || e.message}`);
         }
+      }
+      if (path === '/mesh') {
+        if (!planPath) return send(404, 'text/plain', 'no plan file given');
+        const q = new URL(req.url, 'http://localhost').searchParams;
+        let plan;
+        try {
+          plan = JSON.parse(await readFile(planPath, 'utf8'));
+        } catch (e) {
+          return send(404, 'text/plain', `cannot read ${planPath}: ${e.code || e.message}`);
+        }
+        const robot = (plan.robots ?? []).find((r) => r && r.name === q.get('robot'));
+        const file = robot && robot.mesh_files && robot.mesh_files[q.get('uri')];
+        if (typeof file !== 'string') return send(404, 'text/plain', 'no such mesh in the plan');
+        const body = await readFile(file).catch(() => null);
+        if (body === null) return send(404, 'text/plain', `cannot read ${file}`);
+        return send(200, 'application/octet-stream', body);
       }
       const file = normalize(join(root, path === '/' ? 'index.html' : path));
       // No path outside dist/ (a "/../" request).

@@ -242,7 +242,14 @@ async function main() {
     if (e instanceof PlanError) throw new PlanError(`${source}: ${e.message}`);
     throw e;
   }
+  // Meshes arrive after the robots exist: frame the camera again on what they cover, and show
+  // what could not be drawn.
+  await viewer.scene.meshesLoaded();
+  viewer.scene.frameCamera();
+  viewer.setStep(viewer.current);
+  viewer.showWarnings();
   Object.assign(api, {
+    emptyRobots: viewer.scene.emptyRobots(),
     steps: plan.steps.length,
     changes: plan.steps.map((s) => s.change),
     scenario: plan.scenario,

@@ -3,6 +3,9 @@
 // patches, force arrows, centres of mass over support polygons).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
+import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
+import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
 import URDFLoader from 'urdf-loader';
 
 import {
@@ -70,10 +73,45 @@ function polygonMesh(points, color, opacity) {
   return group;
 }
 
+// A mesh file served by mcsp-view (GET mesh?robot=R&uri=U, the URI as the URDF writes it), as
+// an object to hang under the URDF element. COLLADA's unit is applied and its up axis is not,
+// as the planner reads the file (io/mesh_file.h).
+async function loadMeshObject(url, uri, material) {
+  const ext = (/\.([a-z0-9]+)$/i.exec(uri.split('?')[0]) || [])[1]?.toLowerCase();
+  if (ext === 'stl') {
+    const geometry = await new STLLoader().loadAsync(url);
+    geometry.computeVertexNormals();
+    return new THREE.Mesh(geometry, material || new THREE.MeshStandardMaterial());
+  }
+  if (ext === 'dae') {
+    const dae = await new ColladaLoader().loadAsync(url);
+    dae.scene.rotation.set(0, 0, 0);
+    return dae.scene;
+  }
+  if (ext === 'obj') {
+    const group = await new OBJLoader().loadAsync(url);
+    if (material) group.traverse((o) => o.isMesh && (o.material = material));
+    return group;
+  }
+  throw new Error(`no loader for '.${ext ?? ''}' files`);
+}
+
+// Triangles a robot has to show (0: the picture would have no robot in it).
+function countTriangles(object) {
+  let n = 0;
+  object.traverse((o) => {
+    if (!o.isMesh || !o.geometry || !o.visible) return;
+    const g = o.geometry;
+    n += g.index ? g.index.count / 3 : (g.attributes.position?.count ?? 0) / 3;
+  });
+  return n;
+}
+
 export class PlanScene {
   constructor(canvas, plan) {
     this.plan = plan;
     this.warnings = [];
+    this.meshLoads = []; // promises of the meshes being fetched
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     this.renderer.setClearColor(COLOURS.background, 1);
@@ -108,10 +146,25 @@ export class PlanScene {
       const loader = new URDFLoader();
       loader.parseVisual = true;
       loader.parseCollision = false;
-      // mcsp models use primitives only; a mesh would need files the plan does not carry.
+      // Mesh URIs reach loadMeshCb as the URDF writes them; the plan JSON says which file
+      // each one is on the planner's host, and mcsp-view serves exactly those files.
+      loader.packages = (name) => `package://${name}`;
       loader.loadMeshCb = (path, manager, material, done) => {
-        this.warnings.push(`robot '${r.name}': mesh '${path}' is not drawn (plan JSON carries no mesh files)`);
-        done(new THREE.Group());
+        if (!(r.mesh_files ?? {})[path]) {
+          this.warnings.push(`robot '${r.name}': mesh '${path}' was not found by the planner; not drawn`);
+          done(new THREE.Group());
+          return;
+        }
+        const url = `mesh?robot=${encodeURIComponent(r.name)}&uri=${encodeURIComponent(path)}`;
+        this.meshLoads.push(
+          loadMeshObject(url, path, material).then(
+            (object) => done(object),
+            (e) => {
+              this.warnings.push(`robot '${r.name}': mesh '${path}' could not be drawn (${e.message || e})`);
+              done(new THREE.Group());
+            },
+          ),
+        );
       };
       // Browsers do not throw on malformed XML: they return a document with a <parsererror>,
       // which urdf-loader would read as a robot with links missing.
@@ -125,6 +178,12 @@ export class PlanScene {
       }
       if (!doc.querySelector('robot')) {
         throw new PlanError(`robot '${r.name}': cannot read its URDF (no <robot> element)`);
+      }
+      // A URDF without <visual> (collision shapes only, as many environment files are) is
+      // drawn from its collision shapes, so that it still shows.
+      if (!doc.querySelector('visual')) {
+        loader.parseVisual = false;
+        loader.parseCollision = true;
       }
       let robot;
       try {
@@ -211,6 +270,17 @@ export class PlanScene {
       }
       robot.updateMatrixWorld(true);
     }
+  }
+
+  // Resolves when every mesh fetch has ended (drawn or warned about).
+  async meshesLoaded() {
+    await Promise.all(this.meshLoads);
+    for (const robot of this.robots.values()) robot.updateMatrixWorld(true);
+  }
+
+  // Robots with nothing to draw: no triangle in any of their links.
+  emptyRobots() {
+    return [...this.robots.entries()].filter(([, robot]) => countTriangles(robot) === 0).map(([name]) => name);
   }
 
   // The region the camera frames: robots and objects at every step (the environment is large
