@@ -20,8 +20,9 @@ PACKAGES=(
   # libblas.so); at run time an optimised BLAS for MUMPS' dense fronts takes libblas.so.3
   liblapack-dev libblas-dev libopenblas0-serial
   libprotobuf-dev protobuf-compiler
-  # tests and benchmarks
-  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; dart-doc ships the DRC-Hubo and WAM URDFs with meshes that the
+  # third-party robot tests read where Debian puts them
+  googletest libgtest-dev libgmock-dev libbenchmark-dev dart-doc
   # test hosts in network namespaces
   iproute2 procps
 )

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -449,9 +450,17 @@ TEST_F(RecorderTest, SamplesThatTheRecorderCannotKeepAreReportedAsLost) {
   ASSERT_TRUE(WaitFor([&] { return Count(rec.Output(), "- probe/owned writer ") == 2; }, 20))
       << rec.Output();
   ASSERT_EQ(Stop(rec), 0) << rec.Output();
-  EXPECT_NE(rec.Output().find("probe/owned (reliable volatile exclusive reader): 5 samples lost"),
-            std::string::npos)
-      << rec.Output();
+  // Cyclone may report the losses in more than one status change (seen: 1, then 4): the
+  // recorder's lines must add up to the 5 samples of the weaker writer.
+  int reported = 0;
+  {
+    const std::string prefix = "probe/owned (reliable volatile exclusive reader): ";
+    const std::string out = rec.Output();
+    for (size_t pos = out.find(prefix); pos != std::string::npos; pos = out.find(prefix, pos + 1)) {
+      reported += std::atoi(out.c_str() + pos + prefix.size());
+    }
+  }
+  EXPECT_EQ(reported, 5) << rec.Output();
   EXPECT_NE(rec.Output().find(", 5 lost, 0 rejected"), std::string::npos) << rec.Output();
 
   const mcap::Recording r = mcap::LoadRecording(file);

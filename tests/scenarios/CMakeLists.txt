@@ -7,3 +7,14 @@ mcsp_add_test(scenario_starts_test SOURCES scenario_starts_test.cc DEPS mcsp::pl
 
 mcsp_add_test(scenario_variants_test SOURCES scenario_variants_test.cc DEPS mcsp::planner mcsp::io
               TIMEOUT 900)
+
+# A third-party humanoid with meshes (DRC-Hubo from Debian's dart-doc, which scripts/setup.sh
+# installs) walks and steps up through the fleet; validated, and drawn when the viewer is built.
+set(third_party_view "")
+if(MCSP_VIEWER_ENABLED)
+  set(third_party_view ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mcsp-view)
+endif()
+add_test(NAME third_party_drchubo_step
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/third_party_robot_test.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${third_party_view})
+set_tests_properties(third_party_drchubo_step PROPERTIES TIMEOUT 700)
