@@ -1,6 +1,11 @@
 #include "coordinator/planning_goal.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/contact_equations.h"
 #include "core/contact_patch.h"
@@ -115,7 +120,7 @@ void PlanningGoal::Build(const SystemConfiguration& start) {
   switch (sc.goal.kind) {
     case Goal::Kind::kConfiguration:
       q_goal_ = sc.goal.configuration;
-      stance_ = StanceAt(sys, q_goal_, 1e-3);
+      stance_ = StanceAt(sys, q_goal_, sc.goal.contact_tolerance);
       break;
     case Goal::Kind::kStance: {
       stance_ = sc.goal.stance;
@@ -148,6 +153,28 @@ void PlanningGoal::Build(const SystemConfiguration& start) {
   }
 }
 
+// The candidate pairs nearest to touching at q_goal, with their gaps: what a goal that misses
+// its contacts by a little needs to be told.
+std::string PlanningGoal::NearestPairs() const {
+  if (scenario_.goal.kind != Goal::Kind::kConfiguration) return "";
+  const RobotSystem& sys = scenario_.system;
+  std::vector<std::pair<double, std::string>> gaps;
+  for (const SurfacePair& p : sys.CandidatePairs()) {
+    const RecoveredPlacement r = RecoverPlacement(sys.ComputeSurfaceFrameAt(p.s1, q_goal_),
+                                                  sys.ComputeSurfaceFrameAt(p.s2, q_goal_));
+    char line[160];
+    std::snprintf(line, sizeof(line), "%s: gap %+.4f m, closure error %.4f m",
+                  sys.PairName(p).c_str(), r.gap, r.closure_error);
+    gaps.emplace_back(r.closure_error, line);
+  }
+  std::sort(gaps.begin(), gaps.end());
+  std::string out;
+  for (size_t k = 0; k < gaps.size() && k < 3; ++k) out += (k ? "; " : "") + gaps[k].second;
+  char tol[64];
+  std::snprintf(tol, sizeof(tol), "%.4f m", scenario_.goal.contact_tolerance);
+  return out.empty() ? "" : " (nearest at q_goal, tolerance " + std::string(tol) + ": " + out + ")";
+}
+
 void PlanningGoal::CheckReachable() const {
   if (!stance_) return;
   const RobotSystem& sys = scenario_.system;
@@ -168,8 +195,10 @@ void PlanningGoal::CheckReachable() const {
     for (int r = 0; r < sys.num_robots(); ++r) {
       if (HasFreeFlyer(sys.robot(r).kind()))
         throw InputError(where + what + " has no contact, but " + sys.robot(r).name() +
-                         " cannot be held without one, so it can never be reached; give a "
-                         "frames goal (a target pose of the object, with tolerances)");
+                         " cannot be held without one, so it can never be reached" +
+                         NearestPairs() +
+                         "; move the goal so that its contacts touch, raise goal.contact_"
+                         "tolerance, or give a frames goal (a target pose, with tolerances)");
     }
   }
 }

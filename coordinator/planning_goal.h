@@ -63,6 +63,7 @@ class PlanningGoal {
   bool TargetsReached(const TargetSet& set, const SystemConfiguration& q) const;
   void Build(const SystemConfiguration& start);
   void CheckReachable() const;
+  std::string NearestPairs() const;
 
   const Scenario& scenario_;
   SystemConfiguration q_goal_;

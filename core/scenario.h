@@ -35,6 +35,8 @@ struct Goal {
   std::vector<FrameTarget> frames;    // kFrames
   // Waypoints passed in order before the goal, each a set of frame targets (any goal kind).
   std::vector<std::vector<FrameTarget>> guide;
+  // kConfiguration: how near a surface pair must be at q_goal to be in the goal's stance (m).
+  double contact_tolerance = 0.01;
 };
 
 // Weights of the paper's objective obj(q) = (q - q_goal)^T A (q - q_goal) + surface terms, and

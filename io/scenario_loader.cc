@@ -234,6 +234,16 @@ class Builder {
         } catch (const InputError& e) {
           throw site.Error("urdf", -1, e.what());
         }
+        const RobotModel& built = robots_.back();
+        bool has_geometry = false;
+        for (const Body& b : built.bodies()) has_geometry = has_geometry || !b.geometries.empty();
+        if (!has_geometry && built.kind() != RobotKind::kEnvironment &&
+            !r.no_collision_geometry()) {
+          throw site.Error("urdf", -1,
+                           "robot '" + r.name() + "' has no collision geometry in " + r.urdf() +
+                               ": collisions could not be checked (give its links <collision> "
+                               "elements, or set no_collision_geometry: true)");
+        }
         self_contact_.push_back(r.self_contact());
         RobotSource source{r.urdf(), std::move(urdf_text), {}};
         if (readers_.mesh_files) {
@@ -430,6 +440,9 @@ class Builder {
       throw root_.Error("goal", -1, "the scenario needs a goal: stance, configuration or frames");
     }
     const Site site = root_.Nested("goal");
+    if (!(g.contact_tolerance() >= 0.0) || !std::isfinite(g.contact_tolerance()))
+      throw site.Error("contact_tolerance", -1, "must be a distance >= 0");
+    goal.contact_tolerance = g.contact_tolerance();
     switch (g.target_case()) {
       case proto::Goal::kStance: {
         goal.kind = Goal::Kind::kStance;

@@ -133,6 +133,31 @@ TEST(PlanningGoal, ConfigurationGoalTouchingNothingIsRefused) {
   }
 }
 
+TEST(PlanningGoal, HandWrittenGoalAFewMillimetresOffStillHoldsItsContacts) {
+  // biped_flat's goal with the waist 4 mm too high: the soles hang 4 mm above the ground.
+  std::string text = ReadTextFile(kDir + "biped_flat.pbtxt");
+  const std::string exact = "base { position { x: 1.0 y: 0 z: 0.648702 } }";
+  ASSERT_NE(text.find(exact), std::string::npos);
+  text.replace(text.find(exact), exact.size(), "base { position { x: 1.0 y: 0 z: 0.652702 } }");
+  auto load = [&](const std::string& t) {
+    return LoadScenarioText(t, "biped_flat.pbtxt",
+                            [](const std::string& u) { return ReadTextFile(kDir + u); })
+        .scenario;
+  };
+  EXPECT_EQ(PlanningGoal(load(text)).stance()->size(), 2u);  // default tolerance 1 cm
+  const std::string strict =
+      text.replace(text.find("\ngoal {"), 7, "\ngoal {\n  contact_tolerance: 0.001");
+  try {
+    const PlanningGoal goal(load(strict));
+    FAIL() << "a goal 4 mm off was accepted with a 1 mm tolerance";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    // The error names the pairs, their gaps and the tolerance.
+    EXPECT_NE(m.find("tolerance 0.0010 m"), std::string::npos) << m;
+    EXPECT_NE(m.find("on ground/top: gap +0.0040 m"), std::string::npos) << m;
+  }
+}
+
 TEST(PlanningGoal, GuideStagesLeadTheCostAndAreAdvancedInOrder) {
   // Two waypoints for the table's carriers: 0.3 m, then 0.6 m; the goal is 1 m.
   std::string text = ReadTextFile(kDir + "table_carry.pbtxt");

@@ -110,6 +110,15 @@ TEST(ScenarioLoader, UnknownRobotNamesField) {
   ExpectLocated(ErrorOf(text), LineOf(text, "\"blok\""), "surface[1].robot: unknown robot 'blok'");
 }
 
+TEST(ScenarioLoader, MovingRobotWithoutCollisionGeometryNeedsToSaySo) {
+  const std::string bare = Edit("urdf: \"block.urdf\"", "urdf: \"bare_block.urdf\"");
+  ExpectLocated(ErrorOf(bare), LineOf(bare, "bare_block.urdf"),
+                "robot[1].urdf: robot 'block' has no collision geometry in bare_block.urdf");
+  const std::string on_purpose =
+      Edit("urdf: \"block.urdf\"", "urdf: \"bare_block.urdf\" no_collision_geometry: true");
+  EXPECT_NO_THROW(LoadText(on_purpose));
+}
+
 TEST(ScenarioLoader, UnknownBodyNamesField) {
   const std::string text = Edit("body: \"tool\"", "body: \"tol\"");
   ExpectLocated(ErrorOf(text), LineOf(text, "\"tol\""), "surface[2].body: unknown body 'tol'");
