@@ -1,13 +1,17 @@
 // mcsp-bench-solver: time per inverse stance solve (the unit of work of the planner) for the
-// three query types on the paper's systems. Ipopt iterations are reported as a counter.
+// three query types on the paper's systems, and on the humanoid with its primitives made convex
+// hulls (humanoid_hulls: what mesh geometry costs). Ipopt iterations are reported as a counter.
 // Run: build/bin/mcsp-bench-solver [--benchmark_filter=humanoid]
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "core/adjacency.h"
 #include "core/contact_component.h"
+#include "io/convex_hull_builder.h"
 #include "io/scenario_loader.h"
 #include "solver/inverse_stance_solver.h"
 
@@ -86,6 +90,69 @@ InverseStanceQuery CoupledQuery(const Scenario& sc, QueryType type) {
   return q;
 }
 
+// The points a mesh of the primitive would have: a box's corners, 24 points round each end of a
+// cylinder, a sphere's 62 points on rings of latitude.
+std::vector<Vector3> PrimitivePoints(const CollisionGeometry& g) {
+  std::vector<Vector3> out;
+  switch (g.shape) {
+    case CollisionGeometry::Shape::kBox:
+      for (double x : {-0.5, 0.5})
+        for (double y : {-0.5, 0.5})
+          for (double z : {-0.5, 0.5}) out.push_back(Vector3(x, y, z).cwiseProduct(g.size));
+      break;
+    case CollisionGeometry::Shape::kCylinder:
+      for (int k = 0; k < 24; ++k) {
+        const double a = 2 * M_PI * k / 24;
+        for (double z : {-0.5, 0.5}) {
+          out.push_back(
+              Vector3(g.size.x() * std::cos(a), g.size.x() * std::sin(a), z * g.size.y()));
+        }
+      }
+      break;
+    case CollisionGeometry::Shape::kSphere:
+      out.push_back(Vector3(0, 0, g.size.x()));
+      out.push_back(Vector3(0, 0, -g.size.x()));
+      for (int ring = 1; ring < 6; ++ring) {
+        const double polar = M_PI * ring / 6;
+        for (int k = 0; k < 12; ++k) {
+          const double a = 2 * M_PI * k / 12;
+          out.push_back(g.size.x() * Vector3(std::sin(polar) * std::cos(a),
+                                             std::sin(polar) * std::sin(a), std::cos(polar)));
+        }
+      }
+      break;
+    case CollisionGeometry::Shape::kConvex:
+      out = g.hull->vertices;
+      break;
+  }
+  return out;
+}
+
+// The same system with every primitive of the robots (not the environment) made a convex hull
+// of a mesh of it: what mesh geometry costs, on one robot and one query.
+const Scenario& WithHulls(const Scenario& sc) {
+  static std::map<const Scenario*, Scenario> cache;
+  auto it = cache.find(&sc);
+  if (it != cache.end()) return it->second;
+  std::vector<RobotModel> robots;
+  for (const RobotModel& m : sc.system.robots()) {
+    std::vector<Body> bodies = m.bodies();
+    if (m.kind() != RobotKind::kEnvironment) {
+      for (Body& b : bodies) {
+        for (CollisionGeometry& g : b.geometries) {
+          g.hull = std::make_shared<const ConvexHull>(
+              BuildConvexHull(PrimitivePoints(g), HullOptions{}, b.name).hull);
+          g.shape = CollisionGeometry::Shape::kConvex;
+        }
+      }
+    }
+    robots.emplace_back(m.name(), m.kind(), std::move(bodies), m.base_placement());
+  }
+  Scenario copy = sc;
+  copy.system = RobotSystem(std::move(robots), sc.system.surfaces());
+  return cache.emplace(&sc, std::move(copy)).first->second;
+}
+
 void RunSolves(benchmark::State& state, const RobotSystem& system, const InverseStanceQuery& q) {
   InverseStanceSolver solver(system);
   int iterations = 0, solved = 0, runs = 0;
@@ -103,6 +170,10 @@ void BM_SolveHumanoid(benchmark::State& state, QueryType type) {
   RunSolves(state, Biped().system, HumanoidQuery(type));
 }
 
+void BM_SolveHumanoidHulls(benchmark::State& state, QueryType type) {
+  RunSolves(state, WithHulls(Biped()).system, HumanoidQuery(type));
+}
+
 void BM_SolveCoupled(benchmark::State& state, const char* scenario, QueryType type) {
   const Scenario& sc = Load(scenario);
   RunSolves(state, sc.system, CoupledQuery(sc, type));
@@ -117,6 +188,9 @@ void BM_SolveCoupled(benchmark::State& state, const char* scenario, QueryType ty
 MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type1, QueryType::kType1);
 MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type2, QueryType::kType2);
 MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type3, QueryType::kType3);
+MCSP_SOLVE_BENCHMARK(BM_SolveHumanoidHulls, humanoid_hulls, type1, QueryType::kType1);
+MCSP_SOLVE_BENCHMARK(BM_SolveHumanoidHulls, humanoid_hulls, type2, QueryType::kType2);
+MCSP_SOLVE_BENCHMARK(BM_SolveHumanoidHulls, humanoid_hulls, type3, QueryType::kType3);
 MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type1, "table_carry.pbtxt", QueryType::kType1);
 MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type2, "table_carry.pbtxt", QueryType::kType2);
 MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type3, "table_carry.pbtxt", QueryType::kType3);
