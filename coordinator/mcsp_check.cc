@@ -15,6 +15,9 @@
 
 namespace {
 
+// Contact residual at the start guess above which mcsp-check warns (m, or rad for the normals).
+constexpr double kLargeStartResidual = 0.05;
+
 void PrintUsage(std::ostream& os) {
   os << "usage: mcsp-check SCENARIO.pbtxt [--pairs]\n"
         "  Loads a scenario (robots, surfaces, start, goal, options), checks it and prints a\n"
@@ -133,6 +136,14 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, const mcsp::ScenarioSource
     std::printf("  %-44s x %+.4f y %+.4f theta %+.4f  residual at start guess %.2e (gap %+.4f)\n",
                 sys.PairName(c.pair).c_str(), c.placement.x, c.placement.y, c.placement.theta,
                 res.norm(), rec.gap);
+    // The start solve closes what the guess leaves open, but a large residual usually means a
+    // wrong base height, a flipped surface normal or a model whose up axis is y.
+    if (res.norm() > kLargeStartResidual) {
+      std::printf(
+          "  warning: %s is %.3f off at the start guess (gap %+.3f m); is the base "
+          "height right, the surface's z pointing into its body, the model z-up?\n",
+          sys.PairName(c.pair).c_str(), res.norm(), rec.gap);
+    }
   }
   std::printf("persistent contacts: %zu\n", sc.persistent.size());
   std::printf("goal: %s\n", GoalKindName(sc.goal.kind));
