@@ -133,6 +133,20 @@ RobotKind ToKind(proto::RobotKind k) {
   return RobotKind::kFreeBase;
 }
 
+// Whether the body, or a body linked to it through fixed joints only, has collision geometry.
+bool RigidGroupHasGeometry(const RobotModel& model, int body) {
+  auto group_root = [&](int b) {
+    while (model.body(b).parent >= 0 && model.body(b).joint.type == JointType::kFixed)
+      b = model.body(b).parent;
+    return b;
+  };
+  const int root = group_root(body);
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    if (group_root(b) == root && !model.body(b).geometries.empty()) return true;
+  }
+  return false;
+}
+
 class Builder {
  public:
   Builder(const proto::Scenario& msg, const Site& root, const ScenarioReaders& readers)
@@ -245,6 +259,7 @@ class Builder {
                                "elements, or set no_collision_geometry: true)");
         }
         self_contact_.push_back(r.self_contact());
+        no_geometry_.push_back(r.no_collision_geometry());
         RobotSource source{r.urdf(), std::move(urdf_text), {}};
         if (readers_.mesh_files) {
           for (const std::string& f : parsed.mesh_filenames) {
@@ -298,6 +313,15 @@ class Builder {
         throw site.Error("body", -1,
                          "unknown body '" + s.body() + "' of robot '" + s.robot() + "'");
       out.body = *body;
+      // A contact between shapes nobody modelled exempts nothing real from collision checks
+      // and lets the other side sink in: the surface's rigid body must have geometry.
+      if (!no_geometry_[static_cast<size_t>(out.robot)] &&
+          !RigidGroupHasGeometry(model, out.body)) {
+        throw site.Error("body", -1,
+                         "body '" + s.body() + "' of robot '" + s.robot() +
+                             "' has no collision geometry, nor does anything fixed to it (give it "
+                             "<collision>, or set no_collision_geometry: true on the robot)");
+      }
       for (const auto& other : surfaces_) {
         if (other.robot == out.robot && other.name == out.name) {
           throw site.Error("name", -1,
@@ -564,6 +588,7 @@ class Builder {
   const ScenarioReaders& readers_;
   std::vector<RobotModel> robots_;
   std::vector<bool> self_contact_;
+  std::vector<bool> no_geometry_;     // parallel to robots_: no_collision_geometry said
   std::vector<RobotSource> sources_;  // parallel to robots_
   std::vector<Surface> surfaces_;
   const RobotSystem* system_ = nullptr;

@@ -119,6 +119,20 @@ TEST(ScenarioLoader, MovingRobotWithoutCollisionGeometryNeedsToSaySo) {
   EXPECT_NO_THROW(LoadText(on_purpose));
 }
 
+TEST(ScenarioLoader, ContactSurfaceOnABodyWithoutGeometryNeedsToSaySo) {
+  // bare_pad.urdf's "pad" has no geometry and is linked to "base" by a moving joint.
+  std::string text = Edit("urdf: \"two_link.urdf\"", "urdf: \"bare_pad.urdf\"");
+  text.replace(text.find("body: \"tool\""), 12, "body: \"pad\"");
+  ExpectLocated(ErrorOf(text), LineOf(text, "body: \"pad\""),
+                "body 'pad' of robot 'arm' has no collision geometry");
+  std::string said = text;
+  said.replace(said.find("urdf: \"bare_pad.urdf\""), 21,
+               "urdf: \"bare_pad.urdf\" no_collision_geometry: true");
+  EXPECT_NO_THROW(LoadText(said));
+  // two_link.urdf's "tool" has none of its own but is fixed to "slider", which has: accepted.
+  EXPECT_NO_THROW(LoadText(SmallText()));
+}
+
 TEST(ScenarioLoader, UnknownBodyNamesField) {
   const std::string text = Edit("body: \"tool\"", "body: \"tol\"");
   ExpectLocated(ErrorOf(text), LineOf(text, "\"tol\""), "surface[2].body: unknown body 'tol'");
