@@ -81,27 +81,6 @@ QhullOutput RunQhull(const std::vector<Vector3>& points, const std::string& wher
   return out;
 }
 
-double PointSegmentDistance(const Vector3& p, const Vector3& a, const Vector3& b) {
-  const Vector3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
-double PointTriangleDistance(const Vector3& p, const Vector3& a, const Vector3& b,
-                             const Vector3& c) {
-  const Vector3 n = (b - a).cross(c - a);
-  const double n2 = n.squaredNorm();
-  if (n2 > 0.0) {
-    // Inside the prism over the triangle: the distance to its plane.
-    const bool inside = n.dot((b - a).cross(p - a)) >= 0.0 && n.dot((c - b).cross(p - b)) >= 0.0 &&
-                        n.dot((a - c).cross(p - c)) >= 0.0;
-    if (inside) return std::abs(n.dot(p - a)) / std::sqrt(n2);
-  }
-  return std::min({PointSegmentDistance(p, a, b), PointSegmentDistance(p, b, c),
-                   PointSegmentDistance(p, c, a)});
-}
-
 // Four points spanning the most volume that are quick to find: the two farthest apart along
 // the widest axis, the farthest from their line, the farthest from their plane.
 std::vector<int> StartingTetrahedron(const std::vector<Vector3>& p) {
@@ -145,16 +124,8 @@ std::vector<int> StartingTetrahedron(const std::vector<Vector3>& p) {
 }  // namespace
 
 double DistanceOutsideHull(const ConvexHull& hull, const Vector3& p) {
-  bool outside = false;
-  double best = std::numeric_limits<double>::infinity();
-  for (const std::array<int, 3>& t : hull.triangles) {
-    const Vector3& a = hull.vertices[static_cast<size_t>(t[0])];
-    const Vector3& b = hull.vertices[static_cast<size_t>(t[1])];
-    const Vector3& c = hull.vertices[static_cast<size_t>(t[2])];
-    if ((b - a).cross(c - a).dot(p - a) > 0.0) outside = true;
-    best = std::min(best, PointTriangleDistance(p, a, b, c));
-  }
-  return outside ? best : 0.0;
+  const HullSurfacePoint q = NearestHullSurfacePoint(hull, p);
+  return q.inside ? 0.0 : q.distance;
 }
 
 HullResult BuildConvexHull(const std::vector<Vector3>& input, const HullOptions& options,

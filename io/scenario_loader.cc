@@ -646,19 +646,22 @@ LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* source
     if (sources) sources->urdfs.emplace_back(urdf, urdf_text);
     return urdf_text;
   };
+  // The scenario writes package folders relative to its own folder.
+  auto search_on_disk = [&](PackageSearch search) {
+    for (std::string& root : search.roots) root = in_dir(root);
+    for (auto& package : search.packages) package.second = in_dir(package.second);
+    return search;
+  };
   readers.mesh_hulls = [&](const std::string& urdf, const MeshHullOptions& options) {
     MeshHullOptions on_disk = options;
-    for (std::string& root : on_disk.search.roots) root = in_dir(root);
-    for (auto& package : on_disk.search.packages) package.second = in_dir(package.second);
+    on_disk.search = search_on_disk(options.search);
     return DiskMeshHulls(in_dir(urdf), on_disk, sources ? &sources->mesh_hulls : nullptr);
   };
   readers.mesh_files = [&](const std::string& urdf, const std::string& filename,
                            const MeshHullOptions& options) -> std::string {
-    PackageSearch search = options.search;
-    for (std::string& root : search.roots) root = in_dir(root);
-    for (auto& package : search.packages) package.second = in_dir(package.second);
     try {
-      std::string path = ResolveMeshPath(filename, in_dir(urdf), search, urdf);
+      std::string path =
+          ResolveMeshPath(filename, in_dir(urdf), search_on_disk(options.search), urdf);
       if (char* real = ::realpath(path.c_str(), nullptr)) {
         path = real;
         std::free(real);
