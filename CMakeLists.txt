@@ -24,6 +24,7 @@ find_package(fcl 0.7 REQUIRED)
 find_package(CycloneDDS 0.10 REQUIRED)
 find_package(assimp 5 REQUIRED)  # collision meshes (STL, COLLADA, OBJ)
 find_package(Qhull REQUIRED)     # their convex hulls (Qhull::qhull_r, the reentrant C library)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # SRDF files (urdfdom's own parser)
 
 set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
 

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "io/scenario_loader.h"
 #include "solver/collision_model.h"
+#include "solver/fcl_collision_checker.h"
 
 namespace {
 
@@ -38,7 +39,8 @@ const char* GoalKindName(mcsp::Goal::Kind k) {
 
 // Per robot, what collision checks will see: shapes by kind, bodies with none, and for every
 // mesh how its hull was made and how far the hull may lie inside the mesh.
-void PrintCollisionShapes(const mcsp::RobotSystem& sys, const mcsp::ScenarioSources& sources) {
+void PrintCollisionShapes(const mcsp::Scenario& sc, const mcsp::ScenarioSources& sources) {
+  const mcsp::RobotSystem& sys = sc.system;
   using Shape = mcsp::CollisionGeometry::Shape;
   std::printf("collision shapes:\n");
   for (int r = 0; r < sys.num_robots(); ++r) {
@@ -82,6 +84,41 @@ void PrintCollisionShapes(const mcsp::RobotSystem& sys, const mcsp::ScenarioSour
                     ? "they overlap at the neutral configuration"
                     : "they overlap in every sampled configuration");
   }
+  auto body_name = [&](const mcsp::BodyRef& b) {
+    return sys.robot(b.robot).name() + "/" + sys.robot(b.robot).body(b.body).name;
+  };
+  const mcsp::CollisionRules& rules = sys.collision_rules();
+  for (const mcsp::BodyPair& p : rules.ignore) {
+    std::printf("  not checked: %s - %s (the scenario's collision.ignore or SRDF)\n",
+                body_name(p.a).c_str(), body_name(p.b).c_str());
+  }
+  for (const mcsp::BodyPair& p : rules.check) {
+    std::printf("  checked on request: %s - %s (collision.check)\n", body_name(p.a).c_str(),
+                body_name(p.b).c_str());
+  }
+  // What the start stance's contacts exempt: the shapes carrying the two surfaces.
+  for (const mcsp::Contact& c : sc.start_stance.contacts()) {
+    auto carrying = [&](int s) {
+      const mcsp::Surface& surface = sys.surface(s);
+      const mcsp::Body& body = sys.robot(surface.robot).body(surface.body);
+      const mcsp::ContactShapes shapes = mcsp::ContactShapesOf(sys, s);
+      auto names = [&](const std::vector<int>& list) {
+        std::string out;
+        for (int g : list) {
+          const std::string& name = body.geometries[static_cast<size_t>(g)].name;
+          out += (out.empty() ? "" : ", ") + (name.empty() ? "#" + std::to_string(g) : name);
+        }
+        return out;
+      };
+      std::string out = body.name;
+      if (!shapes.carrying.empty()) out += " [" + names(shapes.carrying) + "]";
+      if (!shapes.neighbours.empty()) out += " (with " + names(shapes.neighbours) + " at its edge)";
+      return out;
+    };
+    std::printf("  contact %s exempts %s - %s and the links next to them\n",
+                sys.PairName(c.pair).c_str(), carrying(c.pair.s1).c_str(),
+                carrying(c.pair.s2).c_str());
+  }
   for (const mcsp::MeshHullRecord& h : sources.mesh_hulls) {
     std::printf("  mesh %s (%s): %d triangles, hull %d vertices", h.filename.c_str(),
                 h.path.c_str(), h.mesh_triangles, h.full_hull_vertices);
@@ -106,7 +143,7 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, const mcsp::ScenarioSource
                 m.name().c_str(), std::string(mcsp::ToString(m.kind())).c_str(), m.nv(), m.nq(),
                 m.num_bodies(), m.num_joint_dofs(), m.total_mass());
   }
-  PrintCollisionShapes(sys, sources);
+  PrintCollisionShapes(sc, sources);
   std::printf("surfaces: %d\n", sys.num_surfaces());
   for (int s = 0; s < sys.num_surfaces(); ++s) {
     const mcsp::Surface& surf = sys.surface(s);

@@ -2,6 +2,7 @@
 # Depends on Eigen only.
 add_library(mcsp_core STATIC
   adjacency.cc
+  collision_geometry.cc
   configuration.cc
   contact.cc
   contact_component.cc

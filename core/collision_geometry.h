@@ -19,6 +19,16 @@ struct CollisionGeometry {
   std::shared_ptr<const ConvexHull> hull;
   // kConvex: the mesh file it was made from, as the URDF names it (for messages).
   std::string mesh;
+  // The URDF <collision name>, often empty (for messages).
+  std::string name;
 };
+
+// Signed distance of the point p_B (body frame) from the geometry (m): > 0 outside, < 0 inside
+// (minus the distance to the surface). Decides which of a body's shapes carry a contact surface
+// drawn on it, and which touch its outline.
+double SignedDistanceToGeometry(const CollisionGeometry& g, const Vector3& p_B);
+
+// |SignedDistanceToGeometry|: how far the point is from the geometry's surface, inside or out.
+double DistanceToGeometrySurface(const CollisionGeometry& g, const Vector3& p_B);
 
 }  // namespace mcsp

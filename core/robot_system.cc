@@ -41,6 +41,31 @@ RobotSystem::RobotSystem(std::vector<RobotModel> robots, std::vector<Surface> su
   }
 }
 
+void RobotSystem::SetCollisionRules(CollisionRules rules) {
+  auto check_body = [&](const BodyRef& b) {
+    MCSP_THROW_UNLESS(
+        b.robot >= 0 && b.robot < num_robots(),
+        "collision rule names robot " + std::to_string(b.robot) + ", which is not one");
+    MCSP_THROW_UNLESS(b.body >= 0 && b.body < robot(b.robot).num_bodies(),
+                      "collision rule names body " + std::to_string(b.body) + " of robot '" +
+                          robot(b.robot).name() + "', which is not one");
+  };
+  for (const BodyPair& p : rules.ignore) {
+    check_body(p.a);
+    check_body(p.b);
+  }
+  for (const BodyPair& p : rules.check) {
+    check_body(p.a);
+    check_body(p.b);
+    MCSP_THROW_UNLESS(!(p.a == p.b), "collision rule checks body '" +
+                                         robot(p.a.robot).body(p.a.body).name + "' against itself");
+    MCSP_THROW_UNLESS(robot(p.a.robot).kind() != RobotKind::kEnvironment ||
+                          robot(p.b.robot).kind() != RobotKind::kEnvironment,
+                      "collision rule checks two environment bodies, which never move");
+  }
+  collision_rules_ = std::move(rules);
+}
+
 std::optional<int> RobotSystem::FindRobot(const std::string& name) const {
   for (int r = 0; r < num_robots(); ++r) {
     if (robots_[static_cast<size_t>(r)].name() == name) return r;

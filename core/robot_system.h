@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/collision_rules.h"
 #include "core/contact.h"
 #include "core/robot_model.h"
 #include "core/surface.h"
@@ -55,6 +56,12 @@ class RobotSystem {
   void SetSelfContact(int robot, SelfContact mode);
   SelfContact self_contact(int robot) const { return self_contact_.at(static_cast<size_t>(robot)); }
 
+  // Body pairs the collision checks leave out or keep beyond the automatic rules. Throws
+  // InputError for a body that does not exist, or a check pair of two environment bodies
+  // (neither moves, so there is nothing to check).
+  void SetCollisionRules(CollisionRules rules);
+  const CollisionRules& collision_rules() const { return collision_rules_; }
+
   // Degrees of freedom of the whole system, sum of nq and of nv.
   int total_nq() const;
   int total_nv() const;
@@ -66,6 +73,7 @@ class RobotSystem {
   std::vector<RobotModel> robots_;
   std::vector<Surface> surfaces_;
   std::vector<SelfContact> self_contact_;
+  CollisionRules collision_rules_;
 };
 
 }  // namespace mcsp

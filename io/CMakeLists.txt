@@ -1,5 +1,5 @@
-# mcsp::io — URDF -> RobotModel (urdfdom), collision meshes -> convex hulls (assimp, qhull), and
-# scenario / plan files (protobuf text format).
+# mcsp::io — URDF -> RobotModel (urdfdom), SRDF collision pairs (TinyXML), collision meshes ->
+# convex hulls (assimp, qhull), and scenario / plan files (protobuf text format).
 add_library(mcsp_io STATIC
   convex_hull_builder.cc
   mesh_file.cc
@@ -7,10 +7,12 @@ add_library(mcsp_io STATIC
   package_path.cc
   plan_io.cc
   scenario_loader.cc
+  srdf_file.cc
   urdf_loader.cc
 )
 add_library(mcsp::io ALIAS mcsp_io)
 target_link_libraries(mcsp_io PUBLIC mcsp::core
-  PRIVATE mcsp::proto urdfdom::urdfdom_model assimp::assimp Qhull::qhull_r)
+  PRIVATE mcsp::proto urdfdom::urdfdom_model assimp::assimp Qhull::qhull_r
+  PkgConfig::TINYXML)
 target_compile_options(mcsp_io PRIVATE ${MCSP_WARNINGS})
 

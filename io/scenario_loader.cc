@@ -12,6 +12,7 @@
 #include "core/configuration.h"
 #include "core/contact_equations.h"
 #include "core/error.h"
+#include "io/srdf_file.h"
 #include "io/urdf_loader.h"
 #include "scenario.pb.h"
 
@@ -133,6 +134,19 @@ RobotKind ToKind(proto::RobotKind k) {
   return RobotKind::kFreeBase;
 }
 
+// The rotation that takes the model's up axis to +z.
+Isometry3 UpAxisTurn(proto::UpAxis up) {
+  switch (up) {
+    case proto::Y_UP:
+      return MakeIsometry(RotationFromRpy(Vector3(M_PI / 2, 0, 0)), Vector3::Zero());
+    case proto::X_UP:
+      return MakeIsometry(RotationFromRpy(Vector3(0, -M_PI / 2, 0)), Vector3::Zero());
+    case proto::Z_UP:
+      break;
+  }
+  return Isometry3::Identity();
+}
+
 // Whether the body, or a body linked to it through fixed joints only, has collision geometry.
 bool RigidGroupHasGeometry(const RobotModel& model, int body) {
   auto group_root = [&](int b) {
@@ -165,6 +179,7 @@ class Builder {
         out.scenario.system.SetSelfContact(static_cast<int>(i), SelfContact::kAllowed);
     }
     system_ = &out.scenario.system;
+    out.scenario.system.SetCollisionRules(BuildCollisionRules());
     out.scenario.start_configuration =
         Configurations(msg_.start_configuration(), root_, "start_configuration");
     out.scenario.start_stance =
@@ -240,9 +255,15 @@ class Builder {
               "base_placement", -1,
               "a free-flying robot is placed by its configuration, not base_placement");
         }
-        const Isometry3 X_WB = r.has_base_placement()
-                                   ? ToPose(r.base_placement(), site.Nested("base_placement"))
-                                   : Isometry3::Identity();
+        if (r.up_axis() != proto::Z_UP && HasFreeFlyer(kind)) {
+          throw site.Error("up_axis", -1,
+                           "a free-flying robot is turned by its configuration's base rotation, "
+                           "not up_axis");
+        }
+        const Isometry3 X_WB =
+            (r.has_base_placement() ? ToPose(r.base_placement(), site.Nested("base_placement"))
+                                    : Isometry3::Identity()) *
+            UpAxisTurn(r.up_axis());
         try {
           robots_.emplace_back(r.name(), kind, std::move(parsed.bodies), X_WB);
         } catch (const InputError& e) {
@@ -270,6 +291,73 @@ class Builder {
         sources_.push_back(std::move(source));
       }
     }
+  }
+
+  // Each robot's `collision` block, with its SRDF, as body pairs of the system.
+  CollisionRules BuildCollisionRules() {
+    CollisionRules rules;
+    for (int i = 0; i < msg_.robot_size(); ++i) {
+      const proto::Robot& r = msg_.robot(i);
+      if (!r.has_collision()) continue;
+      const Site site = root_.Nested("robot", i).Nested("collision");
+      const int robot = *system_->FindRobot(r.name());
+      // A link of this robot, or "robot/link" (link names may hold '/' themselves: "/wam7").
+      auto body = [&](const std::string& name, const Site& at, const std::string& field) {
+        int rr = robot;
+        std::string link = name;
+        const size_t slash = name.find('/');
+        const bool own = system_->robot(robot).FindBody(name).has_value();
+        if (!own && slash != std::string::npos && slash > 0) {
+          const auto other = system_->FindRobot(name.substr(0, slash));
+          if (!other) throw at.Error(field, -1, "no robot '" + name.substr(0, slash) + "'");
+          rr = *other;
+          link = name.substr(slash + 1);
+        }
+        const auto b = system_->robot(rr).FindBody(link);
+        if (!b) {
+          throw at.Error(field, -1,
+                         "no link '" + link + "' in robot '" + system_->robot(rr).name() + "'");
+        }
+        return BodyRef{rr, *b};
+      };
+      auto pairs = [&](const pb::RepeatedPtrField<proto::LinkPair>& list, const char* field,
+                       std::vector<BodyPair>* out) {
+        for (int k = 0; k < list.size(); ++k) {
+          const Site at = site.Nested(field, k);
+          const BodyPair p{body(list.Get(k).a(), at, "a"), body(list.Get(k).b(), at, "b")};
+          if (p.a == p.b) throw at.Error("b", -1, "a link is never checked against itself");
+          if (system_->robot(p.a.robot).kind() == RobotKind::kEnvironment &&
+              system_->robot(p.b.robot).kind() == RobotKind::kEnvironment) {
+            throw at.Error("two environment links never move, so they are never checked");
+          }
+          out->push_back(p);
+        }
+      };
+      pairs(r.collision().ignore(), "ignore", &rules.ignore);
+      pairs(r.collision().check(), "check", &rules.check);
+      if (r.collision().has_srdf()) {
+        const std::string& path = r.collision().srdf();
+        std::vector<SrdfDisabledPair> disabled;
+        try {
+          disabled = ParseSrdfDisabledCollisions(readers_.read_urdf(path), path);
+        } catch (const InputError& e) {
+          throw site.Error("srdf", -1, e.what());
+        }
+        const RobotModel& m = system_->robot(robot);
+        for (const SrdfDisabledPair& d : disabled) {
+          const auto a = m.FindBody(d.link1);
+          const auto b = m.FindBody(d.link2);
+          if (!a || !b) {
+            throw site.Error("srdf", -1,
+                             path + ":" + std::to_string(d.line) + ": no link '" +
+                                 (a ? d.link2 : d.link1) + "' in robot '" + r.name() + "' (" +
+                                 r.urdf() + ")");
+          }
+          if (*a != *b) rules.ignore.push_back({{robot, *a}, {robot, *b}});
+        }
+      }
+    }
+    return rules;
   }
 
   void ApplyTorqueOptions(const proto::Robot& r, const Site& site, std::vector<Body>* bodies) {

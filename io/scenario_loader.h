@@ -23,7 +23,8 @@ struct LoadedScenario {
   std::vector<std::string> notes;  // harmless things worth telling (skipped meshes...)
 };
 
-// Reads a URDF given the path written in the scenario (relative to the scenario's folder).
+// Reads a URDF (or an SRDF) given the path written in the scenario (relative to the scenario's
+// folder).
 using UrdfReader = std::function<std::string(const std::string& urdf_path)>;
 
 // The collision hulls of one URDF's meshes (the URDF named as the scenario writes it), found
@@ -41,9 +42,9 @@ struct ScenarioReaders {
   MeshFileResolver mesh_files;  // null: RobotSource::mesh_files stay empty
 };
 
-// What a scenario was built from: the file's text, every URDF it read, by the path written in
-// the scenario, and the hull of every collision mesh. Enough to build the same scenario on
-// another host, which needs no files.
+// What a scenario was built from: the file's text, every URDF and SRDF it read (in urdfs), by
+// the path written in the scenario, and the hull of every collision mesh. Enough to build the
+// same scenario on another host, which needs no files.
 struct ScenarioSources {
   std::string text;
   std::vector<std::pair<std::string, std::string>> urdfs;  // (path as written, text)

@@ -96,6 +96,7 @@ void FillGeometry(const urdf::Link& link, const std::string& xml, const std::str
     if (!c || !c->geometry) continue;
     CollisionGeometry g;
     g.X_BG = ToIsometry(c->origin);
+    g.name = c->name;
     switch (c->geometry->type) {
       case urdf::Geometry::BOX: {
         const auto& b = static_cast<const urdf::Box&>(*c->geometry);

@@ -16,6 +16,8 @@ PACKAGES=(
   libeigen3-dev coinor-libipopt-dev liburdfdom-dev liburdfdom-tools libfcl-dev
   # collision meshes of URDFs (STL, COLLADA, OBJ) and their convex hulls
   libassimp-dev libqhull-dev
+  # MoveIt SRDF files (the XML parser urdfdom itself uses)
+  libtinyxml-dev
   # Ipopt's pkg-config link line asks for -llapack -lblas: their development files (liblapack.so,
   # libblas.so); at run time an optimised BLAS for MUMPS' dense fronts takes libblas.so.3
   liblapack-dev libblas-dev libopenblas0-serial

@@ -579,7 +579,20 @@ Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {
   return g;
 }
 
-CollisionPair Ordered(const CollisionPair& p) { return p.b < p.a ? CollisionPair{p.b, p.a} : p; }
+CollisionPair Ordered(const CollisionPair& p) {
+  return p.b < p.a ? CollisionPair{p.b, p.a, p.geometry_b, p.geometry_a} : p;
+}
+
+bool Listed(const std::vector<BodyPair>& list, const BodyRef& a, const BodyRef& b) {
+  return std::any_of(list.begin(), list.end(), [&](const BodyPair& p) {
+    return SameBodies(p, BodyPair{a, b});
+  });
+}
+
+// Whether an exclusion (ordered like p) covers geometry pair (i, j) of p's bodies.
+bool Covers(const CollisionPair& e, int i, int j) {
+  return (e.geometry_a < 0 || e.geometry_a == i) && (e.geometry_b < 0 || e.geometry_b == j);
+}
 
 // Whether any geometry of one body overlaps any of the other (FCL's boolean test).
 bool BodiesOverlap(const std::vector<Geometry>& ga, const Isometry3& X_WA,
@@ -615,6 +628,20 @@ Eigen::VectorXd SampleJoints(const RobotModel& m, std::mt19937* rng) {
 }
 
 }  // namespace
+
+std::string CollisionPairName(const RobotSystem& system, const CollisionPair& pair) {
+  auto side = [&](const BodyRef& b, int g) {
+    const RobotModel& m = system.robot(b.robot);
+    const Body& body = m.body(b.body);
+    std::string out = m.name() + "/" + body.name;
+    if (g >= 0 && g < static_cast<int>(body.geometries.size())) {
+      const std::string& name = body.geometries[static_cast<size_t>(g)].name;
+      out += "[" + (name.empty() ? std::to_string(g) : name) + "]";
+    }
+    return out;
+  };
+  return side(pair.a, pair.geometry_a) + " - " + side(pair.b, pair.geometry_b);
+}
 
 struct CollisionModel::Impl {
   // geometries[robot][body]
@@ -656,6 +683,7 @@ CollisionModel::CollisionModel(const RobotSystem& system) {
       }
     }
   }
+  const CollisionRules& rules = system.collision_rules();
   auto has = [&](int r, int b) {
     return !impl->geometries[static_cast<size_t>(r)][static_cast<size_t>(b)].empty();
   };
@@ -667,7 +695,9 @@ CollisionModel::CollisionModel(const RobotSystem& system) {
       if (!has(r, i)) continue;
       if (!env_r) {
         for (int j = i + 1; j < model.num_bodies(); ++j) {
-          if (has(r, j) && !model.AreAdjacent(i, j)) impl->all_pairs.push_back({{r, i}, {r, j}});
+          if (has(r, j) && (!model.AreAdjacent(i, j) || Listed(rules.check, {r, i}, {r, j}))) {
+            impl->all_pairs.push_back({{r, i}, {r, j}});
+          }
         }
       }
       for (int r2 = r + 1; r2 < num_robots; ++r2) {
@@ -707,7 +737,8 @@ CollisionModel::CollisionModel(const RobotSystem& system) {
       }
     }
     for (size_t i = 0; i < self.size(); ++i) {
-      if (at_neutral[i] || touching[i] == kTouchSamples) {
+      const CollisionPair& p = impl->all_pairs[self[i]];
+      if ((at_neutral[i] || touching[i] == kTouchSamples) && !Listed(rules.check, p.a, p.b)) {
         impl->touching.push_back({impl->all_pairs[self[i]], at_neutral[i]
                                                                 ? TouchingReason::kAtNeutral
                                                                 : TouchingReason::kAlways});
@@ -718,8 +749,11 @@ CollisionModel::CollisionModel(const RobotSystem& system) {
     return std::any_of(impl->touching.begin(), impl->touching.end(),
                        [&](const TouchingPair& t) { return t.pair.a == p.a && t.pair.b == p.b; });
   };
-  impl->all_pairs.erase(std::remove_if(impl->all_pairs.begin(), impl->all_pairs.end(), is_touching),
-                        impl->all_pairs.end());
+  auto is_ignored = [&](const CollisionPair& p) { return Listed(rules.ignore, p.a, p.b); };
+  impl->all_pairs.erase(
+      std::remove_if(impl->all_pairs.begin(), impl->all_pairs.end(),
+                     [&](const CollisionPair& p) { return is_touching(p) || is_ignored(p); }),
+      impl->all_pairs.end());
   impl_ = std::move(impl);
 }
 
@@ -731,10 +765,29 @@ std::vector<CollisionPair> CollisionModel::Pairs(const CollisionPairOptions& opt
   for (const CollisionPair& p : options.excluded) excluded.push_back(Ordered(p));
   std::vector<CollisionPair> pairs;
   pairs.reserve(impl_->all_pairs.size());
+  std::vector<const CollisionPair*> partial;
   for (const CollisionPair& p : impl_->all_pairs) {
-    const bool skip = std::any_of(excluded.begin(), excluded.end(),
-                                  [&](const CollisionPair& e) { return e.a == p.a && e.b == p.b; });
-    if (!skip) pairs.push_back(p);
+    partial.clear();
+    bool whole = false;
+    for (const CollisionPair& e : excluded) {
+      if (e.a != p.a || e.b != p.b) continue;
+      if (e.geometry_a < 0 && e.geometry_b < 0) whole = true;
+      partial.push_back(&e);
+    }
+    if (whole) continue;
+    if (partial.empty()) {
+      pairs.push_back(p);
+      continue;
+    }
+    const int na = NumGeometries(p.a);
+    const int nb = NumGeometries(p.b);
+    for (int i = 0; i < na; ++i) {
+      for (int j = 0; j < nb; ++j) {
+        const bool skip = std::any_of(partial.begin(), partial.end(),
+                                      [&](const CollisionPair* e) { return Covers(*e, i, j); });
+        if (!skip) pairs.push_back({p.a, p.b, i, j});
+      }
+    }
   }
   return pairs;
 }
@@ -743,9 +796,19 @@ CollisionDistance CollisionModel::Distance(const CollisionPair& pair, const Isom
                                            const Isometry3& X_WB) const {
   const std::vector<Geometry>& ga = impl_->Require(pair.a);
   const std::vector<Geometry>& gb = impl_->Require(pair.b);
+  auto in_range = [](int g, const std::vector<Geometry>& all) {
+    return g < static_cast<int>(all.size());
+  };
+  MCSP_THROW_UNLESS(in_range(pair.geometry_a, ga) && in_range(pair.geometry_b, gb),
+                    "collision model: pair names a geometry its body does not have");
+  // The geometries of each side the pair covers: [begin, end).
+  const size_t ia0 = pair.geometry_a < 0 ? 0 : static_cast<size_t>(pair.geometry_a);
+  const size_t ia1 = pair.geometry_a < 0 ? ga.size() : ia0 + 1;
+  const size_t ib0 = pair.geometry_b < 0 ? 0 : static_cast<size_t>(pair.geometry_b);
+  const size_t ib1 = pair.geometry_b < 0 ? gb.size() : ib0 + 1;
   auto placed_a = [&](size_t i) { return Placed{&ga[i], X_WA * ga[i].X_BG}; };
   auto placed_b = [&](size_t j) { return Placed{&gb[j], X_WB * gb[j].X_BG}; };
-  if (ga.size() == 1 && gb.size() == 1) return GeometryDistance(placed_a(0), placed_b(0));
+  if (ia1 - ia0 == 1 && ib1 - ib0 == 1) return GeometryDistance(placed_a(ia0), placed_b(ib0));
 
   // Bounding spheres give a lower bound per geometry pair: start with the most promising pair,
   // then skip every pair whose bound cannot beat the best distance so far.
@@ -754,11 +817,11 @@ CollisionDistance CollisionModel::Distance(const CollisionPair& pair, const Isom
     const Vector3 c_b = X_WB * gb[j].X_BG.translation();
     return (c_b - c_a).norm() - ga[i].bounding_radius - gb[j].bounding_radius;
   };
-  size_t first_i = 0;
-  size_t first_j = 0;
+  size_t first_i = ia0;
+  size_t first_j = ib0;
   double first_bound = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < ga.size(); ++i) {
-    for (size_t j = 0; j < gb.size(); ++j) {
+  for (size_t i = ia0; i < ia1; ++i) {
+    for (size_t j = ib0; j < ib1; ++j) {
       const double lb = lower_bound(i, j);
       if (lb < first_bound) {
         first_bound = lb;
@@ -768,8 +831,8 @@ CollisionDistance CollisionModel::Distance(const CollisionPair& pair, const Isom
     }
   }
   CollisionDistance best = GeometryDistance(placed_a(first_i), placed_b(first_j));
-  for (size_t i = 0; i < ga.size(); ++i) {
-    for (size_t j = 0; j < gb.size(); ++j) {
+  for (size_t i = ia0; i < ia1; ++i) {
+    for (size_t j = ib0; j < ib1; ++j) {
       if ((i == first_i && j == first_j) || lower_bound(i, j) >= best.distance) continue;
       const CollisionDistance d = GeometryDistance(placed_a(i), placed_b(j));
       if (d.distance < best.distance) best = d;

@@ -48,35 +48,38 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "core/collision_rules.h"
 #include "core/robot_system.h"
 #include "core/spatial.h"
 
 namespace mcsp {
 
-// A body of the system: index into RobotSystem::robots(), body index in that RobotModel.
-struct BodyRef {
-  int robot = -1;
-  int body = -1;
-};
-
-inline bool operator==(const BodyRef& x, const BodyRef& y) {
-  return x.robot == y.robot && x.body == y.body;
-}
-inline bool operator!=(const BodyRef& x, const BodyRef& y) { return !(x == y); }
-inline bool operator<(const BodyRef& x, const BodyRef& y) {
-  return x.robot != y.robot ? x.robot < y.robot : x.body < y.body;
-}
-
+// A pair of bodies, or of two of their collision geometries: geometry_a and geometry_b index
+// Body::geometries of a and b, -1 meaning all of them. A contact leaves out only the shapes that
+// carry its surfaces, so the rest of two touching bodies becomes geometry pairs.
 struct CollisionPair {
   BodyRef a, b;
+  int geometry_a = -1;
+  int geometry_b = -1;
 };
 
-// Same two bodies, in either order.
+// Same two bodies, whatever their geometries, in either order.
 inline bool SameBodies(const CollisionPair& x, const CollisionPair& y) {
-  return (x.a == y.a && x.b == y.b) || (x.a == y.b && x.b == y.a);
+  return SameBodies(BodyPair{x.a, x.b}, BodyPair{y.a, y.b});
 }
+
+// Same two bodies and the same geometries, in either order.
+inline bool SamePair(const CollisionPair& x, const CollisionPair& y) {
+  return (x.a == y.a && x.b == y.b && x.geometry_a == y.geometry_a &&
+          x.geometry_b == y.geometry_b) ||
+         (x.a == y.b && x.b == y.a && x.geometry_a == y.geometry_b && x.geometry_b == y.geometry_a);
+}
+
+// "robot/body - robot/body", a geometry as body[name] or body[index] where the pair names one.
+std::string CollisionPairName(const RobotSystem& system, const CollisionPair& pair);
 
 struct CollisionDistance {
   // Signed: > 0 separated, < 0 penetrating (minus the penetration depth).
@@ -102,8 +105,8 @@ struct TouchingPair {
 inline constexpr int kTouchSamples = 20;
 
 struct CollisionPairOptions {
-  // Pairs of bodies that must not be checked (e.g. two bodies touching through a contact);
-  // order-insensitive.
+  // Pairs that must not be checked (e.g. the shapes of two bodies touching through a contact);
+  // order-insensitive; geometry -1 stands for every geometry of its body.
   std::vector<CollisionPair> excluded;
 };
 
@@ -116,8 +119,10 @@ class CollisionModel {
 
   // Every pair worth checking: self pairs of one robot whose bodies are not adjacent
   // (RobotModel::AreAdjacent) and not touching (TouchingPairs), every body pair between two
-  // different robots except between two environment robots; only bodies with geometry; minus
-  // options.excluded. Each pair has a < b, and pairs are sorted by (a, b).
+  // different robots except between two environment robots; only bodies with geometry; plus the
+  // system's CollisionRules::check pairs, minus its ignore pairs and options.excluded. A body
+  // pair some of whose geometry pairs are excluded comes as its remaining geometry pairs. Each
+  // pair has a < b, and pairs are sorted by (a, b, geometry_a, geometry_b).
   std::vector<CollisionPair> Pairs(const CollisionPairOptions& options) const;
 
   // The self pairs left out because their bodies overlap by design (MoveIt's set-up assistant
@@ -125,7 +130,8 @@ class CollisionModel {
   const std::vector<TouchingPair>& TouchingPairs() const;
 
   // Signed distance between the bodies of pair posed at X_WA, X_WB (world poses of the body
-  // frames): the minimum over their geometry pairs, with that pair's witness points and normal.
+  // frames): the minimum over their geometry pairs (only the pair's own geometries where it
+  // names them), with that pair's witness points and normal.
   // Throws InputError if either body is unknown or has no geometry.
   CollisionDistance Distance(const CollisionPair& pair, const Isometry3& X_WA,
                              const Isometry3& X_WB) const;

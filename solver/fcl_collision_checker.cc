@@ -3,29 +3,72 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/collision_geometry.h"
 #include "core/kinematics.h"
 
 namespace mcsp {
 namespace {
 
-std::vector<int> NearBodies(const RobotModel& m, int body) {
-  std::vector<int> out;
+// One side of a contact's exemption: (body, geometry) with geometry -1 for all of the body's.
+std::vector<std::pair<int, int>> ExemptShapes(const RobotSystem& system, int surface) {
+  const Surface& s = system.surface(surface);
+  const RobotModel& m = system.robot(s.robot);
+  std::vector<std::pair<int, int>> out;
+  const ContactShapes shapes = ContactShapesOf(system, surface);
+  if (shapes.carrying.empty()) out.emplace_back(s.body, -1);
+  for (int g : shapes.carrying) out.emplace_back(s.body, g);
+  for (int g : shapes.neighbours) out.emplace_back(s.body, g);
   for (int b = 0; b < m.num_bodies(); ++b) {
-    if (b == body || m.AreAdjacent(b, body)) out.push_back(b);
+    if (b != s.body && m.AreAdjacent(b, s.body)) out.emplace_back(b, -1);
   }
   return out;
 }
 
 }  // namespace
 
+ContactShapes ContactShapesOf(const RobotSystem& system, int surface) {
+  const Surface& s = system.surface(surface);
+  const std::vector<CollisionGeometry>& shapes = system.robot(s.robot).body(s.body).geometries;
+  ContactShapes out;
+  if (shapes.empty() || s.polygon.empty()) return out;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& v : s.polygon) centre += v;
+  centre /= static_cast<double>(s.polygon.size());
+  const Vector3 p_B = s.X_BS * Vector3(centre.x(), centre.y(), 0.0);
+  std::vector<double> d;
+  for (const CollisionGeometry& g : shapes) d.push_back(DistanceToGeometrySurface(g, p_B));
+  const double nearest = *std::min_element(d.begin(), d.end());
+  // Points along the outline, nine per edge.
+  std::vector<Vector3> outline;
+  for (size_t i = 0; i < s.polygon.size(); ++i) {
+    const Eigen::Vector2d& a = s.polygon[i];
+    const Eigen::Vector2d& b = s.polygon[(i + 1) % s.polygon.size()];
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector2d q = a + (b - a) * (k / 8.0);
+      outline.push_back(s.X_BS * Vector3(q.x(), q.y(), 0.0));
+    }
+  }
+  for (size_t g = 0; g < d.size(); ++g) {
+    if (d[g] <= nearest + kCarryTolerance) {
+      out.carrying.push_back(static_cast<int>(g));
+      continue;
+    }
+    const bool reaches = std::any_of(outline.begin(), outline.end(), [&](const Vector3& p) {
+      return SignedDistanceToGeometry(shapes[g], p) <= kCarryTolerance;
+    });
+    if (reaches) out.neighbours.push_back(static_cast<int>(g));
+  }
+  return out;
+}
+
 std::vector<CollisionPair> ContactExclusions(const RobotSystem& system, const Stance& stance) {
   std::vector<CollisionPair> out;
   for (const Contact& c : stance.contacts()) {
-    const Surface& s1 = system.surface(c.pair.s1);
-    const Surface& s2 = system.surface(c.pair.s2);
-    for (int a : NearBodies(system.robot(s1.robot), s1.body)) {
-      for (int b : NearBodies(system.robot(s2.robot), s2.body)) {
-        out.push_back(CollisionPair{BodyRef{s1.robot, a}, BodyRef{s2.robot, b}});
+    const int r1 = system.surface(c.pair.s1).robot;
+    const int r2 = system.surface(c.pair.s2).robot;
+    for (const auto& [a, ga] : ExemptShapes(system, c.pair.s1)) {
+      for (const auto& [b, gb] : ExemptShapes(system, c.pair.s2)) {
+        out.push_back(CollisionPair{BodyRef{r1, a}, BodyRef{r2, b}, ga, gb});
       }
     }
   }
@@ -81,10 +124,7 @@ CollisionCheck FclCollisionChecker::Check(const SystemConfiguration& q, const St
     if (p.b.robot != p.a.robot) ++out.pairs_per_robot[static_cast<size_t>(p.b.robot)];
     if (d[i].distance < out.min_distance) {
       out.min_distance = d[i].distance;
-      out.pair = system_.robot(p.a.robot).name() + "/" +
-                 system_.robot(p.a.robot).body(p.a.body).name + " - " +
-                 system_.robot(p.b.robot).name() + "/" +
-                 system_.robot(p.b.robot).body(p.b.body).name;
+      out.pair = CollisionPairName(system_, p);
     }
   }
   return out;

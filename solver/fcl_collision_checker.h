@@ -1,6 +1,6 @@
 // Collision questions of the solver and of the validator, answered with the FCL model: which
-// pairs to check given a stance (bodies touching through a contact are exempt, together with
-// the bodies adjacent to them), and the distances at a configuration.
+// pairs to check given a stance (the shapes carrying two touching surfaces are exempt, together
+// with the bodies adjacent to them), and the distances at a configuration.
 #pragma once
 
 #include <string>
@@ -11,8 +11,23 @@
 
 namespace mcsp {
 
-// Pairs exempt because of the stance: for each contact, every body of one side's surface body
-// or adjacent to it against every such body of the other side.
+// The geometries of a surface's body a contact on it exempts: those carrying the surface (the
+// one whose surface is nearest the polygon's centre, and any other within kCarryTolerance of
+// that: a sole drawn on two overlapping shapes) and its immediate neighbours, the other shapes
+// of the body that reach its outline (within kCarryTolerance of a point of a polygon edge: the
+// next patch of a terrain at a crease, a toe box beside a sole box). A platform standing inside
+// a ground's outline is neither. Both lists are empty when the body has no geometry.
+inline constexpr double kCarryTolerance = 0.01;  // m
+struct ContactShapes {
+  std::vector<int> carrying;
+  std::vector<int> neighbours;
+};
+ContactShapes ContactShapesOf(const RobotSystem& system, int surface);
+
+// Pairs exempt because of the stance: for each contact, on each side the geometries
+// ContactShapesOf names and every geometry of the bodies adjacent to the surface's body; each
+// side's against the other's. The body's other shapes (a platform on the ground's link) are
+// still checked.
 std::vector<CollisionPair> ContactExclusions(const RobotSystem& system, const Stance& stance);
 
 class FclCollisionChecker : public CollisionChecker {

@@ -99,7 +99,7 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
         if (d[i].distance >= options_.collision_margin - tolerances_.collision) continue;
         const bool known =
             std::any_of(active_pairs.begin(), active_pairs.end(),
-                        [&](const CollisionPair& p) { return SameBodies(p, all_pairs[i]); });
+                        [&](const CollisionPair& p) { return SamePair(p, all_pairs[i]); });
         if (!known) {
           active_pairs.push_back(all_pairs[i]);
           added = true;

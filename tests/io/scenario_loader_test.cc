@@ -133,6 +133,68 @@ TEST(ScenarioLoader, ContactSurfaceOnABodyWithoutGeometryNeedsToSaySo) {
   EXPECT_NO_THROW(LoadText(SmallText()));
 }
 
+TEST(ScenarioLoader, CollisionRulesAndSrdfBecomeBodyPairs) {
+  const std::string text =
+      Edit("kind: FIXED_BASE",
+           "kind: FIXED_BASE collision { ignore { a: \"arm\" b: \"block/block\" } "
+           "check { a: \"base\" b: \"arm\" } srdf: \"two_link.srdf\" }");
+  const Scenario sc = LoadText(text).scenario;
+  const RobotSystem& sys = sc.system;
+  const int arm = *sys.FindRobot("arm");
+  const int block = *sys.FindRobot("block");
+  auto body = [&](int r, const std::string& name) {
+    return BodyRef{r, *sys.robot(r).FindBody(name)};
+  };
+  const CollisionRules& rules = sys.collision_rules();
+  ASSERT_EQ(rules.ignore.size(), 2u);
+  EXPECT_TRUE(SameBodies(rules.ignore[0], {body(arm, "arm"), body(block, "block")}));
+  // From the SRDF's <disable_collisions link1="base" link2="slider">.
+  EXPECT_TRUE(SameBodies(rules.ignore[1], {body(arm, "base"), body(arm, "slider")}));
+  ASSERT_EQ(rules.check.size(), 1u);
+  EXPECT_TRUE(SameBodies(rules.check[0], {body(arm, "base"), body(arm, "arm")}));
+}
+
+TEST(ScenarioLoader, CollisionRuleErrorsNameTheFieldAndTheSrdfLine) {
+  const std::string unknown =
+      Edit("kind: FIXED_BASE", "kind: FIXED_BASE collision { ignore { a: \"arm\" b: \"elbow\" } }");
+  ExpectLocated(ErrorOf(unknown), LineOf(unknown, "collision"),
+                "robot[2].collision.ignore[0].b: no link 'elbow' in robot 'arm'");
+  const std::string other = Edit(
+      "kind: FIXED_BASE", "kind: FIXED_BASE collision { check { a: \"arm\" b: \"box/box\" } }");
+  EXPECT_NE(ErrorOf(other).find("check[0].b: no robot 'box'"), std::string::npos) << ErrorOf(other);
+  const std::string itself =
+      Edit("kind: FIXED_BASE", "kind: FIXED_BASE collision { ignore { a: \"arm\" b: \"arm\" } }");
+  EXPECT_NE(ErrorOf(itself).find("never checked against itself"), std::string::npos);
+  const std::string srdf =
+      Edit("kind: FIXED_BASE", "kind: FIXED_BASE collision { srdf: \"bad_link.srdf\" }");
+  EXPECT_NE(ErrorOf(srdf).find("collision.srdf: bad_link.srdf:4: no link 'elbow' in robot 'arm'"),
+            std::string::npos)
+      << ErrorOf(srdf);
+  const std::string missing =
+      Edit("kind: FIXED_BASE", "kind: FIXED_BASE collision { srdf: \"nowhere.srdf\" }");
+  EXPECT_NE(ErrorOf(missing).find("collision.srdf: "), std::string::npos) << ErrorOf(missing);
+  EXPECT_NE(ErrorOf(missing).find("nowhere.srdf"), std::string::npos) << ErrorOf(missing);
+  const std::string not_xml =
+      Edit("kind: FIXED_BASE", "kind: FIXED_BASE collision { srdf: \"small.pbtxt\" }");
+  EXPECT_NE(ErrorOf(not_xml).find("small.pbtxt:"), std::string::npos) << ErrorOf(not_xml);
+  EXPECT_NE(ErrorOf(not_xml).find("not an SRDF file"), std::string::npos) << ErrorOf(not_xml);
+}
+
+TEST(ScenarioLoader, UpAxisTurnsAPlacedModelSoItsUpIsWorldZ) {
+  const std::string y_up = Edit("kind: FIXED_BASE", "kind: FIXED_BASE up_axis: Y_UP");
+  const Scenario sc = LoadText(y_up).scenario;
+  const RobotModel& arm = sc.system.robot(*sc.system.FindRobot("arm"));
+  // Placed at x = 0.5, then the model's +y is the world's +z.
+  EXPECT_LT((arm.base_placement().linear() * Vector3::UnitY() - Vector3::UnitZ()).norm(), 1e-12);
+  EXPECT_LT((arm.base_placement().translation() - Vector3(0.5, 0, 0)).norm(), 1e-12);
+  const std::string x_up = Edit("kind: FIXED_BASE", "kind: FIXED_BASE up_axis: X_UP");
+  const RobotModel& arm_x = LoadText(x_up).scenario.system.robot(*sc.system.FindRobot("arm"));
+  EXPECT_LT((arm_x.base_placement().linear() * Vector3::UnitX() - Vector3::UnitZ()).norm(), 1e-12);
+  const std::string free = Edit("kind: RIGID_OBJECT", "kind: RIGID_OBJECT up_axis: Y_UP");
+  ExpectLocated(ErrorOf(free), LineOf(free, "up_axis"),
+                "robot[1].up_axis: a free-flying robot is turned by its configuration's base");
+}
+
 TEST(ScenarioLoader, UnknownBodyNamesField) {
   const std::string text = Edit("body: \"tool\"", "body: \"tol\"");
   ExpectLocated(ErrorOf(text), LineOf(text, "\"tol\""), "surface[2].body: unknown body 'tol'");
