@@ -36,3 +36,8 @@ target_compile_options(mcsp-check PRIVATE ${MCSP_WARNINGS})
 add_executable(mcsp-validate mcsp_validate.cc)
 target_link_libraries(mcsp-validate PRIVATE mcsp::planner mcsp::io)
 target_compile_options(mcsp-validate PRIVATE ${MCSP_WARNINGS})
+
+# mcsp-surfaces proposes contact surfaces from a URDF's collision geometry (core's flat faces).
+add_executable(mcsp-surfaces mcsp_surfaces.cc)
+target_link_libraries(mcsp-surfaces PRIVATE mcsp::io)
+target_compile_options(mcsp-surfaces PRIVATE ${MCSP_WARNINGS})

@@ -10,6 +10,7 @@ add_library(mcsp_core STATIC
   contact_patch.cc
   convex_hull.cc
   curved_surface.cc
+  flat_faces.cc
   kinematics.cc
   plan.cc
   robot_kind.cc

@@ -18,3 +18,8 @@ add_test(NAME third_party_drchubo_step
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/third_party_robot_test.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR} ${third_party_view})
 set_tests_properties(third_party_drchubo_step PROPERTIES TIMEOUT 700)
+
+add_test(NAME surfaces_from_geometry
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/surfaces_from_geometry_test.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(surfaces_from_geometry PROPERTIES TIMEOUT 400)
