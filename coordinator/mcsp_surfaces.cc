@@ -1,13 +1,16 @@
 // mcsp-surfaces URDF: proposes contact surfaces from a URDF's collision geometry and prints them
 // as scenario text ready to paste. For a robot: per end link (or each --link), the largest flat
-// face of its shapes, preferring among faces of nearly the same area the one facing down at the
-// neutral posture (a sole); the runners-up follow as comments. With --environment: every flat
-// face that faces up where the URDF places it (ground, steps, tables).
-// Exit status: 0 on success, 2 on bad input or a link with no flat face.
+// face of its shapes, preferring among faces of nearly the same area the outermost one (farthest
+// out along its normal from the link's joint: a sole below the ankle, a flange at the end of an
+// arm, not the face it is mounted by); the runners-up follow as comments. With --environment: every
+// flat face that faces up where the URDF places it (ground, steps, tables). Exit status: 0 on
+// success, 2 on bad input or a link with no flat face.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -20,12 +23,13 @@ namespace {
 
 void PrintUsage(std::ostream& os) {
   os << "usage: mcsp-surfaces URDF [--robot NAME] [--link LINK]... [--environment]\n"
-        "                     [--package-path DIR]... [--up-angle DEG]\n"
+        "                     [--package-path DIR]... [--package NAME=DIR]... [--up-angle DEG]\n"
         "  Proposes contact surfaces from the URDF's collision shapes (boxes, cylinders, mesh\n"
         "  hulls) as scenario text. Robot: the largest flat face of each end link (or of each\n"
         "  --link), runners-up as comments. --environment: every face that faces up within\n"
         "  --up-angle degrees (default 45). --robot names the robot in the text (default: the\n"
-        "  URDF's name). --package-path adds a folder holding package:// packages.\n";
+        "  URDF's name). --package-path adds a folder holding package:// packages,\n"
+        "  --package NAME=DIR the folder of package NAME (as the scenario's meshes block).\n";
 }
 
 struct Options {
@@ -35,6 +39,7 @@ struct Options {
   bool environment = false;
   double up_angle_deg = 45.0;
   std::vector<std::string> package_paths;
+  std::vector<std::pair<std::string, std::string>> packages;  // (NAME, folder)
 };
 
 // Faces smaller than this (m^2) are edges of a hull, not places to stand.
@@ -131,6 +136,29 @@ std::vector<int> EndGroups(const mcsp::RobotModel& m) {
   return out;
 }
 
+// How far out the face lies along its normal from the origin of its rigid group's root (the
+// joint that carries it).
+double Outwardness(const mcsp::RobotModel& m, const Candidate& c) {
+  const int root = GroupRoot(m, c.body);
+  mcsp::Isometry3 X_RB = mcsp::Isometry3::Identity();
+  for (int b = c.body; b != root; b = m.body(b).parent) X_RB = m.body(b).joint.X_PJ * X_RB;
+  return (X_RB * c.face.centre).dot(X_RB.linear() * c.face.outward_normal);
+}
+
+// A surface name from a link name: letters, digits and '_' ("/wam7" -> "wam7").
+std::string SurfaceName(const std::string& link, const std::string& suffix) {
+  std::string out;
+  for (char ch : link) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+    if (ok)
+      out += ch;
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
+  }
+  if (out.empty()) out = "link";
+  return out + suffix;
+}
+
 std::vector<Candidate> GroupFaces(const mcsp::RobotModel& m, const mcsp::RobotData& data,
                                   int group) {
   std::vector<Candidate> out;
@@ -149,7 +177,7 @@ std::vector<Candidate> GroupFaces(const mcsp::RobotModel& m, const mcsp::RobotDa
       }
     }
   }
-  // Largest first; among nearly equal areas, the most downward-facing first.
+  // Largest first; among nearly equal areas, the outermost first.
   std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
     return a.face.area > b.face.area;
   });
@@ -159,7 +187,7 @@ std::vector<Candidate> GroupFaces(const mcsp::RobotModel& m, const mcsp::RobotDa
       const bool a_big = a.face.area >= (1.0 - kSameArea) * largest;
       const bool b_big = b.face.area >= (1.0 - kSameArea) * largest;
       if (a_big != b_big) return a_big;
-      if (a_big) return a.normal_W.z() < b.normal_W.z();
+      if (a_big) return Outwardness(m, a) > Outwardness(m, b);
       return false;
     });
   }
@@ -183,6 +211,7 @@ std::string Describe(const Candidate& c) {
 int Run(const Options& o) {
   mcsp::MeshHullOptions mesh;
   mesh.search.roots = o.package_paths;
+  mesh.search.packages = o.packages;
   // The full hull, so a sole keeps its corners (what the planner keeps may be coarser).
   mesh.hull.max_vertices = mcsp::kMaxHullVertices;
   mcsp::UrdfOptions urdf_options;
@@ -205,8 +234,8 @@ int Run(const Options& o) {
                     Describe(c).c_str());
         const mcsp::Vector3 forward =
             data.X_WB[static_cast<size_t>(b)].linear().transpose() * mcsp::Vector3::UnitX();
-        std::printf("%s", SurfaceText(m.body(b).name + "_" + c.shape, robot, m.body(b).name, c.face,
-                                      forward, "")
+        std::printf("%s", SurfaceText(SurfaceName(m.body(b).name, "_" + c.shape), robot,
+                                      m.body(b).name, c.face, forward, "")
                               .c_str());
         ++found;
       }
@@ -243,16 +272,16 @@ int Run(const Options& o) {
     const std::string& body = m.body(best.body).name;
     std::printf("# %s/%s [%s]: %s\n", robot.c_str(), body.c_str(), best.shape.c_str(),
                 Describe(best).c_str());
-    std::printf(
-        "%s",
-        SurfaceText(body + "_contact", robot, body, best.face, mcsp::Vector3::UnitX(), "").c_str());
+    std::printf("%s", SurfaceText(SurfaceName(body, "_contact"), robot, body, best.face,
+                                  mcsp::Vector3::UnitX(), "")
+                          .c_str());
     for (size_t k = 1; k < faces.size() && k < 3; ++k) {
       const Candidate& c = faces[k];
       const std::string& cb = m.body(c.body).name;
       std::printf("# runner-up %zu, %s [%s]: %s\n", k, cb.c_str(), c.shape.c_str(),
                   Describe(c).c_str());
-      std::printf("%s", SurfaceText(cb + "_contact_" + std::to_string(k), robot, cb, c.face,
-                                    mcsp::Vector3::UnitX(), "# ")
+      std::printf("%s", SurfaceText(SurfaceName(cb, "_contact_" + std::to_string(k)), robot, cb,
+                                    c.face, mcsp::Vector3::UnitX(), "# ")
                             .c_str());
     }
   }
@@ -283,6 +312,14 @@ int main(int argc, char** argv) {
       o.environment = true;
     } else if (a == "--package-path") {
       o.package_paths.push_back(value("--package-path"));
+    } else if (a == "--package") {
+      const std::string v = value("--package");
+      const size_t eq = v.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
+        std::fprintf(stderr, "mcsp-surfaces: --package wants NAME=DIR, not '%s'\n", v.c_str());
+        return 2;
+      }
+      o.packages.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (a == "--up-angle") {
       const std::string v = value("--up-angle");
       char* end = nullptr;

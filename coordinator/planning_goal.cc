@@ -11,6 +11,7 @@
 #include "core/contact_patch.h"
 #include "core/error.h"
 #include "core/kinematics.h"
+#include "core/reach.h"
 
 namespace mcsp {
 namespace {
@@ -90,6 +91,20 @@ PlanningGoal::TargetSet PlanningGoal::Resolve(const std::vector<FrameTarget>& ta
     qr[5] = quat.z();
     qr[6] = quat.w();
     targeted[static_cast<size_t>(t.robot)] = true;
+  }
+  // A fixed-base robot has no root to move: its joints reach for the target instead, so the
+  // queries pull an arm's hand towards it rather than back to where it started.
+  for (const FrameTarget& t : set.targets) {
+    const RobotModel& m = sys.robot(t.robot);
+    if (m.kind() != RobotKind::kFixedBase || m.num_joint_dofs() == 0) continue;
+    ReachTarget reach;
+    reach.body = t.body;
+    reach.p_BQ = t.p_BQ;
+    reach.p_WQ = t.p_WQ_target;
+    reach.R_WB = t.R_WB_target;
+    reach.rotation_scale = scenario_.options.rotation_scale;
+    Eigen::VectorXd& qr = set.q[static_cast<size_t>(t.robot)];
+    qr = SolveReach(m, qr, reach, ReachOptions{});
   }
   for (int r = 0; r < sys.num_robots(); ++r) {
     if (!targeted[static_cast<size_t>(r)]) continue;

@@ -13,6 +13,7 @@ add_library(mcsp_core STATIC
   flat_faces.cc
   kinematics.cc
   plan.cc
+  reach.cc
   robot_kind.cc
   robot_model.cc
   robot_system.cc

@@ -23,3 +23,8 @@ add_test(NAME surfaces_from_geometry
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/surfaces_from_geometry_test.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(surfaces_from_geometry PROPERTIES TIMEOUT 400)
+
+add_test(NAME third_party_wam_table
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/third_party_arm_test.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${third_party_view})
+set_tests_properties(third_party_wam_table PROPERTIES TIMEOUT 400)
