@@ -211,6 +211,13 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, const mcsp::ScenarioSource
   std::printf("planner: epsilon %.3f delta %.3f time limit %.0f s, max expansions %d\n",
               sc.options.epsilon, sc.options.delta, sc.options.time_limit_s,
               sc.options.max_expansions);
+  std::printf(
+      "posture: support margin %.2f of each sole's half width, new contacts pulled at "
+      "most %.2f of their reach",
+      sc.options.support_margin, sc.options.weights.surface_pull_reach);
+  if (sc.options.weights.surface_pull_limit > 0)
+    std::printf(" and %.2f m", sc.options.weights.surface_pull_limit);
+  std::printf("\n");
   for (const std::string& n : loaded.notes) std::printf("note: %s\n", n.c_str());
 }
 

@@ -43,8 +43,9 @@ std::string QueryFingerprint(const InverseStanceQuery& q) {
   for (int r : q.component) Put(&out, r);
   PutConfiguration(&out, q.warm_start);
   PutConfiguration(&out, q.goal);
-  for (double v : {q.weights.joint, q.weights.base_position, q.weights.base_orientation,
-                   q.weights.surface_position, q.weights.surface_pull_limit})
+  for (double v :
+       {q.weights.joint, q.weights.base_position, q.weights.base_orientation,
+        q.weights.surface_position, q.weights.surface_pull_limit, q.weights.surface_pull_reach})
     Put(&out, v);
   return out;
 }

@@ -48,6 +48,9 @@ struct CostWeights {
   double surface_position = 10.0;  // B1 = B2, m^-2
   // m: the surface term's target at most this far from the warm start's surface; 0: no limit
   double surface_pull_limit = 0.0;
+  // Free-flying robots with joints: the same limit as this share of the surface's distance
+  // from the robot's root at the warm start; the smaller limit holds; 0: none.
+  double surface_pull_reach = 0.33;
 };
 
 // How the posture solver's L-BFGS Hessian enters each Newton step's linear system. The low-rank
@@ -71,6 +74,9 @@ struct PlannerOptions {
   int posture_stall_iterations = 0;  // see SolverOptions::stall_iterations; 0: off
   int posture_max_iterations = 300;  // SolverOptions::max_iterations
   LbfgsSystem posture_lbfgs_system = LbfgsSystem::kLowRankUpdate;  // SolverOptions::lbfgs_system
+  // Fraction of each unilateral contact polygon's half width its centre of pressure keeps
+  // inside the polygon (SolverOptions::support_margin); 0: anywhere in it.
+  double support_margin = 0.15;
 };
 
 // Where a robot's model came from. The viewer draws robots from the URDF itself, so plan JSON

@@ -656,6 +656,10 @@ class Builder {
     o.posture_lbfgs_system = p.posture_lbfgs_system() == proto::LBFGS_EXTENDED
                                  ? LbfgsSystem::kExtended
                                  : LbfgsSystem::kLowRankUpdate;
+    if (!(p.support_margin() >= 0.0 && p.support_margin() <= 0.5))
+      throw site.Error("support_margin", -1,
+                       "must lie in [0, 0.5], got " + Num(p.support_margin()));
+    o.support_margin = p.support_margin();
     const proto::CostWeights& w = p.weights();
     const Site ws = site.Nested("weights");
     auto non_negative = [&](const char* field, double v) {
@@ -668,6 +672,7 @@ class Builder {
     o.weights.base_orientation = non_negative("base_orientation", w.base_orientation());
     o.weights.surface_position = non_negative("surface_position", w.surface_position());
     o.weights.surface_pull_limit = non_negative("surface_pull_limit", w.surface_pull_limit());
+    o.weights.surface_pull_reach = non_negative("surface_pull_reach", w.surface_pull_reach());
     return o;
   }
 

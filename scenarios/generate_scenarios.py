@@ -35,6 +35,16 @@ def posture_options(stall=None, max_iterations=None, extended=None):
     return comments, lines
 
 
+def paper_objective(weights=""):
+    """The planner lines that keep the paper's objective and constraints (no support margin, no
+    reach-scaled pull limit): these scenarios were tuned and measured against Table I with them.
+    weights: the scenario's own cost weights, inside the same block."""
+    inner = (weights + " " if weights else "") + "surface_pull_reach: 0"
+    return ("  # The paper's objective: no support margin, no reach-scaled pull (the defaults\n"
+            "  # serve an untuned robot; these were measured without them).\n"
+            "  support_margin: 0\n  weights { " + inner + " }\n")
+
+
 def fmt(v):
     return ("%.6f" % v).rstrip("0").rstrip(".") if v != 0 else "0"
 
@@ -165,7 +175,7 @@ robot {
     # no weight on it, the first posture already tips the table by 0.3 rad.
     comments, lines = posture_options(stall=20, max_iterations=120)
     out.append("  }\n}\n\n" + comments + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n" + lines + "  weights { base_orientation: 1.0 }\n}\n")
+               "  time_limit_s: 600\n" + lines + paper_objective("base_orientation: 1.0") + "}\n")
     return "".join(out)
 
 
@@ -271,8 +281,7 @@ goal {
   epsilon: 0.015
   delta: 0.02
   time_limit_s: 900
-""" + posture_lines + """  weights { joint: 0.01 base_orientation: 1.0 surface_position: 1.0 }
-}
+""" + posture_lines + paper_objective("joint: 0.01 base_orientation: 1.0 surface_position: 1.0") + """}
 """)
     return "".join(out)
 
@@ -314,7 +323,7 @@ robot {
     comments, lines = posture_options(stall=30, max_iterations=150,
                                       extended="the same plan, solved twice as fast")
     out.append("  }\n}\n\n" + comments + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 600\n" + lines + "}\n")
+               "  time_limit_s: 600\n" + lines + paper_objective() + "}\n")
     return "".join(out)
 
 
@@ -393,8 +402,8 @@ robot {
     # base_orientation pulls the box towards its goal orientation in every posture, so that a
     # lift turns it as far as the hands allow. surface_pull_limit: a foot put down while the
     # palms hold the box is pulled a step ahead, not 2 m (the NLP did not converge so).
-    out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 1800\n"
-               "  weights { base_orientation: 1.0 surface_pull_limit: 0.25 }\n}\n")
+    out.append("  }\n}\n\nplanner {\n  epsilon: 0.03\n  delta: 0.05\n  time_limit_s: 1800\n" +
+               paper_objective("base_orientation: 1.0 surface_pull_limit: 0.25") + "}\n")
     return "".join(out)
 
 
@@ -436,7 +445,7 @@ robot {
         max_iterations=200,
         extended="solves 1.8x as fast,\n# and a plan of 18 steps (tree 68) for 16 (tree 55)")
     out.append("  }\n}\n\n" + comments + "planner {\n  epsilon: 0.03\n  delta: 0.05\n"
-               "  time_limit_s: 900\n" + lines + "}\n")
+               "  time_limit_s: 900\n" + lines + paper_objective() + "}\n")
     return "".join(out)
 
 

@@ -12,6 +12,7 @@
 #include "solver/friction_constraint.h"
 #include "solver/polygon_inclusion_constraint.h"
 #include "solver/static_equilibrium_constraint.h"
+#include "solver/support_margin_constraint.h"
 #include "solver/unit_quaternion_constraint.h"
 
 namespace mcsp {
@@ -194,6 +195,10 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
     if (b.patch.type == ContactType::kUnilateral) {
       terms_.push_back(
           std::make_unique<FrictionConstraint>(system, layout_, b, options.friction_cone));
+      if (options.support_margin > 0.0) {
+        terms_.push_back(
+            std::make_unique<SupportMarginConstraint>(system, layout_, b, options.support_margin));
+      }
     }
   }
   if (collisions != nullptr && !active.collision_pairs.empty()) {

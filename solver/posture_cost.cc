@@ -1,8 +1,14 @@
 #include "solver/posture_cost.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "core/error.h"
 
 namespace mcsp {
+namespace {
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+}  // namespace
 
 PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
                          const SystemConfiguration& goal, const SystemConfiguration& from,
@@ -32,12 +38,16 @@ PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
     for (int s : {added.s1, added.s2}) {
       if (!layout.IsFree(system.surface(s).robot)) continue;  // constant term
       Vector3 target = system.ComputeSurfaceFrameAt(s, goal).o;
-      if (weights.surface_pull_limit > 0) {
-        const Vector3 o = system.ComputeSurfaceFrameAt(s, from).o;
-        const double d = (target - o).norm();
-        if (d > weights.surface_pull_limit)
-          target = o + (target - o) * (weights.surface_pull_limit / d);
+      const Vector3 o = system.ComputeSurfaceFrameAt(s, from).o;
+      double limit = weights.surface_pull_limit > 0 ? weights.surface_pull_limit : kNoLimit;
+      const int r = system.surface(s).robot;
+      const RobotModel& m = system.robot(r);
+      if (weights.surface_pull_reach > 0 && HasFreeFlyer(m.kind()) && m.num_joint_dofs() > 0) {
+        const Vector3 root = from[static_cast<size_t>(r)].head<3>();
+        limit = std::min(limit, weights.surface_pull_reach * (o - root).norm());
       }
+      const double d = (target - o).norm();
+      if (d > limit) target = o + (target - o) * (limit / d);
       surfaces_.emplace_back(s, target);
     }
   }

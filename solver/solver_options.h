@@ -35,6 +35,10 @@ struct SolverOptions {
   // the NLP strictly convex in the forces.
   double force_regularization = 1e-3;
   double bilateral_bound = 2000.0;  // N and N m per wrench component of a grasp
+  // Each unilateral contact's centre of pressure stays this fraction of its polygon's half
+  // width inside the polygon (support_margin_constraint.h); 0: anywhere in it (the paper). A
+  // scenario's plan runs with its planner option (SolverOptionsFor; default 0.15 there).
+  double support_margin = 0.0;
   int max_iterations = 300;
   double tolerance = 1e-6;
   double acceptable_tolerance = 1e-2;             // see internal/ipopt_adapter.cc
@@ -58,6 +62,7 @@ inline SolverOptions SolverOptionsFor(const PlannerOptions& planner) {
   o.stall_iterations = planner.posture_stall_iterations;
   o.max_iterations = planner.posture_max_iterations;
   o.lbfgs_system = planner.posture_lbfgs_system;
+  o.support_margin = planner.support_margin;
   return o;
 }
 

@@ -195,8 +195,12 @@ void ToWire(const SolveRequestMessage& m, mcsp_wire_SolveRequest* w) {
   for (size_t i = 0; i < q.component.size(); ++i) c[i] = q.component[i];
   ConfigurationToWire(q.warm_start, &w->warm_start);
   ConfigurationToWire(q.goal, &w->goal);
-  w->weights = {q.weights.joint, q.weights.base_position, q.weights.base_orientation,
-                q.weights.surface_position, q.weights.surface_pull_limit};
+  w->weights = {q.weights.joint,
+                q.weights.base_position,
+                q.weights.base_orientation,
+                q.weights.surface_position,
+                q.weights.surface_pull_limit,
+                q.weights.surface_pull_reach};
 }
 
 SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
@@ -222,6 +226,7 @@ SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
   q.weights.base_orientation = Finite(w.weights.base_orientation, "weights");
   q.weights.surface_position = Finite(w.weights.surface_position, "weights");
   q.weights.surface_pull_limit = Finite(w.weights.surface_pull_limit, "weights");
+  q.weights.surface_pull_reach = Finite(w.weights.surface_pull_reach, "weights");
   return m;
 }
 

@@ -105,7 +105,7 @@ TEST(WireConversion, RequestRoundTrip) {
   m.query.component = {1, 2};
   m.query.warm_start = SomeConfiguration();
   m.query.goal = SomeConfiguration();
-  m.query.weights = {1.5, 0.25, 0.125, 10.0, 0.375};
+  m.query.weights = {1.5, 0.25, 0.125, 10.0, 0.375, 0.3125};
   const SolveRequestMessage b =
       RoundTrip<SolveRequestMessage, mcsp_wire_SolveRequest>(m, &mcsp_wire_SolveRequest_desc);
   EXPECT_EQ(b.plan_id, "p");
@@ -123,6 +123,7 @@ TEST(WireConversion, RequestRoundTrip) {
   ExpectSameConfiguration(b.query.goal, m.query.goal);
   EXPECT_EQ(b.query.weights.base_orientation, 0.125);
   EXPECT_EQ(b.query.weights.surface_pull_limit, 0.375);
+  EXPECT_EQ(b.query.weights.surface_pull_reach, 0.3125);
 }
 
 TEST(WireConversion, ResultRoundTrip) {

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "io/scenario_loader.h"
 #include "solver/fcl_collision_checker.h"
+#include "solver/support_margin_constraint.h"
 
 namespace mcsp {
 namespace {
@@ -133,6 +134,63 @@ TEST(InverseStanceProblem, SurfacePullLimitBringsTheTargetNear) {
   EXPECT_NEAR(far.Cost(x0) - near.Cost(x0), w * (d * d - 0.25 * 0.25), 1e-6);
   std::mt19937 rng(5);
   CheckDerivatives(&near, RandomPoint(near, &rng));
+}
+
+// surface_pull_reach: the same limit as a share of the sole's distance from the pelvis (the
+// humanoid's root) at the warm start; with a looser surface_pull_limit the tighter one holds.
+TEST(InverseStanceProblem, SurfacePullReachScalesTheLimitWithTheRobot) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = Type3Query(sc);
+  q.goal = sc.start_configuration;
+  q.goal[1][0] += 2.0;
+  const int sole =
+      sc.system.robot(q.added.r1).kind() == RobotKind::kEnvironment ? q.added.s2 : q.added.s1;
+  const int robot = sc.system.surface(sole).robot;
+  const double reach = (sc.system.ComputeSurfaceFrameAt(sole, q.warm_start).o -
+                        Vector3(q.warm_start[static_cast<size_t>(robot)].head<3>()))
+                           .norm();
+  ASSERT_GT(reach, 0.3);  // hrp2like: the sole about 0.65 m below the pelvis
+  const SolverOptions o;
+  InverseStanceProblem far(sc.system, q, o, nullptr, {});
+  q.weights.surface_pull_reach = 0.3;
+  q.weights.surface_pull_limit = 5.0;
+  InverseStanceProblem near(sc.system, q, o, nullptr, {});
+  const Eigen::VectorXd x0 = far.InitialPoint();
+  const double w = q.weights.surface_position;
+  const double limit = 0.3 * reach;
+  EXPECT_NEAR(far.Cost(x0) - near.Cost(x0), w * (4.0 - limit * limit), 1e-6);
+  std::mt19937 rng(6);
+  CheckDerivatives(&near, RandomPoint(near, &rng));
+}
+
+// The support margin rows (the centre of pressure inside the shrunk sole) and their
+// derivatives, on the type 1 and type 3 problems.
+TEST(InverseStanceProblem, SupportMarginRowsMatchFiniteDifferences) {
+  const Scenario sc = LoadBiped();
+  SolverOptions o;
+  o.support_margin = 0.3;
+  InverseStanceQuery q1 = BaseQuery(sc);
+  q1.type = QueryType::kType1;
+  InverseStanceProblem p1(sc.system, q1, o, nullptr, {});
+  int rows = 0;
+  for (int r = 0; r < p1.num_constraints(); ++r) rows += p1.RowName(r) == "support margin";
+  EXPECT_EQ(rows, 8);  // two soles, four edges each
+  std::mt19937 rng(7);
+  CheckDerivatives(&p1, RandomPoint(p1, &rng));
+  InverseStanceProblem p3(sc.system, Type3Query(sc), o, nullptr, {});
+  CheckDerivatives(&p3, RandomPoint(p3, &rng));
+}
+
+TEST(SupportMargin, AShareOfTheHalfWidth) {
+  // A 0.2 x 0.1 sole: half width 0.05.
+  const std::vector<Eigen::Vector2d> sole = {
+      {-0.1, -0.05}, {0.1, -0.05}, {0.1, 0.05}, {-0.1, 0.05}};
+  EXPECT_NEAR(SupportMargin(sole, 0.3), 0.015, 1e-12);
+  EXPECT_NEAR(SupportMargin(sole, 0.9), 0.025, 1e-12) << "clamped to 0.5";
+  EXPECT_EQ(SupportMargin(sole, 0.0), 0.0);
+  // A triangle of height 0.3 over its longest side: half of its smallest height.
+  const std::vector<Eigen::Vector2d> tri = {{0, 0}, {0.4, 0}, {0.2, 0.3}};
+  EXPECT_NEAR(SupportMargin(tri, 0.5), 0.25 * 0.3, 1e-12);  // heights 0.3, 0.333, 0.333
 }
 
 TEST(InverseStanceProblem, CollisionRowsMatchFiniteDifferences) {

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/contact_patch.h"
 #include "core/kinematics.h"
 #include "io/scenario_loader.h"
 #include "io/urdf_loader.h"
+#include "solver/support_margin_constraint.h"
 
 namespace mcsp {
 namespace {
@@ -48,6 +51,49 @@ TEST_F(HumanoidSolve, Type1HalfSittingForcesCarryTheWeight) {
   EXPECT_NEAR(total.z(), mg, 1e-3 * mg);
   EXPECT_NEAR(total.head<2>().norm(), 0.0, 1e-3 * mg);
   std::printf("type 1: %d iterations, %.2f ms\n", r.iterations, 1e3 * r.solve_time_s);
+}
+
+// How far the centre of pressure of the result's single force-bearing contact lies inside the
+// bearer's polygon (min over its edges).
+double CopMargin(const RobotSystem& sys, const InverseStanceResult& r) {
+  EXPECT_EQ(r.force_stance.size(), 1u);
+  const ContactPatch patch = MakeContactPatch(sys, r.force_stance.contacts()[0]);
+  const std::vector<Eigen::Vector2d>& poly = sys.surface(patch.bearer).polygon;
+  const Vector3 z = sys.ComputeSurfaceFrameAt(patch.bearer, r.q).z;
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+  double total = 0.0;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const double n = z.dot(r.forces[0].vertex_forces[k]);
+    cop += n * poly[k];
+    total += n;
+  }
+  cop /= total;
+  double margin = std::numeric_limits<double>::infinity();
+  for (size_t e = 0; e < poly.size(); ++e) {
+    const Eigen::Vector2d a = poly[e], b = poly[(e + 1) % poly.size()];
+    const Eigen::Vector2d d = b - a;
+    margin = std::min(margin, (d.x() * (cop.y() - a.y()) - d.y() * (cop.x() - a.x())) / d.norm());
+  }
+  return margin;
+}
+
+// Standing on one foot with a support margin: the centre of pressure keeps the stated share of
+// the sole's half width from every edge.
+TEST_F(HumanoidSolve, SupportMarginKeepsTheCentreOfPressureInside) {
+  InverseStanceQuery q = Query(QueryType::kType2);
+  q.removed = sc_.start_stance.contacts()[0].pair;
+  SolverOptions o;
+  o.support_margin = 0.4;
+  const InverseStanceResult r = InverseStanceSolver(sc_.system, o).Solve(q);
+  ASSERT_TRUE(r.solved()) << ToString(r.status) << " " << r.message;
+  const ContactPatch patch = MakeContactPatch(sc_.system, r.force_stance.contacts()[0]);
+  const double d = SupportMargin(sc_.system.surface(patch.bearer).polygon, 0.4);
+  const double m = CopMargin(sc_.system, r);
+  EXPECT_GE(m, d - 1e-6);
+  const InverseStanceResult plain = InverseStanceSolver(sc_.system).Solve(q);
+  ASSERT_TRUE(plain.solved());
+  std::printf("centre of pressure %.4f m inside the sole (margin %.4f); %.4f m without it\n", m, d,
+              CopMargin(sc_.system, plain));
 }
 
 // Ipopt stopped by its iteration limit still answers with the best feasible point it met
