@@ -211,12 +211,13 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, const mcsp::ScenarioSource
   std::printf("planner: epsilon %.3f delta %.3f time limit %.0f s, max expansions %d\n",
               sc.options.epsilon, sc.options.delta, sc.options.time_limit_s,
               sc.options.max_expansions);
-  std::printf(
-      "posture: support margin %.2f of each sole's half width, new contacts pulled at "
-      "most %.2f of their reach",
-      sc.options.support_margin, sc.options.weights.surface_pull_reach);
-  if (sc.options.weights.surface_pull_limit > 0)
-    std::printf(" and %.2f m", sc.options.weights.surface_pull_limit);
+  const mcsp::PlannerOptions& o = sc.options;
+  std::printf("posture: support margin %.2f of each contact polygon's half width",
+              o.support_margin);
+  if (o.weights.surface_pull_reach > 0)
+    std::printf(", new contacts pulled at most %.2f of their reach", o.weights.surface_pull_reach);
+  if (o.weights.surface_pull_limit > 0)
+    std::printf(", at most %.2f m", o.weights.surface_pull_limit);
   std::printf("\n");
   for (const std::string& n : loaded.notes) std::printf("note: %s\n", n.c_str());
 }
