@@ -19,4 +19,13 @@ int ColumnOf(const std::vector<int>& cols, int var) {
   return static_cast<int>(it - cols.begin());
 }
 
+Eigen::MatrixXd BodyAngularJacobian(const NlpPoint& at, const NlpLayout& layout, int surface,
+                                    int robot, const std::vector<int>& cols, int* qcol) {
+  if (!layout.IsFree(robot)) return Eigen::MatrixXd();
+  Matrix6X Jp;
+  at.PointJacobianOn(surface, Vector3::Zero(), &Jp);
+  *qcol = ColumnOf(cols, layout.q_offset[static_cast<size_t>(robot)]);
+  return Jp.bottomRows<3>() * at.tangent_map(robot);
+}
+
 }  // namespace mcsp

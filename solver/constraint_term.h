@@ -31,4 +31,10 @@ void AppendRobotColumns(const NlpLayout& layout, const RobotSystem& system, int 
 // Position of variable index `var` within a sorted column list.
 int ColumnOf(const std::vector<int>& cols, int var);
 
+// The angular velocity of a surface's body as a function of its robot's raw q (3 x nq), and the
+// position of that q's first variable in cols; for terms on a direction fixed on the body
+// (d(a . f) = a . df + w . (a x f)). Empty, and *qcol untouched, when the robot is fixed.
+Eigen::MatrixXd BodyAngularJacobian(const NlpPoint& at, const NlpLayout& layout, int surface,
+                                    int robot, const std::vector<int>& cols, int* qcol);
+
 }  // namespace mcsp

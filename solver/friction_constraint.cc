@@ -55,14 +55,9 @@ void FrictionConstraint::Jacobian(const NlpPoint& at, Eigen::Ref<Eigen::MatrixXd
   J.setZero();
   const SurfaceFrame f = at.frame(block_.patch.bearer);
   const bool free = layout_.IsFree(block_.bearer_robot);
-  Eigen::MatrixXd Jw;  // angular Jacobian of the bearer body, raw coordinates
   int qcol = 0;
-  if (free) {
-    Matrix6X Jp;
-    at.PointJacobianOn(block_.patch.bearer, Vector3::Zero(), &Jp);
-    Jw = Jp.bottomRows<3>() * at.tangent_map(block_.bearer_robot);
-    qcol = ColumnOf(cols_, layout_.q_offset[static_cast<size_t>(block_.bearer_robot)]);
-  }
+  const Eigen::MatrixXd Jw =
+      BodyAngularJacobian(at, layout_, block_.patch.bearer, block_.bearer_robot, cols_, &qcol);
   Vector3 dirs[4];
   PyramidDirections(f, dirs);
   // For a direction a fixed on the bearer: d(a . force) = a . dforce + w . (a x force).

@@ -70,14 +70,9 @@ void SupportMarginConstraint::Jacobian(const NlpPoint& at, Eigen::Ref<Eigen::Mat
   J.setZero();
   const Vector3 z = at.frame(block_.patch.bearer).z;
   const bool free = layout_.IsFree(block_.bearer_robot);
-  Eigen::MatrixXd Jw;  // angular Jacobian of the bearer body, raw coordinates
   int qcol = 0;
-  if (free) {
-    Matrix6X Jp;
-    at.PointJacobianOn(block_.patch.bearer, Vector3::Zero(), &Jp);
-    Jw = Jp.bottomRows<3>() * at.tangent_map(block_.bearer_robot);
-    qcol = ColumnOf(cols_, layout_.q_offset[static_cast<size_t>(block_.bearer_robot)]);
-  }
+  const Eigen::MatrixXd Jw =
+      BodyAngularJacobian(at, layout_, block_.patch.bearer, block_.bearer_robot, cols_, &qcol);
   const double s = layout_.force_scale;
   // z is fixed on the bearer: d(z . f) = z . df + w . (z x f).
   for (size_t e = 0; e < weights_.size(); ++e) {

@@ -11,6 +11,7 @@ view="${3:-}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; [ -f "$tmp/plan.log" ] && tail -30 "$tmp/plan.log"; exit 1; }
+. "$(dirname "$0")/plan_and_validate.sh"
 
 wam=/usr/share/doc/dart/data/urdf/wam
 [ -f "$wam/wam.urdf" ] || fail "no $wam/wam.urdf: scripts/setup.sh installs Debian's dart-doc"
@@ -26,17 +27,7 @@ grep -q "position { x: 0 y: [-0-9.e]* z: 0.0780391 }" "$tmp/surfaces.txt" ||
 "$bin/mcsp-check" "$scenario" >"$tmp/check.log" 2>&1 || { cat "$tmp/check.log"; fail "mcsp-check"; }
 grep -q "wam .* 8 mesh hulls" "$tmp/check.log" || { cat "$tmp/check.log"; fail "no mesh hulls"; }
 
-timeout --kill-after=20 300 "$bin/mcsp-plan" "$scenario" --workers 1 --time-limit 200 --quiet \
-  --out "$tmp/plan.pbtxt" --json "$tmp/plan.json" >"$tmp/plan.log" 2>&1
-rc=$?
-[ "$rc" -eq 0 ] || fail "mcsp-plan exited $rc"
-grep -h "wam_table: solved" "$tmp/plan.log" || fail "no solved line"
-
-"$bin/mcsp-validate" "$scenario" "$tmp/plan.pbtxt" >"$tmp/validate.log" 2>&1 ||
-  { cat "$tmp/validate.log"; fail "the plan does not validate"; }
-pairs=$(sed -n 's/^collision pairs *\([0-9]*\) checked.*/\1/p' "$tmp/validate.log")
-[ -n "$pairs" ] && [ "$pairs" -gt 10 ] || { cat "$tmp/validate.log"; fail "only '$pairs' pairs checked"; }
-grep "minimum distance\|collision pairs" "$tmp/validate.log"
+plan_and_validate "$scenario" wam_table 10 200
 # The last stance presses the flange on the table, its centre within 3 cm of the target.
 python3 - "$tmp/plan.json" <<'PY' || fail "the flange is not on the table at the target"
 import json, sys

@@ -11,6 +11,7 @@ view="${3:-}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; [ -f "$tmp/plan.log" ] && tail -30 "$tmp/plan.log"; exit 1; }
+. "$(dirname "$0")/plan_and_validate.sh"
 
 urdf=/usr/share/doc/dart/data/urdf/drchubo/drchubo.urdf
 [ -f "$urdf" ] || fail "no $urdf: scripts/setup.sh installs Debian's dart-doc"
@@ -19,17 +20,7 @@ scenario="$src/tests/data/third_party/drchubo_step.pbtxt"
 "$bin/mcsp-check" "$scenario" >"$tmp/check.log" 2>&1 || { cat "$tmp/check.log"; fail "mcsp-check"; }
 grep -q "drchubo .* 52 mesh hulls" "$tmp/check.log" || fail "the meshes did not become hulls"
 
-timeout --kill-after=20 600 "$bin/mcsp-plan" "$scenario" --workers 1 --time-limit 500 --quiet \
-  --out "$tmp/plan.pbtxt" --json "$tmp/plan.json" >"$tmp/plan.log" 2>&1
-rc=$?
-[ "$rc" -eq 0 ] || fail "mcsp-plan exited $rc"
-grep -h "drchubo_step: solved" "$tmp/plan.log" || fail "no solved line"
-
-"$bin/mcsp-validate" "$scenario" "$tmp/plan.pbtxt" >"$tmp/validate.log" 2>&1 ||
-  { cat "$tmp/validate.log"; fail "the plan does not validate"; }
-pairs=$(sed -n 's/^collision pairs *\([0-9]*\) checked.*/\1/p' "$tmp/validate.log")
-[ -n "$pairs" ] && [ "$pairs" -gt 1000 ] || { cat "$tmp/validate.log"; fail "only '$pairs' pairs checked"; }
-grep "minimum distance\|collision pairs" "$tmp/validate.log"
+plan_and_validate "$scenario" drchubo_step 1000 500
 # The robot ends on the platform: its last stance has both soles on platform/top.
 python3 - "$tmp/plan.json" <<'PY' || fail "the last stance is not on the platform"
 import json, sys
