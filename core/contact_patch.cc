@@ -10,16 +10,6 @@
 namespace mcsp {
 namespace {
 
-double PolygonArea(const std::vector<Eigen::Vector2d>& p) {
-  double a = 0.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d& u = p[i];
-    const Eigen::Vector2d& v = p[(i + 1) % p.size()];
-    a += u.x() * v.y() - u.y() * v.x();
-  }
-  return 0.5 * a;
-}
-
 // Smaller polygon bears; s1 on a tie, so the choice is deterministic.
 bool BearerIsS1(const RobotSystem& system, const SurfacePair& pair) {
   return PolygonArea(system.surface(pair.s1).polygon) <=

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/collision_geometry.h"
+#include "core/surface.h"
 
 namespace mcsp {
 
@@ -39,7 +40,5 @@ std::vector<Eigen::Vector2d> ConvexHull2d(std::vector<Eigen::Vector2d> points);
 // until it has at most max_vertices (>= 3). The result lies inside the input.
 std::vector<Eigen::Vector2d> SimplifyPolygon(std::vector<Eigen::Vector2d> polygon,
                                              int max_vertices);
-
-double PolygonArea(const std::vector<Eigen::Vector2d>& polygon);
 
 }  // namespace mcsp

@@ -19,13 +19,7 @@ std::string CheckConvexPolygon(const std::vector<Eigen::Vector2d>& polygon) {
     if (e.norm() < 1e-9)
       return "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide";
   }
-  double area2 = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[(i + 1) % n];
-    area2 += a.x() * b.y() - a.y() * b.x();
-  }
-  if (area2 < 0.0) return "vertices are clockwise; list them counter-clockwise";
+  if (PolygonArea(polygon) < 0.0) return "vertices are clockwise; list them counter-clockwise";
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d e1 = polygon[(i + 1) % n] - polygon[i];
     const Eigen::Vector2d e2 = polygon[(i + 2) % n] - polygon[(i + 1) % n];
@@ -109,6 +103,16 @@ bool GlobMatch(const std::string& pattern, const std::string& name) {
   }
   while (p < pattern.size() && pattern[p] == '*') ++p;
   return p == pattern.size();
+}
+
+double PolygonArea(const std::vector<Eigen::Vector2d>& polygon) {
+  double twice = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * twice;
 }
 
 }  // namespace mcsp

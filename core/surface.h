@@ -48,6 +48,9 @@ std::string CheckConvexPolygon(const std::vector<Eigen::Vector2d>& polygon);
 std::string SurfaceFromPoints(const std::vector<Vector3>& points_B, double tol, Isometry3* X_BS,
                               std::vector<Eigen::Vector2d>* polygon);
 
+// Signed area of a polygon: > 0 when counter-clockwise.
+double PolygonArea(const std::vector<Eigen::Vector2d>& polygon);
+
 // True if name matches the glob pattern (only '*' and '?' are special).
 bool GlobMatch(const std::string& pattern, const std::string& name);
 

@@ -169,7 +169,7 @@ RobotSystem Chain() {
   sphere.X_BG = MakeIsometry(Matrix3::Identity(), Vector3(0, 0, -0.9));
   return RobotSystem(
       {RobotModel("chain", RobotKind::kFixedBase,
-                  {link("base", -1, 0, Box("", Vector3(0.2, 0.2, 0.2), {})),
+                  {link("base", -1, 0, Box("", Vector3(0.2, 0.2, 0.2), Vector3::Zero())),
                    link("upper", 0, 0.3, Box("", Vector3(0.1, 0.1, 0.1), {0, 0, 0.4})),
                    link("lower", 1, 0.6, sphere)})},
       {});
