@@ -212,8 +212,10 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, const mcsp::ScenarioSource
               sc.options.epsilon, sc.options.delta, sc.options.time_limit_s,
               sc.options.max_expansions);
   const mcsp::PlannerOptions& o = sc.options;
-  std::printf("posture: support margin %.2f of each contact polygon's half width",
-              o.support_margin);
+  std::printf(
+      "posture: support margin %.2f of each contact polygon's half width, friction "
+      "cones of %.2f mu",
+      o.support_margin, 1.0 - o.friction_margin);
   if (o.weights.surface_pull_reach > 0)
     std::printf(", new contacts pulled at most %.2f of their reach", o.weights.surface_pull_reach);
   if (o.weights.surface_pull_limit > 0)

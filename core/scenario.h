@@ -77,6 +77,8 @@ struct PlannerOptions {
   // Fraction of each unilateral contact polygon's half width its centre of pressure keeps
   // inside the polygon (SolverOptions::support_margin); 0: anywhere in it.
   double support_margin = 0.15;
+  // Vertex forces inside the cone of (1 - friction_margin) mu (SolverOptions::friction_margin).
+  double friction_margin = 0.0;
 };
 
 // Where a robot's model came from. The viewer draws robots from the URDF itself, so plan JSON

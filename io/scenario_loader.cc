@@ -660,6 +660,10 @@ class Builder {
       throw site.Error("support_margin", -1,
                        "must lie in [0, 0.5], got " + Num(p.support_margin()));
     o.support_margin = p.support_margin();
+    if (!(p.friction_margin() >= 0.0 && p.friction_margin() < 1.0))
+      throw site.Error("friction_margin", -1,
+                       "must lie in [0, 1), got " + Num(p.friction_margin()));
+    o.friction_margin = p.friction_margin();
     const proto::CostWeights& w = p.weights();
     const Site ws = site.Nested("weights");
     auto non_negative = [&](const char* field, double v) {

@@ -6,12 +6,12 @@
 namespace mcsp {
 
 FrictionConstraint::FrictionConstraint(const RobotSystem& system, const NlpLayout& layout,
-                                       const ForceBlock& block, FrictionCone cone)
+                                       const ForceBlock& block, FrictionCone cone, double margin)
     : layout_(layout), block_(block), cone_(cone) {
   vertices_ = static_cast<int>(block.patch.p_bearer.size());
   rows_per_vertex_ = cone == FrictionCone::kInscribedPyramid4 ? 4 : 2;
-  mu_ = cone == FrictionCone::kInscribedPyramid4 ? block.patch.friction / std::sqrt(2.0)
-                                                 : block.patch.friction;
+  const double mu = (1.0 - std::clamp(margin, 0.0, 1.0)) * block.patch.friction;
+  mu_ = cone == FrictionCone::kInscribedPyramid4 ? mu / std::sqrt(2.0) : mu;
   AppendRobotColumns(layout, system, block.bearer_robot, &cols_);
   for (int i = 0; i < block.size; ++i) cols_.push_back(block.offset + i);
   std::sort(cols_.begin(), cols_.end());

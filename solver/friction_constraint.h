@@ -11,8 +11,9 @@ namespace mcsp {
 
 class FrictionConstraint : public ConstraintTerm {
  public:
+  // margin: the cone's coefficient is (1 - margin) mu, keeping forces off the slipping edge.
   FrictionConstraint(const RobotSystem& system, const NlpLayout& layout, const ForceBlock& block,
-                     FrictionCone cone);
+                     FrictionCone cone, double margin);
   std::string name() const override { return "friction"; }
   int rows() const override { return rows_per_vertex_ * vertices_; }
   const std::vector<int>& columns() const override { return cols_; }

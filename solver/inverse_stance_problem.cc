@@ -193,8 +193,8 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
   }
   for (const ForceBlock& b : layout_.forces) {
     if (b.patch.type == ContactType::kUnilateral) {
-      terms_.push_back(
-          std::make_unique<FrictionConstraint>(system, layout_, b, options.friction_cone));
+      terms_.push_back(std::make_unique<FrictionConstraint>(
+          system, layout_, b, options.friction_cone, options.friction_margin));
       if (options.support_margin > 0.0) {
         terms_.push_back(
             std::make_unique<SupportMarginConstraint>(system, layout_, b, options.support_margin));

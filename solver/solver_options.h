@@ -39,6 +39,9 @@ struct SolverOptions {
   // width inside the polygon (support_margin_constraint.h); 0: anywhere in it (the paper). A
   // scenario's plan runs with its planner option (SolverOptionsFor; default 0.15 there).
   double support_margin = 0.0;
+  // Vertex forces of unilateral contacts inside the friction cone of (1 - this) mu; 0: of mu
+  // (the paper). A scenario's plan runs with its planner option.
+  double friction_margin = 0.0;
   int max_iterations = 300;
   double tolerance = 1e-6;
   double acceptable_tolerance = 1e-2;             // see internal/ipopt_adapter.cc
@@ -63,6 +66,7 @@ inline SolverOptions SolverOptionsFor(const PlannerOptions& planner) {
   o.max_iterations = planner.posture_max_iterations;
   o.lbfgs_system = planner.posture_lbfgs_system;
   o.support_margin = planner.support_margin;
+  o.friction_margin = planner.friction_margin;
   return o;
 }
 

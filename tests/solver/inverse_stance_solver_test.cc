@@ -300,6 +300,23 @@ TEST(HumanoidSlope, TooLittleFrictionOnThirtyDegreesIsInfeasible) {
   EXPECT_TRUE(ok.solved()) << ToString(ok.status) << " " << ok.message;
 }
 
+// The friction margin keeps vertex forces inside the cone of (1 - margin) mu: on 30 degrees
+// with mu 0.9 the inscribed pyramid (0.9 / sqrt 2 = 0.64 >= tan 30 = 0.58) holds the robot,
+// with a margin of 0.2 (0.72 / sqrt 2 = 0.51) it does not.
+TEST(HumanoidSlope, FrictionMarginShrinksTheCone) {
+  const Scenario sc = LoadData("biped_slope.pbtxt", "friction: 0.1", "friction: 0.9");
+  const InverseStanceResult plain =
+      InverseStanceSolver(sc.system).Solve(StartQuery(sc, QueryType::kType1));
+  EXPECT_TRUE(plain.solved()) << ToString(plain.status) << " " << plain.message;
+  SolverOptions o;
+  o.friction_margin = 0.2;
+  const InverseStanceResult margin =
+      InverseStanceSolver(sc.system, o).Solve(StartQuery(sc, QueryType::kType1));
+  EXPECT_FALSE(margin.solved());
+  std::printf("mu 0.9: %s without a margin, %s with 0.2\n", ToString(plain.status),
+              ToString(margin.status));
+}
+
 }  // namespace
 }  // namespace mcsp
 
