@@ -16,12 +16,4 @@ std::string_view ToString(RobotKind kind) {
   return "unknown";
 }
 
-std::optional<RobotKind> RobotKindFromString(std::string_view name) {
-  for (RobotKind k : {RobotKind::kFreeBase, RobotKind::kFixedBase, RobotKind::kRigidObject,
-                      RobotKind::kEnvironment}) {
-    if (ToString(k) == name) return k;
-  }
-  return std::nullopt;
-}
-
 }  // namespace mcsp

@@ -1,7 +1,6 @@
 // The four kinds of kinematic trees of the paper (Fig. 1).
 #pragma once
 
-#include <optional>
 #include <string_view>
 
 namespace mcsp {
@@ -14,7 +13,6 @@ enum class RobotKind {
 };
 
 std::string_view ToString(RobotKind kind);
-std::optional<RobotKind> RobotKindFromString(std::string_view name);
 
 // A free-flying root carries position + unit quaternion in q.
 inline bool HasFreeFlyer(RobotKind kind) {

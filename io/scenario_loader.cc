@@ -694,15 +694,6 @@ class Builder {
 
 }  // namespace
 
-void ParseScenarioProto(const std::string& text, const std::string& source, proto::Scenario* out) {
-  CollectErrors errors(source);
-  pb::TextFormat::Parser parser;
-  parser.RecordErrorsTo(&errors);
-  if (!parser.ParseFromString(text, out)) {
-    throw InputError(errors.first().empty() ? source + ": cannot parse scenario" : errors.first());
-  }
-}
-
 LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
                                 const UrdfReader& read_urdf) {
   ScenarioReaders readers;

@@ -14,10 +14,6 @@
 
 namespace mcsp {
 
-namespace proto {
-class Scenario;
-}
-
 struct LoadedScenario {
   Scenario scenario;
   std::vector<std::string> notes;  // harmless things worth telling (skipped meshes...)
@@ -62,8 +58,5 @@ LoadedScenario LoadScenarioText(const std::string& text, const std::string& sour
 // The same, with mesh hulls (e.g. RecordedMeshHulls of the hulls a DDS message carried).
 LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
                                 const ScenarioReaders& readers);
-
-// Parses the text only (syntax errors as file:line:col); no meaning checks.
-void ParseScenarioProto(const std::string& text, const std::string& source, proto::Scenario* out);
 
 }  // namespace mcsp

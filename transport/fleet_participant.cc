@@ -199,7 +199,7 @@ FleetEndpoints FleetEndpoints::Everything() {
 }
 
 struct FleetParticipant::Impl {
-  dds_entity_t domain = 0, participant = 0, waitset = 0, guard = 0;
+  dds_entity_t domain = 0, participant = 0, waitset = 0;
   Endpoint<mcsp_wire_Scenario, ScenarioMessage> scenario;
   Endpoint<mcsp_wire_SolveRequest, SolveRequestMessage> request;
   Endpoint<mcsp_wire_SolveResult, SolveResultMessage> result;
@@ -221,9 +221,6 @@ FleetParticipant::FleetParticipant(const DomainOptions& domain, const FleetEndpo
   try {
     m.waitset = dds_create_waitset(m.participant);
     Check(m.waitset, "dds_create_waitset");
-    m.guard = dds_create_guardcondition(m.participant);
-    Check(m.guard, "dds_create_guardcondition");
-    Check(dds_waitset_attach(m.waitset, m.guard, 0), "dds_waitset_attach");
     const dds_entity_t pp = m.participant, ws = m.waitset;
     m.scenario.Create(pp, ws, &mcsp_wire_Scenario_desc, "mcsp/scenario", {true, false},
                       e.read_scenario, e.write_scenario);
@@ -315,21 +312,8 @@ bool FleetParticipant::Wait(double timeout_s) {
   const dds_duration_t t = timeout_s <= 0 ? 0 : static_cast<dds_duration_t>(timeout_s * 1e9);
   const dds_return_t n = dds_waitset_wait(impl_->waitset, nullptr, 0, t);
   Check(n, "dds_waitset_wait");
-  bool woken = false;
-  dds_take_guardcondition(impl_->guard, &woken);
   return n > 0;
 }
-
-void FleetParticipant::Wake() { dds_set_guardcondition(impl_->guard, true); }
-
-namespace {
-int CountMatched(dds_entity_t e, bool subscriptions) {
-  if (e == 0) return 0;
-  const dds_return_t n = subscriptions ? dds_get_matched_subscriptions(e, nullptr, 0)
-                                       : dds_get_matched_publications(e, nullptr, 0);
-  return n < 0 ? 0 : n;
-}
-}  // namespace
 
 bool FleetParticipant::PeerReadsRequests(const PeerKey& peer) {
   Impl& m = *impl_;
@@ -349,12 +333,6 @@ bool FleetParticipant::PeerReadsRequests(const PeerKey& peer) {
     if (it->second == peer) return true;
   }
   return false;
-}
-
-int FleetParticipant::MatchedRequestReaders() { return CountMatched(impl_->request.writer, true); }
-int FleetParticipant::MatchedStatusWriters() { return CountMatched(impl_->status.reader, false); }
-int FleetParticipant::MatchedScenarioWriters() {
-  return CountMatched(impl_->scenario.reader, false);
 }
 
 void FleetParticipant::Flush(double timeout_s) {

@@ -77,18 +77,12 @@ class FleetParticipant {
   std::vector<Received<PlanProgressMessage>> TakeProgress();
   std::vector<Received<PlanMessage>> TakePlans();
 
-  // Blocks until a reader has data, Wake() is called, or timeout_s passes. True if woken by
-  // data or Wake().
+  // Blocks until a reader has data or timeout_s passes. True if woken by data.
   bool Wait(double timeout_s);
-  void Wake();  // from any thread
 
   // Whether the participant `peer` has a solve-request reader matched with our writer:
   // a request written before that would be dropped silently.
   bool PeerReadsRequests(const PeerKey& peer);
-  // Matched remote endpoints (readiness checks in tests and tools).
-  int MatchedRequestReaders();
-  int MatchedStatusWriters();
-  int MatchedScenarioWriters();
 
   // Waits until readers have acknowledged everything written (before a clean exit).
   void Flush(double timeout_s);
