@@ -51,7 +51,8 @@ struct Candidate {
   int body = -1;
   mcsp::FlatFace face;  // body frame
   mcsp::Vector3 normal_W = mcsp::Vector3::UnitZ();
-  std::string shape;  // the collision element's name or index, for the surface name
+  std::string shape;         // the collision element's name or index, for the surface name
+  double outwardness = 0.0;  // see Outwardness
 };
 
 std::string Fmt(double v) {
@@ -173,24 +174,21 @@ std::vector<Candidate> GroupFaces(const mcsp::RobotModel& m, const mcsp::RobotDa
         c.face = f;
         c.normal_W = data.X_WB[static_cast<size_t>(b)].linear() * f.outward_normal;
         c.shape = body.geometries[g].name.empty() ? std::to_string(g) : body.geometries[g].name;
+        c.outwardness = Outwardness(m, c);
         out.push_back(c);
       }
     }
   }
-  // Largest first; among nearly equal areas, the outermost first.
-  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+  // The faces within kSameArea of the largest first, outermost first; then by area.
+  double largest = 0.0;
+  for (const Candidate& c : out) largest = std::max(largest, c.face.area);
+  std::stable_sort(out.begin(), out.end(), [&](const Candidate& a, const Candidate& b) {
+    const bool a_big = a.face.area >= (1.0 - kSameArea) * largest;
+    const bool b_big = b.face.area >= (1.0 - kSameArea) * largest;
+    if (a_big != b_big) return a_big;
+    if (a_big && a.outwardness != b.outwardness) return a.outwardness > b.outwardness;
     return a.face.area > b.face.area;
   });
-  if (!out.empty()) {
-    const double largest = out.front().face.area;
-    std::stable_sort(out.begin(), out.end(), [&](const Candidate& a, const Candidate& b) {
-      const bool a_big = a.face.area >= (1.0 - kSameArea) * largest;
-      const bool b_big = b.face.area >= (1.0 - kSameArea) * largest;
-      if (a_big != b_big) return a_big;
-      if (a_big) return Outwardness(m, a) > Outwardness(m, b);
-      return false;
-    });
-  }
   return out;
 }
 

@@ -10,7 +10,7 @@ namespace mcsp {
 namespace {
 
 // One side of a contact's exemption: (body, geometry) with geometry -1 for all of the body's.
-std::vector<std::pair<int, int>> ExemptShapes(const RobotSystem& system, int surface) {
+std::vector<std::pair<int, int>> ExemptShapesOf(const RobotSystem& system, int surface) {
   const Surface& s = system.surface(surface);
   const RobotModel& m = system.robot(s.robot);
   std::vector<std::pair<int, int>> out;
@@ -61,13 +61,18 @@ ContactShapes ContactShapesOf(const RobotSystem& system, int surface) {
   return out;
 }
 
-std::vector<CollisionPair> ContactExclusions(const RobotSystem& system, const Stance& stance) {
+FclCollisionChecker::FclCollisionChecker(const RobotSystem& system, const CollisionModel& model)
+    : system_(system), model_(model) {
+  for (int s = 0; s < system.num_surfaces(); ++s) exempt_.push_back(ExemptShapesOf(system, s));
+}
+
+std::vector<CollisionPair> FclCollisionChecker::ContactExclusions(const Stance& stance) const {
   std::vector<CollisionPair> out;
   for (const Contact& c : stance.contacts()) {
-    const int r1 = system.surface(c.pair.s1).robot;
-    const int r2 = system.surface(c.pair.s2).robot;
-    for (const auto& [a, ga] : ExemptShapes(system, c.pair.s1)) {
-      for (const auto& [b, gb] : ExemptShapes(system, c.pair.s2)) {
+    const int r1 = system_.surface(c.pair.s1).robot;
+    const int r2 = system_.surface(c.pair.s2).robot;
+    for (const auto& [a, ga] : exempt_[static_cast<size_t>(c.pair.s1)]) {
+      for (const auto& [b, gb] : exempt_[static_cast<size_t>(c.pair.s2)]) {
         out.push_back(CollisionPair{BodyRef{r1, a}, BodyRef{r2, b}, ga, gb});
       }
     }
@@ -75,13 +80,10 @@ std::vector<CollisionPair> ContactExclusions(const RobotSystem& system, const St
   return out;
 }
 
-FclCollisionChecker::FclCollisionChecker(const RobotSystem& system, const CollisionModel& model)
-    : system_(system), model_(model) {}
-
 std::vector<CollisionPair> FclCollisionChecker::PairsFor(const Stance& geometry,
                                                          const std::vector<int>& robots) const {
   CollisionPairOptions options;
-  options.excluded = ContactExclusions(system_, geometry);
+  options.excluded = ContactExclusions(geometry);
   std::vector<CollisionPair> pairs = model_.Pairs(options);
   if (robots.empty()) return pairs;
   auto involved = [&](int r) { return std::find(robots.begin(), robots.end(), r) != robots.end(); };

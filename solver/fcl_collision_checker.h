@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/validator.h"
@@ -24,17 +25,14 @@ struct ContactShapes {
 };
 ContactShapes ContactShapesOf(const RobotSystem& system, int surface);
 
-// Pairs exempt because of the stance: for each contact, on each side the geometries
-// ContactShapesOf names and every geometry of the bodies adjacent to the surface's body; each
-// side's against the other's. The body's other shapes (a platform on the ground's link) are
-// still checked.
-std::vector<CollisionPair> ContactExclusions(const RobotSystem& system, const Stance& stance);
-
 class FclCollisionChecker : public CollisionChecker {
  public:
   FclCollisionChecker(const RobotSystem& system, const CollisionModel& model);
 
-  // Pairs to check at this stance that involve at least one of `robots` (empty: all).
+  // Pairs to check at this stance that involve at least one of `robots` (empty: all). A
+  // contact exempts, on each side, the geometries ContactShapesOf names and every geometry of
+  // the bodies adjacent to the surface's body, each side's against the other's; the body's
+  // other shapes (a platform on the ground's link) are still checked.
   std::vector<CollisionPair> PairsFor(const Stance& geometry, const std::vector<int>& robots) const;
 
   CollisionCheck Check(const SystemConfiguration& q, const Stance& geometry,
@@ -45,8 +43,14 @@ class FclCollisionChecker : public CollisionChecker {
                                            const std::vector<CollisionPair>& pairs) const;
 
  private:
+  // Per surface, one side of a contact's exemption: (body, geometry), geometry -1 for all of
+  // the body's. Fixed by the geometry, so found once here rather than for every query.
+  using ExemptShapes = std::vector<std::pair<int, int>>;
+  std::vector<CollisionPair> ContactExclusions(const Stance& stance) const;
+
   const RobotSystem& system_;
   const CollisionModel& model_;
+  std::vector<ExemptShapes> exempt_;
 };
 
 }  // namespace mcsp
