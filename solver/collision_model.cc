@@ -8,6 +8,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -45,6 +46,8 @@ struct Geometry {
   // and distinct edge directions in G, across which the overlap has a crease.
   std::vector<Vector3> face_normals;
   std::vector<Vector3> edge_directions;
+  // kConvex: each edge of its triangles once, as vertex indices (lower first).
+  std::vector<std::array<int, 2>> edges;
   std::shared_ptr<const fcl::CollisionGeometryd> fcl_shape;
   double bounding_radius = 0.0;  // about the geometry origin
 };
@@ -334,6 +337,90 @@ void RefineAxis(const Placed& A, const Placed& B, Vector3* u, double* overlap) {
   }
 }
 
+// A hull against a rim of a cylinder (the circle where its side meets a cap): the deepest
+// direction of a contact there is the direction from the origin to the nearest point of the
+// matching patch of the Minkowski difference hull - cylinder, which is what this adds (up to
+// sign) for each hull vertex (patch: the vertex minus the circle) and each hull edge (the edge
+// minus the circle). Among the hull's many creases the local search alone stalls short of
+// these optima, which left the depth's derivative wrong by up to 5 near a rim. A patch whose
+// nearest point is farther than `bound` (an overlap already found) cannot hold the optimum.
+void AddRimSeeds(const Placed& cyl, const Placed& hull, double bound, std::vector<Vector3>* seeds) {
+  const Matrix3 R = cyl.X_WG.linear();
+  const Vector3 axis = R.col(2);
+  const double radius = cyl.g->size.x();
+  const double half = 0.5 * cyl.g->size.y();
+  constexpr int kSamples = 16;
+  constexpr double kSpacing = 2.0 * M_PI / kSamples;
+  // |x(theta)| changes at most radius per radian, so a sampled minimum lies within this of
+  // the true one.
+  const double sampling_slack = radius * 0.5 * kSpacing;
+  std::vector<Vector3> v_W;
+  v_W.reserve(hull.g->hull->vertices.size());
+  for (const Vector3& v : hull.g->hull->vertices) v_W.push_back(hull.X_WG * v);
+  auto rim_offset = [&](double theta) {
+    return Vector3(radius * (std::cos(theta) * R.col(0) + std::sin(theta) * R.col(1)));
+  };
+  std::array<Vector3, kSamples> ring;
+  for (int k = 0; k < kSamples; ++k) ring[static_cast<size_t>(k)] = rim_offset(k * kSpacing);
+  for (const double side : {-1.0, 1.0}) {
+    const Vector3 c = cyl.X_WG.translation() + side * half * axis;
+    for (const Vector3& v : v_W) {
+      // The circle's point nearest to v is radially towards v's projection on its plane.
+      const Vector3 w = v - c;
+      const Vector3 radial = w - w.dot(axis) * axis;
+      if (radial.norm() > 1e-12) AddIfDirection(w - radius * radial.normalized(), seeds);
+    }
+    for (const std::array<int, 2>& edge : hull.g->edges) {
+      const Vector3 w0 = v_W[static_cast<size_t>(edge[0])] - c;
+      const Vector3 e = v_W[static_cast<size_t>(edge[1])] - v_W[static_cast<size_t>(edge[0])];
+      const double ee = e.squaredNorm();
+      if (!(ee > 1e-18)) continue;
+      // |w0 + s e - rim(theta)|: nearest s in closed form, theta by sampling then golden
+      // section (the function of theta is smooth and has few minima).
+      auto gap = [&](const Vector3& on_rim, Vector3* x) {
+        const Vector3 w = w0 - on_rim;
+        *x = w + std::clamp(-w.dot(e) / ee, 0.0, 1.0) * e;
+        return x->norm();
+      };
+      Vector3 x;
+      double best = std::numeric_limits<double>::infinity();
+      int best_k = 0;
+      for (int k = 0; k < kSamples; ++k) {
+        const double g = gap(ring[static_cast<size_t>(k)], &x);
+        if (g < best) {
+          best = g;
+          best_k = k;
+        }
+      }
+      if (best - sampling_slack > bound) continue;
+      double lo = (best_k - 1) * kSpacing;
+      double hi = (best_k + 1) * kSpacing;
+      const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+      double m1 = hi - ratio * (hi - lo);
+      double m2 = lo + ratio * (hi - lo);
+      double g1 = gap(rim_offset(m1), &x);
+      double g2 = gap(rim_offset(m2), &x);
+      while (hi - lo > 1e-9) {
+        if (g1 < g2) {
+          hi = m2;
+          m2 = m1;
+          g2 = g1;
+          m1 = hi - ratio * (hi - lo);
+          g1 = gap(rim_offset(m1), &x);
+        } else {
+          lo = m1;
+          m1 = m2;
+          g1 = g2;
+          m2 = lo + ratio * (hi - lo);
+          g2 = gap(rim_offset(m2), &x);
+        }
+      }
+      gap(rim_offset(0.5 * (lo + hi)), &x);
+      AddIfDirection(x, seeds);
+    }
+  }
+}
+
 // Signed distance as minus the smallest overlap over directions: exact for penetration (the
 // penetration depth is the smallest overlap) and for separation (the distance is the largest
 // gap), up to how well the search finds that optimum. Used where FCL's distance is missing or
@@ -386,14 +473,23 @@ CollisionDistance SearchDistance(const Placed& A, const Placed& B,
 
   Vector3 best = Vector3::UnitZ();
   double best_overlap = std::numeric_limits<double>::infinity();
-  for (const Vector3& s : seeds) {
-    for (const Vector3& u : {Vector3(s), Vector3(-s)}) {
-      const double o = Overlap(A, B, u);
-      if (o < best_overlap) {
-        best_overlap = o;
-        best = u;
+  auto try_seeds = [&](size_t from) {
+    for (size_t i = from; i < seeds.size(); ++i) {
+      for (const Vector3& u : {Vector3(seeds[i]), Vector3(-seeds[i])}) {
+        const double o = Overlap(A, B, u);
+        if (o < best_overlap) {
+          best_overlap = o;
+          best = u;
+        }
       }
     }
+  };
+  try_seeds(0);
+  for (const auto& [cyl, other] : {std::pair(&A, &B), std::pair(&B, &A)}) {
+    if (cyl->g->shape != Shape::kCylinder || other->g->shape != Shape::kConvex) continue;
+    const size_t from = seeds.size();
+    AddRimSeeds(*cyl, *other, best_overlap, &seeds);
+    try_seeds(from);
   }
   // Two polytopes (boxes, hulls) that no SAT axis separates intersect, and then the SAT
   // minimum (face normals of both, cross products of their edges) is the exact depth;
@@ -565,8 +661,11 @@ Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {
               std::any_of(g.edge_directions.begin(), g.edge_directions.end(),
                           [&](const Vector3& m) { return std::abs(m.dot(e)) > 1.0 - 1e-9; });
           if (!seen) g.edge_directions.push_back(e);
+          g.edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
         }
       }
+      std::sort(g.edges.begin(), g.edges.end());
+      g.edges.erase(std::unique(g.edges.begin(), g.edges.end()), g.edges.end());
       try {
         g.fcl_shape = std::make_shared<fcl::Convexd>(
             vertices, static_cast<int>(cg.hull->triangles.size()), faces, true);

@@ -492,10 +492,10 @@ TEST(CollisionDistance, GradientMatchesFiniteDifferencesWhenPenetrating) {
   struct Case {
     int a, b;
   };
-  const Case cases[] = {{0, 3}, {0, 0}, {2, 0}, {2, 1}, {2, 2}, {4, 2}, {1, 0},
-                        {1, 3}, {1, 4}, {4, 4}, {5, 0}, {5, 2}, {5, 5}};
-  // Not yet cylinder-hull: its depth is tight along its normal (test above) but comes from a
-  // multi-start local search whose derivative was off by up to 1e-2 in this test.
+  const Case cases[] = {{0, 3}, {0, 0}, {2, 0}, {2, 1}, {2, 2}, {4, 2}, {1, 0}, {1, 3},
+                        {1, 4}, {4, 4}, {5, 0}, {5, 2}, {5, 5}, {1, 5}, {5, 1}, {4, 5}};
+  // Cylinder-hull: the local search alone stalled near the cylinder's rims (derivative off by up
+  // to 5 here) until the rim patches of the Minkowski difference became seeds.
   for (const Case& c : cases) {
     double worst = 0.0;
     for (int trial = 0; trial < 20; ++trial) {
@@ -553,7 +553,8 @@ TEST(CollisionDistance, TimePerCall) {
       {"box-box separated", P(0, 3), 0.05},           {"cylinder-box separated", P(1, 0), 0.05},
       {"cylinder-cylinder separated", P(1, 4), 0.05}, {"sphere-box separated", P(2, 0), 0.05},
       {"box-box penetrating", P(0, 3), -0.01},        {"cylinder-box penetrating", P(1, 0), -0.01},
-      {"sphere-box penetrating", P(2, 0), -0.01}};
+      {"sphere-box penetrating", P(2, 0), -0.01},     {"hull-box penetrating", P(5, 0), -0.01},
+      {"cylinder-hull penetrating", P(1, 5), -0.01}};
   std::mt19937 rng(3);
   for (const Timed& c : cases) {
     const int poses = 50;
