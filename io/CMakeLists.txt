@@ -6,6 +6,7 @@ add_library(mcsp_io STATIC
   mesh_hulls.cc
   package_path.cc
   plan_io.cc
+  protobuf_input.cc
   scenario_loader.cc
   srdf_file.cc
   urdf_loader.cc

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/kinematics.h"
+#include "io/protobuf_input.h"
 #include "io/scenario_loader.h"
 #include "io/urdf_loader.h"
 #include "plan.pb.h"
@@ -273,9 +274,7 @@ void WriteRunStatistics(const std::string& path, const Scenario& sc, const Plan&
 
 Plan ReadRunStatistics(const std::string& path) {
   proto::Plan msg;
-  google::protobuf::TextFormat::Parser parser;
-  MCSP_THROW_UNLESS(parser.ParseFromString(ReadTextFile(path), &msg),
-                    path + ": not run statistics in text format (a Plan message)");
+  ParseTextInput(ReadTextFile(path), path, &msg);
   MCSP_THROW_UNLESS(msg.has_status() && msg.has_stats(),
                     path + ": run statistics need a status and stats");
   Plan plan;
@@ -299,10 +298,9 @@ Plan ReadPlanFile(const std::string& path, const Scenario& sc) {
   const std::string bytes = ReadTextFile(path);
   proto::Plan msg;
   if (EndsWith(path, ".pbtxt")) {
-    google::protobuf::TextFormat::Parser parser;
-    MCSP_THROW_UNLESS(parser.ParseFromString(bytes, &msg), path + ": not a plan in text format");
+    ParseTextInput(bytes, path, &msg);
   } else {
-    MCSP_THROW_UNLESS(msg.ParseFromString(bytes), path + ": not a binary plan");
+    ParseBinaryInput(bytes, path, &msg);
   }
   Plan plan;
   plan.planner = msg.planner();

@@ -1,6 +1,5 @@
 #include "io/scenario_loader.h"
 
-#include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
 #include <climits>
@@ -12,6 +11,7 @@
 #include "core/configuration.h"
 #include "core/contact_equations.h"
 #include "core/error.h"
+#include "io/protobuf_input.h"
 #include "io/srdf_file.h"
 #include "io/urdf_loader.h"
 #include "scenario.pb.h"
@@ -21,24 +21,6 @@ namespace {
 
 namespace pb = google::protobuf;
 using Tree = pb::TextFormat::ParseInfoTree;
-
-class CollectErrors : public pb::io::ErrorCollector {
- public:
-  explicit CollectErrors(std::string source) : source_(std::move(source)) {}
-  void AddError(int line, pb::io::ColumnNumber column, const std::string& message) override {
-    if (first_.empty()) {
-      // Protobuf reports 0-based positions.
-      first_ = source_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " +
-               message;
-    }
-  }
-  void AddWarning(int, pb::io::ColumnNumber, const std::string&) override {}
-  const std::string& first() const { return first_; }
-
- private:
-  std::string source_;
-  std::string first_;
-};
 
 // A message inside the parsed file: where it is, and how to name its fields in errors, e.g.
 // "biped.pbtxt:12:5: surface[2].body: unknown body 'LLEG_LNK5' of robot 'hrp2'".
@@ -704,14 +686,8 @@ LoadedScenario LoadScenarioText(const std::string& text, const std::string& sour
 LoadedScenario LoadScenarioText(const std::string& text, const std::string& source,
                                 const ScenarioReaders& readers) {
   proto::Scenario msg;
-  CollectErrors errors(source);
   Tree tree;
-  pb::TextFormat::Parser parser;
-  parser.RecordErrorsTo(&errors);
-  parser.WriteLocationsTo(&tree);
-  if (!parser.ParseFromString(text, &msg)) {
-    throw InputError(errors.first().empty() ? source + ": cannot parse scenario" : errors.first());
-  }
+  ParseTextInput(text, source, &msg, &tree);
   const Site root(&source, &tree, proto::Scenario::descriptor(), "",
                   pb::TextFormat::ParseLocation(0, 0));
   if (msg.robot_size() == 0) throw root.Error("robot", -1, "the scenario lists no robot");

@@ -3,8 +3,11 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <regex>
 #include <sstream>
@@ -20,8 +23,10 @@ class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) ++errors;
   }
   std::vector<std::string> messages;
+  int errors = 0;
 };
 
 // console_bridge's handler is process-global.
@@ -45,10 +50,12 @@ int LineOfNamedElement(const std::string& xml, const std::string& name) {
 
 // "file:line: message" when the message names an element ("[name]") found in the text.
 std::string Locate(const std::string& xml, const std::string& source, const std::string& msg) {
+  // urdfdom brackets values as well as names ("mass [nan] is not a float; ... Link [arm]"):
+  // the first bracketed word that names an element gives the line.
   static const std::regex bracket(R"(\[([^\]]+)\])");
-  std::smatch m;
-  if (std::regex_search(msg, m, bracket)) {
-    const int line = LineOfNamedElement(xml, m[1]);
+  for (auto it = std::sregex_iterator(msg.begin(), msg.end(), bracket);
+       it != std::sregex_iterator(); ++it) {
+    const int line = LineOfNamedElement(xml, (*it)[1]);
     if (line > 0) return source + ":" + std::to_string(line) + ": " + msg;
   }
   return source + ": " + msg;
@@ -69,6 +76,78 @@ void FillInertial(const urdf::Link& link, Body* body) {
   Matrix3 I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   body->inertia = X.linear() * I * X.linear().transpose();
+}
+
+bool Finite(const urdf::Vector3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+bool Finite(const urdf::Pose& p) {
+  return Finite(p.position) && std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) &&
+         std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
+}
+
+// What urdfdom accepts but would change the model behind the user's back, or let NaN into
+// the kinematics: every number finite, masses and inertias physical, one parent per link.
+// Messages are located only when there is one, so a sound file is checked in linear time.
+void CheckUrdfNumbers(const urdf::ModelInterface& model, const std::string& xml,
+                      const std::string& source) {
+  auto where = [&](const char* kind, const std::string& name) {
+    return Locate(xml, source, std::string(kind) + " [" + name + "]");
+  };
+  std::map<std::string, std::vector<std::string>> parents;  // child link -> joints
+  for (const auto& [name, joint] : model.joints_) {
+    if (!joint) continue;
+    parents[joint->child_link_name].push_back(name);
+    MCSP_THROW_UNLESS(Finite(joint->parent_to_joint_origin_transform),
+                      where("joint", name) + ": <origin> must be finite numbers");
+    MCSP_THROW_UNLESS(Finite(joint->axis),
+                      where("joint", name) + ": <axis> must be finite numbers");
+    if (joint->limits) {
+      const urdf::JointLimits& l = *joint->limits;
+      MCSP_THROW_UNLESS(std::isfinite(l.lower) && std::isfinite(l.upper) &&
+                            std::isfinite(l.effort) && std::isfinite(l.velocity),
+                        where("joint", name) +
+                            ": <limit> lower, upper, effort and velocity must be finite numbers");
+    }
+  }
+  for (const auto& [child, joints] : parents) {
+    if (joints.size() < 2) continue;
+    throw InputError(where("link", child) + ": link has " + std::to_string(joints.size()) +
+                     " parent joints ('" + joints[0] + "' and '" + joints[1] +
+                     "'); a URDF is a tree, so each link has at most one");
+  }
+  for (const auto& [name, link] : model.links_) {
+    if (!link) continue;
+    if (link->inertial) {
+      const urdf::Inertial& in = *link->inertial;
+      auto at = [&] { return where("link", name) + ": <inertial>"; };
+      MCSP_THROW_UNLESS(std::isfinite(in.mass) && in.mass >= 0.0,
+                        at() + ": mass must be a finite number >= 0");
+      MCSP_THROW_UNLESS(Finite(in.origin), at() + ": <origin> must be finite numbers");
+      MCSP_THROW_UNLESS(std::isfinite(in.ixx) && std::isfinite(in.ixy) && std::isfinite(in.ixz) &&
+                            std::isfinite(in.iyy) && std::isfinite(in.iyz) && std::isfinite(in.izz),
+                        at() + ": <inertia> must be finite numbers");
+      Matrix3 I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const Vector3 e = Eigen::SelfAdjointEigenSolver<Matrix3>(I).eigenvalues();  // ascending
+      // A rigid body's principal moments are >= 0 and obey the triangle inequality; the
+      // tolerance lets through the rounding of exported files.
+      const double tol = 1e-6 * std::max(e.cwiseAbs().maxCoeff(), 1e-9);
+      if (e[0] < -tol || e[0] + e[1] < e[2] - tol) {
+        std::ostringstream m;
+        m << at() << ": <inertia> is no rigid body's (principal moments " << e[0] << ", " << e[1]
+          << ", " << e[2]
+          << (e[0] < -tol ? ": one is negative)" : ": two are less than the third)");
+        throw InputError(m.str());
+      }
+    }
+    for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+      if (!c) continue;
+      MCSP_THROW_UNLESS(Finite(c->origin),
+                        where("link", name) + ": <collision> <origin> must be finite numbers");
+    }
+  }
 }
 
 // 1-based line of the k-th <collision> of the link named `link` (0 if not found).
@@ -139,6 +218,15 @@ void FillGeometry(const urdf::Link& link, const std::string& xml, const std::str
       default:
         throw InputError(source + ": link '" + link.name + "': unknown collision geometry");
     }
+    if (g.shape != CollisionGeometry::Shape::kConvex) {
+      const int used = g.shape == CollisionGeometry::Shape::kBox        ? 3
+                       : g.shape == CollisionGeometry::Shape::kCylinder ? 2
+                                                                        : 1;
+      MCSP_THROW_UNLESS(g.size.head(used).allFinite() && g.size.head(used).minCoeff() > 0.0,
+                        source + ":" + std::to_string(LineOfCollision(xml, link.name, index)) +
+                            ": link '" + link.name +
+                            "': <collision> sizes must be finite numbers > 0");
+    }
     body->geometries.push_back(g);
   }
 }
@@ -163,7 +251,9 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
     model = urdf::parseURDF(xml);
     console_bridge::restorePreviousOutputHandler();
   }
-  if (!model) {
+  // urdfdom logs some errors and goes on without the element (a mass of "nan" leaves the link
+  // massless, a collision with a bad size is dropped): a model it had to change is refused.
+  if (!model || handler.errors > 0) {
     std::string msg = "malformed URDF";
     if (!handler.messages.empty()) msg = handler.messages.front();
     for (size_t i = 1; i < handler.messages.size(); ++i) msg += "; " + handler.messages[i];
@@ -171,6 +261,7 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
   }
   urdf::LinkConstSharedPtr root = model->getRoot();
   MCSP_THROW_UNLESS(root != nullptr, source + ": URDF has no root link");
+  CheckUrdfNumbers(*model, xml, source);
 
   UrdfBodies out;
   out.robot_name = model->getName();
@@ -211,7 +302,8 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
       note_mesh(c ? c->geometry : nullptr);
     if (item.parent >= 0) {
       const urdf::Joint& j = *link.parent_joint;
-      const std::string where = Locate(xml, source, "joint [" + j.name + "]");
+      // Located only for an error: finding the line scans the file.
+      auto where_text = [&] { return Locate(xml, source, "joint [" + j.name + "]"); };
       body.joint.name = j.name;
       body.joint.X_PJ = ToIsometry(j.parent_to_joint_origin_transform);
       body.joint.axis = Vector3(j.axis.x, j.axis.y, j.axis.z);
@@ -225,23 +317,23 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
           body.joint.type =
               j.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
           MCSP_THROW_UNLESS(j.limits != nullptr || j.type == urdf::Joint::CONTINUOUS,
-                            where + " has no <limit>");
+                            where_text() + " has no <limit>");
           if (j.limits) {
             if (j.type != urdf::Joint::CONTINUOUS) {
               body.joint.limits.lower = j.limits->lower;
               body.joint.limits.upper = j.limits->upper;
               MCSP_THROW_UNLESS(j.limits->lower <= j.limits->upper,
-                                where + ": <limit> lower > upper");
+                                where_text() + ": <limit> lower > upper");
             }
             body.joint.limits.velocity = j.limits->velocity;
             body.joint.limits.effort = j.limits->effort;
             MCSP_THROW_UNLESS(j.limits->effort > 0.0,
-                              where + ": <limit effort> must be > 0 (the torque bound)");
+                              where_text() + ": <limit effort> must be > 0 (the torque bound)");
           }
           break;
         }
         default:
-          throw InputError(where +
+          throw InputError(where_text() +
                            ": floating and planar joints are not supported inside the "
                            "tree; the free flyer comes from the robot kind");
       }

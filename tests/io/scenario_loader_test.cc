@@ -105,6 +105,35 @@ TEST(ScenarioLoader, SyntaxTypoGivesFileLineColumn) {
   ExpectLocated(e, LineOf(text, "frction"), "no field named \"frction\"");
 }
 
+TEST(ScenarioLoader, EveryNonFiniteNumberIsRefusedWithItsLineAndField) {
+  // Text format reads nan, inf and out-of-range literals as doubles; each one, wherever it
+  // stands, is named with its position and field path before anything uses it.
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* field;
+    const char* value;
+  };
+  const Case cases[] = {
+      {"position { x: 0.5 }", "position { x: nan }", "robot[2].base_placement.position.x", "nan"},
+      {"vertex { x: 2 y: 2 }", "vertex { x: 2 y: inf }", "surface[0].vertex[2].y", "inf"},
+      {"friction: 0.8", "friction: 1e309", "surface[1].friction", "inf"},
+      {"y: 0.1 z: -0.1 }", "y: 0.1 z: -inf }", "surface[1].point[1].z", "-inf"},
+      {"position { z: 0.1 }", "position { z: -nan }", "start_configuration[0].base.position.z",
+       "nan"},
+      {"value: 0.3", "value: NaN", "start_configuration[1].joint[0].value", "nan"},
+      {"position { x: 1 z: 0.1 }", "position { x: inf z: 0.1 }",
+       "goal.frames.target[0].position.x", "inf"},
+      {"epsilon: 0.02", "epsilon: nan", "planner.epsilon", "nan"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = Edit(c.from, c.to);
+    const std::string e = ErrorOf(text);
+    ExpectLocated(e, LineOf(text, c.to),
+                  std::string(c.field) + ": " + c.value + " is not a finite number");
+  }
+}
+
 TEST(ScenarioLoader, UnknownRobotNamesField) {
   const std::string text = Edit("robot: \"block\"\n  body", "robot: \"blok\"\n  body");
   ExpectLocated(ErrorOf(text), LineOf(text, "\"blok\""), "surface[1].robot: unknown robot 'blok'");

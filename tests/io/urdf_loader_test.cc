@@ -60,6 +60,63 @@ TEST(UrdfLoader, JointWithoutLimitsNamesFileLineAndJoint) {
   EXPECT_NE(e.find("limits"), std::string::npos) << e;
 }
 
+// two_link.urdf without its mesh (these tests read no mesh files; the joints move up two lines),
+// with the first `from`
+// replaced by `to`; the error ParseUrdf gives for it, or "".
+std::string ErrorOfEdited(const std::string& from, const std::string& to) {
+  std::string xml = ReadTextFile(Data("two_link.urdf"));
+  const std::string mesh = "<collision>\n      <geometry><mesh";
+  const size_t m = xml.find(mesh);
+  EXPECT_NE(m, std::string::npos);
+  xml.erase(m, xml.find("</collision>", m) + std::string("</collision>").size() - m);
+  const size_t pos = xml.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  xml.replace(pos, from.size(), to);
+  try {
+    ParseUrdf(xml, "two_link.urdf");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(UrdfLoader, NumbersThatAreNotARigidBodysAreRefusedWithLinkAndLine) {
+  EXPECT_EQ(ErrorOfEdited("<mass value=\"1.0\"/>", "<mass value=\"1.0\"/>"), "");
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"<mass value=\"1.0\"/>", "<mass value=\"nan\"/>",
+       "two_link.urdf:14: Inertial: mass [nan] is not a float"},  // urdfdom's own check
+      {"<mass value=\"1.0\"/>", "<mass value=\"-1.0\"/>",
+       "two_link.urdf:14: link [arm]: <inertial>: mass must be a finite number >= 0"},
+      {"ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\"",
+       "ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\"",
+       "two_link.urdf:14: link [arm]: <inertial>: <inertia> is no rigid body's (principal moments "
+       "0.001, 0.001, 0.02: two are less than the third)"},
+      {"ixx=\"0.001\" ixy=\"0\"", "ixx=\"-0.001\" ixy=\"0\"", "one is negative"},
+      {"ixx=\"0.001\" ixy=\"0\"", "ixx=\"0.001\" ixy=\"nan\"",
+       "two_link.urdf:14: Inertial: inertia element ixy is not a valid double"},
+      {"<origin xyz=\"0 0 0.1\"", "<origin xyz=\"0 nan 0.1\"",
+       "two_link.urdf:36: Unable to parse component [nan]"},
+      {"<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 inf\"/>",
+       "two_link.urdf:36: Malformed axis element for joint [shoulder]"},
+      {"radius=\"0.03\"", "radius=\"nan\"", "two_link.urdf:14: radius [nan] is not a valid float"},
+      {"<box size=\"0.2 0.2 0.1\"/>", "<box size=\"0.2 -0.2 0.1\"/>",
+       "link 'base': <collision> sizes must be finite numbers > 0"},
+      {"<joint name=\"tool_mount\"",
+       "<joint name=\"second\" type=\"fixed\"><parent link=\"base\"/><child link=\"tool\"/>"
+       "</joint>\n  <joint name=\"tool_mount\"",
+       "link [tool]: link has 2 parent joints"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = ErrorOfEdited(c.from, c.to);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << c.to << "\n  gave: " << e;
+  }
+}
+
 TEST(UrdfLoader, MissingLinkNamesFileAndLink) {
   const std::string e = ErrorOf("missing_link.urdf");
   EXPECT_NE(e.find("missing_link.urdf"), std::string::npos) << e;
