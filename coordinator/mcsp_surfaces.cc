@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "core/flat_faces.h"
+#include "core/input_file.h"
 #include "core/kinematics.h"
 #include "io/mesh_hulls.h"
 #include "io/urdf_loader.h"
@@ -214,7 +215,8 @@ int Run(const Options& o) {
   mesh.hull.max_vertices = mcsp::kMaxHullVertices;
   mcsp::UrdfOptions urdf_options;
   urdf_options.read_mesh = mcsp::DiskMeshHulls(o.urdf, mesh, nullptr);
-  mcsp::UrdfBodies parsed = mcsp::ParseUrdf(mcsp::ReadTextFile(o.urdf), o.urdf, urdf_options);
+  mcsp::UrdfBodies parsed = mcsp::ParseUrdf(
+      mcsp::ReadInputFile(o.urdf, mcsp::kMaxTextFileBytes, "URDF"), o.urdf, urdf_options);
   const std::string robot = o.robot.empty() ? parsed.robot_name : o.robot;
   const mcsp::RobotModel m(
       robot, o.environment ? mcsp::RobotKind::kEnvironment : mcsp::RobotKind::kFixedBase,

@@ -11,6 +11,7 @@ add_library(mcsp_core STATIC
   convex_hull.cc
   curved_surface.cc
   flat_faces.cc
+  input_file.cc
   kinematics.cc
   plan.cc
   reach.cc

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace mcsp {
 namespace {
@@ -29,10 +30,7 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 }  // namespace
 
 MeshPoints ReadMeshPoints(const std::string& path) {
-  {
-    std::ifstream probe(path, std::ios::binary);
-    MCSP_THROW_UNLESS(probe.good(), path + ": cannot open mesh file");
-  }
+  CheckInputFile(path, kMaxMeshFileBytes, "mesh");
   Assimp::Importer importer;
   // The file's coordinates as written; assimp would otherwise turn a Z-up COLLADA file Y-up.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

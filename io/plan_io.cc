@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/kinematics.h"
 #include "io/protobuf_input.h"
 #include "io/scenario_loader.h"
@@ -274,7 +275,7 @@ void WriteRunStatistics(const std::string& path, const Scenario& sc, const Plan&
 
 Plan ReadRunStatistics(const std::string& path) {
   proto::Plan msg;
-  ParseTextInput(ReadTextFile(path), path, &msg);
+  ParseTextInput(ReadInputFile(path, kMaxTextFileBytes, "run statistics"), path, &msg);
   MCSP_THROW_UNLESS(msg.has_status() && msg.has_stats(),
                     path + ": run statistics need a status and stats");
   Plan plan;
@@ -295,7 +296,7 @@ Plan ReadRunStatistics(const std::string& path) {
 
 Plan ReadPlanFile(const std::string& path, const Scenario& sc) {
   const RobotSystem& sys = sc.system;
-  const std::string bytes = ReadTextFile(path);
+  const std::string bytes = ReadInputFile(path, kMaxTextFileBytes, "plan");
   proto::Plan msg;
   if (EndsWith(path, ".pbtxt")) {
     ParseTextInput(bytes, path, &msg);

@@ -11,6 +11,7 @@
 #include "core/configuration.h"
 #include "core/contact_equations.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "io/protobuf_input.h"
 #include "io/srdf_file.h"
 #include "io/urdf_loader.h"
@@ -696,7 +697,7 @@ LoadedScenario LoadScenarioText(const std::string& text, const std::string& sour
 }
 
 LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* sources) {
-  const std::string text = ReadTextFile(path);
+  const std::string text = ReadInputFile(path, kMaxTextFileBytes, "scenario");
   const std::string dir = Dirname(path);
   if (sources) {
     sources->text = text;
@@ -706,7 +707,7 @@ LoadedScenario LoadScenarioFile(const std::string& path, ScenarioSources* source
   auto in_dir = [&](const std::string& p) { return !p.empty() && p[0] == '/' ? p : dir + "/" + p; };
   ScenarioReaders readers;
   readers.read_urdf = [&](const std::string& urdf) {
-    std::string urdf_text = ReadTextFile(in_dir(urdf));
+    std::string urdf_text = ReadInputFile(in_dir(urdf), kMaxTextFileBytes, "URDF");
     if (sources) sources->urdfs.emplace_back(urdf, urdf_text);
     return urdf_text;
   };

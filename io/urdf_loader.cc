@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "io/mesh_hulls.h"
 
 namespace mcsp {
@@ -234,11 +235,7 @@ void FillGeometry(const urdf::Link& link, const std::string& xml, const std::str
 }  // namespace
 
 std::string ReadTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  MCSP_THROW_UNLESS(in.good(), path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return ReadInputFile(path, kMaxTextFileBytes, "text");
 }
 
 UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
@@ -350,7 +347,7 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
 UrdfBodies ParseUrdfFile(const std::string& path) {
   UrdfOptions options;
   options.read_mesh = DiskMeshHulls(path, MeshHullOptions{}, nullptr);
-  return ParseUrdf(ReadTextFile(path), path, options);
+  return ParseUrdf(ReadInputFile(path, kMaxTextFileBytes, "URDF"), path, options);
 }
 
 RobotModel LoadUrdfModel(const std::string& path, const std::string& name, RobotKind kind,

@@ -47,7 +47,8 @@ UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
 // Reads the file; meshes are found from its folder and ROS_PACKAGE_PATH (io/mesh_hulls.h).
 UrdfBodies ParseUrdfFile(const std::string& path);
 
-// Reads the whole file or throws InputError naming it.
+// Reads a text file of at most kMaxTextFileBytes (core/input_file.h), or throws InputError
+// naming it.
 std::string ReadTextFile(const std::string& path);
 
 // ParseUrdfFile and build the model.

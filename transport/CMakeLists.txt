@@ -21,7 +21,8 @@ target_include_directories(mcsp_transport PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_options(mcsp_transport PRIVATE ${MCSP_WARNINGS})
 
 # mcsp::mcap — the MCAP file format (transport/mcap/): writer, reader, recovery. Plain C++ with no
-# DDS in it, so the format is unit-tested on its own; the recorder and replayer build on it.
+# DDS in it (only core, for bounded file reads), so the format is unit-tested on its own; the
+# recorder and replayer build on it.
 add_library(mcsp_mcap STATIC
   mcap/bytes.cc
   mcap/crc32.cc
@@ -34,6 +35,7 @@ add_library(mcsp_mcap STATIC
 )
 add_library(mcsp::mcap ALIAS mcsp_mcap)
 target_include_directories(mcsp_mcap PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mcsp_mcap PRIVATE mcsp::core)  # core/input_file.h: bounded reads
 target_compile_options(mcsp_mcap PRIVATE ${MCSP_WARNINGS})
 
 # mcsp::recording — mcsp-record and mcsp-replay (transport/recording/): DDS discovery and

@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include "core/error.h"
+#include "core/input_file.h"
 #include "transport/mcap/crc32.h"
 
 namespace mcsp::mcap {
@@ -288,11 +290,11 @@ class Registry {
 }  // namespace
 
 Reader::Reader(const std::string& path) : path_(path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw McapError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  bytes_ = ss.str();
+  try {
+    bytes_ = ReadInputFile(path, kMaxRecordingBytes, "recording");
+  } catch (const InputError& e) {
+    throw McapError(e.what());
+  }
   ReadHeader();
 }
 
