@@ -79,6 +79,42 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
   MCSP_THROW_UNLESS(static_cast<int>(q.size()) == system.num_robots(),
                     "configuration has the wrong number of robots");
   ValidationReport rep;
+  // A step with NaN or infinity anywhere fails before any check: every check below is a
+  // comparison, which NaN passes, and kinematics and collision distances of it are meaningless.
+  for (int r = 0; r < system.num_robots(); ++r) {
+    const Eigen::VectorXd& qr = q[static_cast<size_t>(r)];
+    if (qr.size() != system.robot(r).nq()) {
+      throw InputError("configuration of robot " + system.robot(r).name() + " has " +
+                       std::to_string(qr.size()) + " values, not " +
+                       std::to_string(system.robot(r).nq()));
+    }
+    if (!qr.allFinite()) {
+      rep.ok = false;
+      rep.failures.push_back("robot " + system.robot(r).name() +
+                             ": configuration is not finite numbers");
+    }
+  }
+  for (const Stance* s : {in.geometry, in.forces}) {
+    for (const Contact& c : s->contacts()) {
+      const Placement& p = c.placement;
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+        rep.ok = false;
+        rep.failures.push_back("contact " + system.PairName(c.pair) +
+                               ": placement is not finite numbers");
+      }
+    }
+  }
+  for (size_t k = 0; k < in.contact_forces->size(); ++k) {
+    const ContactForce& f = (*in.contact_forces)[k];
+    bool finite = f.wrench.allFinite();
+    for (const Vector3& v : f.vertex_forces) finite = finite && v.allFinite();
+    if (!finite) {
+      rep.ok = false;
+      rep.failures.push_back("contact " + system.PairName(in.forces->contacts()[k].pair) +
+                             ": forces are not finite numbers");
+    }
+  }
+  if (!rep.ok) return rep;
   std::vector<RobotData> data;
   for (int r = 0; r < system.num_robots(); ++r) {
     data.push_back(system.robot(r).MakeData());
@@ -168,7 +204,7 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
   if (in.collisions) {
     const CollisionCheck check = in.collisions->Check(q, *in.geometry, in.robots);
     rep.min_distance = check.min_distance;
-    if (rep.min_distance < in.collision_margin - tol.collision) {
+    if (!(rep.min_distance >= in.collision_margin - tol.collision)) {  // NaN fails too
       Fail(&rep, "collision " + check.pair + ": distance", rep.min_distance,
            in.collision_margin - tol.collision);
     }

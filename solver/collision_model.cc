@@ -895,6 +895,13 @@ CollisionDistance CollisionModel::Distance(const CollisionPair& pair, const Isom
                                            const Isometry3& X_WB) const {
   const std::vector<Geometry>& ga = impl_->Require(pair.a);
   const std::vector<Geometry>& gb = impl_->Require(pair.b);
+  // Debian's FCL keeps its asserts, and a NaN pose trips one: whatever let it through, the
+  // answer is a NaN distance, which every caller treats as a failed evaluation.
+  if (!X_WA.matrix().allFinite() || !X_WB.matrix().allFinite()) {
+    CollisionDistance nan;
+    nan.distance = std::numeric_limits<double>::quiet_NaN();
+    return nan;
+  }
   auto in_range = [](int g, const std::vector<Geometry>& all) {
     return g < static_cast<int>(all.size());
   };

@@ -82,7 +82,8 @@ inline bool SamePair(const CollisionPair& x, const CollisionPair& y) {
 std::string CollisionPairName(const RobotSystem& system, const CollisionPair& pair);
 
 struct CollisionDistance {
-  // Signed: > 0 separated, < 0 penetrating (minus the penetration depth).
+  // Signed: > 0 separated, < 0 penetrating (minus the penetration depth). NaN for a pose that
+  // is not finite (FCL is not called).
   double distance = 0.0;
   Vector3 p_WA = Vector3::Zero();  // witness point on A, world
   Vector3 p_WB = Vector3::Zero();  // witness point on B, world

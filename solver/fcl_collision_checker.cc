@@ -1,6 +1,7 @@
 #include "solver/fcl_collision_checker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/collision_geometry.h"
@@ -124,7 +125,8 @@ CollisionCheck FclCollisionChecker::Check(const SystemConfiguration& q, const St
     const CollisionPair& p = pairs[i];
     ++out.pairs_per_robot[static_cast<size_t>(p.a.robot)];
     if (p.b.robot != p.a.robot) ++out.pairs_per_robot[static_cast<size_t>(p.b.robot)];
-    if (d[i].distance < out.min_distance) {
+    // A NaN distance (a non-finite pose) is the worst answer, not one to skip.
+    if (!(d[i].distance >= out.min_distance) && !std::isnan(out.min_distance)) {
       out.min_distance = d[i].distance;
       out.pair = CollisionPairName(system_, p);
     }

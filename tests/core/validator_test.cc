@@ -108,6 +108,37 @@ TEST_F(CubeOnGround, PlacementOutsideTheGroundPolygonIsCaught) {
   EXPECT_NEAR(r.max_inclusion_violation, 0.15, 1e-9);
 }
 
+TEST_F(CubeOnGround, NonFiniteNumbersFailTheStepBeforeAnyCheck) {
+  // Each comparison in the checks is passed by NaN; the step must fail anyway, by name.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  {
+    q_[1][0] = nan;
+    const ValidationReport r = Check();
+    EXPECT_FALSE(r.ok);
+    ASSERT_EQ(r.failures.size(), 1u);
+    EXPECT_EQ(r.failures[0], "robot cube: configuration is not finite numbers");
+    q_[1][0] = 0.0;
+  }
+  {
+    stance_ = Stance({Contact{stance_.contacts()[0].pair, Placement{nan, 0.0, 0.0}}});
+    const ValidationReport r = Check();
+    EXPECT_FALSE(r.ok);
+    ASSERT_FALSE(r.failures.empty());
+    EXPECT_NE(r.failures[0].find("placement is not finite numbers"), std::string::npos)
+        << r.failures[0];
+    stance_ = Stance({Contact{stance_.contacts()[0].pair, Placement{0.0, 0.0, 0.0}}});
+  }
+  {
+    forces_[0].vertex_forces[2].y() = inf;
+    const ValidationReport r = Check();
+    EXPECT_FALSE(r.ok);
+    ASSERT_EQ(r.failures.size(), 1u);
+    EXPECT_NE(r.failures[0].find("forces are not finite numbers"), std::string::npos)
+        << r.failures[0];
+  }
+}
+
 // Answers with a fixed check, whatever the configuration: the validator's side alone.
 class ScriptedCollisions : public CollisionChecker {
  public:
@@ -132,6 +163,17 @@ TEST_F(CubeOnGround, CollisionBelowTheMarginIsCaughtAndPairsAreCounted) {
   EXPECT_FALSE(bad.ok);
   ASSERT_EQ(bad.failures.size(), 1u);
   EXPECT_NE(bad.failures[0].find("collision cube/cube - ground/ground"), std::string::npos);
+}
+
+TEST_F(CubeOnGround, ANaNDistanceIsACollisionFailure) {
+  const ScriptedCollisions nan(
+      {std::numeric_limits<double>::quiet_NaN(), "cube/cube - ground/ground", 3, {3, 3}});
+  const ValidationReport r = Check(&nan);
+  EXPECT_FALSE(r.ok);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_NE(r.failures[0].find("collision cube/cube - ground/ground: distance: nan"),
+            std::string::npos)
+      << r.failures[0];
 }
 
 TEST_F(CubeOnGround, RobotWithGeometryButNoPairCheckedFails) {

@@ -515,6 +515,26 @@ TEST(CollisionDistance, GradientMatchesFiniteDifferencesWhenPenetrating) {
   }
 }
 
+TEST(CollisionDistance, ANonFinitePoseGivesNaNWithoutReachingFcl) {
+  // Debian's FCL asserts on a NaN pose and aborts the process; the model answers NaN first.
+  const std::vector<ShapeCase> shapes = RobotSizedShapes();
+  std::vector<std::vector<CollisionGeometry>> objects;
+  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
+  const CollisionModel m = ObjectsModel(objects);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Isometry3 ok = At(Vector3(0.5, 0, 0), Matrix3::Identity());
+  Isometry3 bad = ok;
+  bad.translation().y() = nan;
+  Isometry3 inf_rotation = ok;
+  inf_rotation.linear()(0, 1) = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < static_cast<int>(shapes.size()); ++a) {
+    for (int b = 0; b < static_cast<int>(shapes.size()); ++b) {
+      EXPECT_TRUE(std::isnan(m.Distance(P(a, b), Isometry3::Identity(), bad).distance));
+      EXPECT_TRUE(std::isnan(m.Distance(P(a, b), inf_rotation, ok).distance));
+    }
+  }
+}
+
 TEST(CollisionDistance, IsAPureFunctionOfItsInputs) {
   const std::vector<ShapeCase> shapes = RobotSizedShapes();
   std::vector<std::vector<CollisionGeometry>> objects;
