@@ -62,6 +62,10 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
       o.domain.domain_id = static_cast<uint32_t>(d);
     } else if (s == "--tag") {
       o.domain.tag = value();
+      if (const std::string problem = transport::TagProblem(o.domain.tag); !problem.empty()) {
+        std::cerr << name << ": --tag: " << problem << "\n";
+        return 2;
+      }
     } else if (s == "--verbose") {
       o.verbose = true;
     } else {

@@ -170,8 +170,10 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     // The stances these queries may produce are expanded the same way: an evaluator with idle
     // workers can start on them before this expansion is merged.
     EvaluationHints hints;
-    hints.deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(limits.time_limit_s));
+    // Clamped as well as checked at the boundary: an overflowed deadline lies in the past.
+    hints.deadline =
+        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                    std::clamp(limits.time_limit_s, 0.0, kMaxTimeLimitS)));
     hints.next_cost = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top().first;
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
       const StanceTreeNode child = im.Child(node, queries[i], r);

@@ -7,7 +7,9 @@
 #include "coordinator/best_first_stance_planner.h"
 #include "coordinator/discrete_stance_planner.h"
 #include "core/error.h"
+#include "core/scenario.h"
 #include "io/plan_io.h"
+#include "transport/fleet_participant.h"
 
 namespace mcsp {
 namespace {
@@ -19,7 +21,11 @@ bool EndsWith(const std::string& s, const std::string& x) {
 double PositiveSeconds(const std::string& name, const std::string& v) {
   char* end = nullptr;
   const double d = std::strtod(v.c_str(), &end);
-  if (*end != '\0' || !(d > 0)) throw InputError(name + " wants seconds > 0, got '" + v + "'");
+  // An upper bound too (core/scenario.h): "inf" would be no limit said by accident.
+  if (v.empty() || *end != '\0' || !(d > 0) || !(d <= kMaxTimeLimitS)) {
+    throw InputError(name + " wants seconds in (0, " + std::to_string(int(kMaxTimeLimitS)) +
+                     "], got '" + v + "'");
+  }
   return d;
 }
 
@@ -108,6 +114,8 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
       a->domain = Count(me + "--domain", value(), 0, 232);
     } else if (s == "--tag") {
       a->tag = value();
+      if (const std::string problem = transport::TagProblem(a->tag); !problem.empty())
+        throw InputError(me + "--tag: " + problem);
     } else if (plan && s == "--in-process") {
       a->in_process = true;
     } else if (plan && s == "--workers") {

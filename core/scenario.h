@@ -62,11 +62,15 @@ struct CostWeights {
 // is the scenario's choice.
 enum class LbfgsSystem { kLowRankUpdate, kExtended };
 
+// The longest time limit accepted anywhere (ten days): beyond any planning run, and far inside
+// what a steady_clock deadline can hold (1e308 s overflowed it and ended a search at once).
+inline constexpr double kMaxTimeLimitS = 864000.0;
+
 struct PlannerOptions {
   double epsilon = 0.03;        // reject a stance closer than this to the tree (DISTANCE units)
   double delta = 0.05;          // goal reached when DISTANCE(sigma_goal, V) < delta
   double rotation_scale = 0.1;  // m per rad in DISTANCE
-  double time_limit_s = 600.0;
+  double time_limit_s = 600.0;  // (0, kMaxTimeLimitS]
   int max_expansions = 100000;
   double discrete_grid_step = 0.15;      // m, Algorithm 1's E_finite
   double discrete_cost_increment = 0.5;  // added to a failed transition's cost

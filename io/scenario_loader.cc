@@ -624,6 +624,10 @@ class Builder {
     o.delta = positive("delta", p.delta());
     o.rotation_scale = positive("rotation_scale", p.rotation_scale());
     o.time_limit_s = positive("time_limit_s", p.time_limit_s());
+    if (o.time_limit_s > kMaxTimeLimitS) {
+      throw site.Error("time_limit_s", -1,
+                       "must be at most " + Num(kMaxTimeLimitS) + " s, got " + Num(o.time_limit_s));
+    }
     if (p.max_expansions() <= 0) throw site.Error("max_expansions", -1, "must be > 0");
     o.max_expansions = p.max_expansions();
     o.discrete_grid_step = positive("discrete_grid_step", p.discrete_grid_step());

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -20,7 +21,13 @@ std::string SourceDir() { return MCSP_SOURCE_DIR; }
 std::string ScenarioPath(const std::string& name) { return SourceDir() + "/scenarios/" + name; }
 
 std::string UniqueTag(const std::string& test) {
-  return "test-" + test + "-" + std::to_string(getpid()) + "-" +
+  // Within the tag rule (transport::TagProblem): a parameterised test's name holds '/', and
+  // the name is cut so that the unique tail always fits.
+  std::string name = test.substr(0, 80);
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') c = '-';
+  }
+  return "test-" + name + "-" + std::to_string(getpid()) + "-" +
          std::to_string(std::chrono::steady_clock::now().time_since_epoch().count() % 1000000);
 }
 

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "io/scenario_loader.h"
+#include "transport/fleet_participant.h"
 #include "transport/message_checks.h"
 
 namespace mcsp::transport {
@@ -47,6 +48,18 @@ void ExpectSameConfiguration(const SystemConfiguration& a, const SystemConfigura
   for (size_t r = 0; r < a.size(); ++r) {
     ASSERT_EQ(a[r].size(), b[r].size());
     for (Eigen::Index i = 0; i < a[r].size(); ++i) EXPECT_EQ(a[r][i], b[r][i]);
+  }
+}
+
+TEST(DomainOptions, TagsThatCouldChangeCyclonesConfigurationAreRefused) {
+  EXPECT_EQ(transport::TagProblem(""), "");
+  EXPECT_EQ(transport::TagProblem("mcsp-1234-0a1b2c3d"), "");
+  EXPECT_EQ(transport::TagProblem("test-Works-0_x.y"), "");
+  EXPECT_EQ(transport::TagProblem(std::string(transport::kMaxTagLength, 'a')), "");
+  EXPECT_NE(transport::TagProblem(std::string(transport::kMaxTagLength + 1, 'a')).find("at most"),
+            std::string::npos);
+  for (const char* bad : {"a<b", "a&amp;", "x</Tag><Foo>", "a b", "a/b", "\xc3\xa9"}) {
+    EXPECT_NE(transport::TagProblem(bad).find("a tag may hold only"), std::string::npos) << bad;
   }
 }
 
