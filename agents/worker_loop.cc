@@ -82,6 +82,7 @@ class Worker {
     for (auto& r : participant_.TakeScenarios()) {
       const std::string& plan_id = r.value.plan_id;
       if (r.state != InstanceState::kAlive) {
+        rejected_plans_.erase(plan_id);
         if (plans_.erase(plan_id) > 0) Log("plan " + plan_id + " ended");
         DropQueued([&](const SolveRequestMessage& m) { return m.plan_id == plan_id; });
         continue;
@@ -125,6 +126,11 @@ class Worker {
         Log("plan " + plan_id + " loaded: " + r.value.source);
       } catch (const InputError& e) {
         Log("plan " + plan_id + " rejected: " + e.what());
+        // Its requests are answered as rejected rather than left to wait for a scenario
+        // that will never load; the memory of it is bounded like everything a peer can grow.
+        if (rejected_plans_.size() >= kMaxRejectedPlans)
+          rejected_plans_.erase(rejected_plans_.begin());
+        rejected_plans_[plan_id] = e.what();
       }
     }
   }
@@ -179,6 +185,16 @@ class Worker {
         ++it;
       }
     }
+    for (auto it = queue_.begin(); it != queue_.end();) {
+      const auto refused = rejected_plans_.find(it->plan_id);
+      if (refused == rejected_plans_.end() || plans_.count(it->plan_id) > 0) {
+        ++it;
+        continue;
+      }
+      arrived_.erase({it->plan_id, it->request_id});
+      Reject(*it, "the plan's scenario was refused: " + refused->second);
+      it = queue_.erase(it);
+    }
     for (auto it = queue_.begin(); it != queue_.end(); ++it) {
       auto plan = plans_.find(it->plan_id);
       if (plan == plans_.end()) continue;
@@ -190,12 +206,26 @@ class Worker {
     }
   }
 
+  // Answers a request with kRejected and the reason, so that its coordinator need not wait for
+  // a deadline to learn that no answer will come.
+  void Reject(const SolveRequestMessage& m, const std::string& why) {
+    Log("rejected request " + std::to_string(m.request_id) + " of plan " + m.plan_id + ": " + why);
+    transport::SolveResultMessage out;
+    out.plan_id = m.plan_id;
+    out.request_id = m.request_id;
+    out.attempt = m.attempt;
+    out.worker_id = id_;
+    out.incarnation = status_.incarnation;
+    out.result.status = InverseStanceStatus::kRejected;
+    out.result.message = why;
+    participant_.Write(out);
+  }
+
   void Solve(const SolveRequestMessage& m, PlanContext& ctx) {
     const RobotSystem& system = ctx.loaded->scenario.system;
     const std::string bad = transport::CheckQueryShape(system, m.query);
     if (!bad.empty()) {
-      Log("rejected request " + std::to_string(m.request_id) + " of plan " + m.plan_id + ": " +
-          bad);
+      Reject(m, bad);
       return;
     }
     status_.in_flight = 1;
@@ -210,7 +240,7 @@ class Worker {
       out.result = ctx.solver->Solve(m.query);
     } catch (const InputError& e) {
       out.result = InverseStanceResult{};
-      out.result.status = InverseStanceStatus::kNumericalTrouble;
+      out.result.status = InverseStanceStatus::kRejected;
       out.result.message = std::string("malformed query: ") + e.what();
       Log("request " + std::to_string(m.request_id) + ": " + out.result.message);
     }
@@ -240,6 +270,8 @@ class Worker {
   std::map<std::string, std::unique_ptr<PlanContext>> plans_;
   std::deque<SolveRequestMessage> queue_;
   std::map<std::pair<std::string, uint64_t>, std::chrono::steady_clock::time_point> arrived_;
+  std::map<std::string, std::string> rejected_plans_;  // plan id -> why its scenario was refused
+  static constexpr size_t kMaxRejectedPlans = 64;
   static constexpr std::chrono::seconds kScenarioWait{30};
 };
 

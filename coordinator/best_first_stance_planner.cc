@@ -138,7 +138,8 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   };
   StanceTreeNode root;
   Plan failed;
-  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &failed)) return finish(failed);
+  if (!SolveStart(sc, im.evaluator, limits.Deadline(start), &stats, &root.step, &failed))
+    return finish(failed);
   im.goal.StartFrom(root.step.q);
   root.stage = im.goal.Advance(root.step.q, 0);
   root.cost = im.goal.Cost(root.step.q, root.stage);
@@ -170,10 +171,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     // The stances these queries may produce are expanded the same way: an evaluator with idle
     // workers can start on them before this expansion is merged.
     EvaluationHints hints;
-    // Clamped as well as checked at the boundary: an overflowed deadline lies in the past.
-    hints.deadline =
-        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                    std::clamp(limits.time_limit_s, 0.0, kMaxTimeLimitS)));
+    hints.deadline = limits.Deadline(start);
     hints.next_cost = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top().first;
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
       const StanceTreeNode child = im.Child(node, queries[i], r);

@@ -162,7 +162,8 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   };
   StanceTreeNode root;
   Plan failed;
-  if (!SolveStart(sc, im.evaluator, &stats, &root.step, &failed)) return finish(failed);
+  if (!SolveStart(sc, im.evaluator, limits.Deadline(start), &stats, &root.step, &failed))
+    return finish(failed);
   im.goal.StartFrom(root.step.q);
   im.tree.Add(root);
 
@@ -224,7 +225,9 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
     q.stance = t.removal ? from.step.stance : t.to;
     q.removed = t.pair;
     q.component = ComponentOf(sc.system, q.stance, t.pair.r1);
-    const InverseStanceResult r = im.evaluator->Evaluate({q}).front();
+    EvaluationHints hints;
+    hints.deadline = limits.Deadline(start);
+    const InverseStanceResult r = im.evaluator->Evaluate({q}, hints).front();
     ++stats.solves_type2;
     stats.solve_time_s += r.solve_time_s;
     if (!r.solved()) {

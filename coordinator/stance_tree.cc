@@ -1,5 +1,7 @@
 #include "coordinator/stance_tree.h"
 
+#include <algorithm>
+
 #include "coordinator/best_first_stance_planner.h"
 
 namespace mcsp {
@@ -25,8 +27,16 @@ RunLimits ResolveLimits(const Scenario& sc, const PlannerRunOptions& options) {
   return l;
 }
 
-bool SolveStart(const Scenario& sc, Evaluator* evaluator, PlanStatistics* stats, PlanStep* start,
-                Plan* failure) {
+std::chrono::steady_clock::time_point RunLimits::Deadline(
+    std::chrono::steady_clock::time_point started) const {
+  const double s = std::clamp(time_limit_s, 0.0, kMaxTimeLimitS);
+  return started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(s));
+}
+
+bool SolveStart(const Scenario& sc, Evaluator* evaluator,
+                std::chrono::steady_clock::time_point deadline, PlanStatistics* stats,
+                PlanStep* start, Plan* failure) {
   InverseStanceQuery q;
   q.type = QueryType::kType1;
   q.stance = sc.start_stance;
@@ -37,11 +47,14 @@ bool SolveStart(const Scenario& sc, Evaluator* evaluator, PlanStatistics* stats,
   for (int r = 0; r < sc.system.num_robots(); ++r) {
     if (sc.system.robot(r).kind() != RobotKind::kEnvironment) q.component.push_back(r);
   }
-  const InverseStanceResult r = evaluator->Evaluate({q}).front();
+  EvaluationHints hints;
+  hints.deadline = deadline;
+  const InverseStanceResult r = evaluator->Evaluate({q}, hints).front();
   ++stats->solves_type1;
   stats->solve_time_s += r.solve_time_s;
   if (!r.solved()) {
-    failure->status = PlanStatus::kStartInfeasible;
+    failure->status = r.status == InverseStanceStatus::kTimeLimit ? PlanStatus::kTimeLimit
+                                                                  : PlanStatus::kStartInfeasible;
     failure->message = std::string("start stance: ") + ToString(r.status) + " " + r.message;
     return false;
   }

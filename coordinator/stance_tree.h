@@ -33,6 +33,10 @@ struct PlannerRunOptions {
 struct RunLimits {
   double time_limit_s = 0.0;
   int max_expansions = 0;
+  // started + time_limit_s, the limit clamped to (0, kMaxTimeLimitS] first: an overflowed
+  // deadline would lie in the past.
+  std::chrono::steady_clock::time_point Deadline(
+      std::chrono::steady_clock::time_point started) const;
 };
 // The run's limits: the options' where given, else the scenario's.
 RunLimits ResolveLimits(const Scenario& scenario, const PlannerRunOptions& options);
@@ -58,9 +62,11 @@ class StanceTree {
   std::vector<StanceTreeNode> nodes_;
 };
 
-// Solves the start stance (type 1) into *start and counts the solve in *stats. On failure
-// returns false and fills *failure (status kStartInfeasible, with the reason).
-bool SolveStart(const Scenario& scenario, Evaluator* evaluator, PlanStatistics* stats,
+// Solves the start stance (type 1) into *start and counts the solve in *stats, answered by
+// `deadline` or counted as a time limit. On failure returns false and fills *failure (status
+// kStartInfeasible, or kTimeLimit, with the reason).
+bool SolveStart(const Scenario& scenario, Evaluator* evaluator,
+                std::chrono::steady_clock::time_point deadline, PlanStatistics* stats,
                 PlanStep* start, Plan* failure);
 
 // A run ends: fills the statistics; a solved plan is checked step by step with the validator

@@ -41,6 +41,7 @@ enum class InverseStanceStatus {
   kNumericalTrouble,  // restoration failure, NaN, or any other Ipopt failure
   kInvalid,           // converged, but the validator rejected the result
   kScreened,          // shown infeasible before any NLP (solver/candidate_screen.h)
+  kRejected,          // a worker refused the query, or its plan's scenario, as malformed
 };
 const char* ToString(InverseStanceStatus s);
 

@@ -28,6 +28,8 @@ const char* ToString(InverseStanceStatus s) {
       return "screened";
     case InverseStanceStatus::kInvalid:
       return "invalid";
+    case InverseStanceStatus::kRejected:
+      return "rejected";
   }
   return "?";
 }

@@ -260,7 +260,7 @@ SolveResultMessage FromWire(const mcsp_wire_SolveResult& w) {
   m.worker_id = Str(w.worker_id);
   m.incarnation = w.incarnation;
   InverseStanceResult& r = m.result;
-  if (w.status > static_cast<uint8_t>(InverseStanceStatus::kScreened))
+  if (w.status > static_cast<uint8_t>(InverseStanceStatus::kRejected))
     throw WireError("status: unknown value " + std::to_string(w.status));
   r.status = static_cast<InverseStanceStatus>(w.status);
   r.q = ConfigurationFromWire(w.q, "q");

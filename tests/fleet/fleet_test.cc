@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -242,6 +243,74 @@ TEST_F(FleetTest, RogueSamplesAreRejectedAndThePlanIsUnchanged) {
   const std::string wlog = solver.Output();
   EXPECT_NE(wlog.find("rejected request"), std::string::npos) << wlog;
   EXPECT_NE(wlog.find("plan rogue-plan rejected"), std::string::npos) << wlog;
+}
+
+TEST_F(FleetTest, StartSolveHonoursTheTimeLimitWithNoWorkerToAnswer) {
+  // No worker at all, a 2 s limit and a 60 s wait for workers: the run ends at its limit,
+  // not when the wait for workers runs out.
+  const auto t0 = std::chrono::steady_clock::now();
+  Child coordinator = StartCoordinator(ScenarioPath("biped_flat.pbtxt"), "no-workers", 0,
+                                       {"--time-limit", "2", "--worker-wait", "60"});
+  const int rc = coordinator.Wait(40);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(rc, 1) << coordinator.Output();
+  EXPECT_LT(s, 30.0) << coordinator.Output();
+  EXPECT_NE(coordinator.Output().find("time limit"), std::string::npos) << coordinator.Output();
+}
+
+TEST_F(FleetTest, RequestsOfARefusedScenarioAreAnsweredAsRejected) {
+  // A coordinator of its own publishes a scenario no worker can load, then asks for a solve:
+  // the worker answers at once that it refused it, instead of leaving the request to wait.
+  FleetEndpoints e;
+  e.write_scenario = e.write_requests = e.read_results = e.read_status = true;
+  transport::DomainOptions d;
+  d.tag = tag_;
+  FleetParticipant coordinator(d, e);
+  coordinator.SetRejectHandler([](const std::string&) {});
+  Child solver = StartSolver("solver-1");
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        coordinator.Wait(0.1);
+        for (auto& st : coordinator.TakeStatuses())
+          if (st.valid_data && st.value.worker_id == "solver-1") return true;
+        return false;
+      },
+      30))
+      << solver.Output();
+  transport::ScenarioMessage broken;
+  broken.plan_id = "refused";
+  broken.source = "refused.pbtxt";
+  broken.text = "name: \"x\" robot { name: \"a\" urdf: \"a.urdf\" kind: FIXED_BASE }";
+  coordinator.Write(broken);
+  const Scenario sc = Load("biped_flat.pbtxt");
+  transport::SolveRequestMessage request;
+  request.plan_id = "refused";
+  request.request_id = 1;
+  request.worker_id = "solver-1";
+  request.query.type = QueryType::kType1;
+  request.query.stance = sc.start_stance;
+  request.query.warm_start = request.query.goal = sc.start_configuration;
+  std::string answer;
+  // The request topic is volatile: a request written before the worker's reader matched is
+  // lost, so it is written again until answered.
+  const bool answered = WaitFor(
+      [&] {
+        coordinator.Write(request);
+        coordinator.Wait(0.5);
+        for (auto& r : coordinator.TakeResults()) {
+          if (!r.valid_data || r.value.plan_id != "refused") continue;
+          if (r.value.result.status == InverseStanceStatus::kRejected)
+            answer = r.value.result.message;
+          return true;
+        }
+        return false;
+      },
+      30);
+  ASSERT_TRUE(answered) << solver.Output();
+  EXPECT_NE(answer.find("the plan's scenario was refused: "), std::string::npos) << answer;
+  EXPECT_NE(answer.find("a.urdf"), std::string::npos) << answer;
+  solver.Signal(SIGTERM);
+  EXPECT_EQ(solver.Wait(10), 0);
 }
 
 TEST_F(FleetTest, TwoPlansShareOnePool) {

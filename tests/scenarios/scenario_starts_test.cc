@@ -21,7 +21,9 @@ void ExpectStartSolvesAndValidates(const Scenario& sc) {
   PlanStatistics stats;
   PlanStep start;
   Plan failure;
-  ASSERT_TRUE(SolveStart(sc, &evaluator, &stats, &start, &failure)) << failure.message;
+  ASSERT_TRUE(SolveStart(sc, &evaluator, std::chrono::steady_clock::time_point::max(), &stats,
+                         &start, &failure))
+      << failure.message;
   Plan one;
   one.status = PlanStatus::kSolved;
   one.steps = {start};

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
     mcsp::InProcessEvaluator evaluator(sc.system, options);
     mcsp::Plan plan;
     mcsp::PlanStep start;
-    if (!mcsp::SolveStart(sc, &evaluator, &plan.stats, &start, &plan)) {
+    if (!mcsp::SolveStart(sc, &evaluator, std::chrono::steady_clock::time_point::max(), &plan.stats,
+                          &start, &plan)) {
       std::cerr << sc.name << ": no start posture: " << plan.message << "\n";
       return 1;
     }
