@@ -206,16 +206,22 @@ class Worker {
     }
   }
 
-  // Answers a request with kRejected and the reason, so that its coordinator need not wait for
-  // a deadline to learn that no answer will come.
-  void Reject(const SolveRequestMessage& m, const std::string& why) {
-    Log("rejected request " + std::to_string(m.request_id) + " of plan " + m.plan_id + ": " + why);
+  // The result message answering m, from this worker, without its result yet.
+  transport::SolveResultMessage AnswerTo(const SolveRequestMessage& m) const {
     transport::SolveResultMessage out;
     out.plan_id = m.plan_id;
     out.request_id = m.request_id;
     out.attempt = m.attempt;
     out.worker_id = id_;
     out.incarnation = status_.incarnation;
+    return out;
+  }
+
+  // Answers a request with kRejected and the reason, so that its coordinator need not wait for
+  // a deadline to learn that no answer will come.
+  void Reject(const SolveRequestMessage& m, const std::string& why) {
+    Log("rejected request " + std::to_string(m.request_id) + " of plan " + m.plan_id + ": " + why);
+    transport::SolveResultMessage out = AnswerTo(m);
     out.result.status = InverseStanceStatus::kRejected;
     out.result.message = why;
     participant_.Write(out);
@@ -230,12 +236,7 @@ class Worker {
     }
     status_.in_flight = 1;
     participant_.Write(status_);
-    transport::SolveResultMessage out;
-    out.plan_id = m.plan_id;
-    out.request_id = m.request_id;
-    out.attempt = m.attempt;
-    out.worker_id = id_;
-    out.incarnation = status_.incarnation;
+    transport::SolveResultMessage out = AnswerTo(m);
     try {
       out.result = ctx.solver->Solve(m.query);
     } catch (const InputError& e) {
