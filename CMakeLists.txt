@@ -14,6 +14,21 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(MCSP_BUILD_TESTS "Build the unit and integration tests" ON)
+# Sanitizers for every target, e.g. -DMCSP_SANITIZE=address,undefined (scripts/fuzz.sh).
+set(MCSP_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target")
+# libFuzzer targets in build/fuzz (clang only); every library gets fuzzer coverage.
+option(MCSP_FUZZ "Build the libFuzzer targets (tests/fuzz)" OFF)
+if(MCSP_SANITIZE)
+  add_compile_options(-fsanitize=${MCSP_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MCSP_SANITIZE})
+endif()
+if(MCSP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MCSP_FUZZ needs clang (CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
@@ -39,6 +54,10 @@ add_subdirectory(coordinator)
 add_subdirectory(agents)
 add_subdirectory(bench)
 add_subdirectory(viewer)
+
+if(MCSP_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(MCSP_BUILD_TESTS)
   enable_testing()

@@ -295,8 +295,11 @@ Plan ReadRunStatistics(const std::string& path) {
 }
 
 Plan ReadPlanFile(const std::string& path, const Scenario& sc) {
+  return ParsePlan(ReadInputFile(path, kMaxTextFileBytes, "plan"), path, sc);
+}
+
+Plan ParsePlan(const std::string& bytes, const std::string& path, const Scenario& sc) {
   const RobotSystem& sys = sc.system;
-  const std::string bytes = ReadInputFile(path, kMaxTextFileBytes, "plan");
   proto::Plan msg;
   if (EndsWith(path, ".pbtxt")) {
     ParseTextInput(bytes, path, &msg);

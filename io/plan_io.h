@@ -16,6 +16,8 @@ void WritePlanFile(const std::string& path, const Scenario& scenario, const Plan
 // Reads a plan file written for this scenario; throws InputError naming the file and the field
 // on anything that does not match the scenario.
 Plan ReadPlanFile(const std::string& path, const Scenario& scenario);
+// The same for a plan's bytes: text format when `source` ends in .pbtxt, else binary.
+Plan ParsePlan(const std::string& bytes, const std::string& source, const Scenario& scenario);
 
 // A run's status and statistics (a Plan message without steps, text format), written whether
 // or not a plan was found, for benchmarks and scripts; Read throws InputError naming the file.

@@ -118,7 +118,10 @@ void CheckUrdfNumbers(const urdf::ModelInterface& model, const std::string& xml,
                      " parent joints ('" + joints[0] + "' and '" + joints[1] +
                      "'); a URDF is a tree, so each link has at most one");
   }
-  for (const auto& [name, link] : model.links_) {
+  for (const auto& entry : model.links_) {
+    // Named, not a structured binding: lambdas below capture it (C++17 forbids capturing those).
+    const std::string& name = entry.first;
+    const urdf::LinkSharedPtr& link = entry.second;
     if (!link) continue;
     if (link->inertial) {
       const urdf::Inertial& in = *link->inertial;

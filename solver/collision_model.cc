@@ -514,7 +514,9 @@ CollisionDistance SearchDistance(const Placed& A, const Placed& B,
                 [](const auto& x, const auto& y) { return x.first < y.first; });
       int started = 0;
       std::vector<Vector3> starts;
-      for (const auto& [o, u] : ranked) {
+      for (const auto& entry : ranked) {
+        const double o = entry.first;
+        const Vector3& u = entry.second;  // captured below, so not a structured binding
         if (started == 3) break;
         const bool near = std::any_of(starts.begin(), starts.end(),
                                       [&](const Vector3& v) { return v.dot(u) > 0.999; });
