@@ -144,12 +144,21 @@ bool RigidGroupHasGeometry(const RobotModel& model, int body) {
   return false;
 }
 
+// Bounds of a scenario (Builder::CheckBounds): far above the paper's scenarios (5 robots, 33
+// surfaces, 4-vertex polygons) and any user's we know of.
+constexpr int kMaxScenarioRobots = 64;
+constexpr int kMaxScenarioSurfaces = 4096;
+constexpr int kMaxScenarioContacts = 256;
+constexpr int kMaxPolygonVertices = 256;
+constexpr size_t kMaxScenarioName = 128;
+
 class Builder {
  public:
   Builder(const proto::Scenario& msg, const Site& root, const ScenarioReaders& readers)
       : msg_(msg), root_(root), readers_(readers) {}
 
   LoadedScenario Build(const std::string& source) {
+    CheckBounds();
     LoadedScenario out;
     out.scenario.name = msg_.name();
     out.scenario.source_file = source;
@@ -202,6 +211,53 @@ class Builder {
   }
 
   // Environment robots are numbered first (Definition 1 with several environment pieces).
+  // What a scenario from anyone (a file, a DDS sample) may ask for, before any of it is built:
+  // the candidate pairs grow with the square of the surfaces, every polygon vertex is a force
+  // variable, and names end up in messages, logs and the viewer's page.
+  void CheckBounds() const {
+    auto at_most = [&](const char* field, int count, int max) {
+      if (count > max) {
+        throw root_.Error(
+            field, max,
+            std::to_string(count) + " given, at most " + std::to_string(max) + " are accepted");
+      }
+    };
+    at_most("robot", msg_.robot_size(), kMaxScenarioRobots);
+    at_most("surface", msg_.surface_size(), kMaxScenarioSurfaces);
+    at_most("start_stance", msg_.start_stance_size(), kMaxScenarioContacts);
+    at_most("persistent_contact", msg_.persistent_contact_size(), kMaxScenarioContacts);
+    auto check_name = [](const Site& site, const char* field, const std::string& name) {
+      if (name.size() > kMaxScenarioName) {
+        throw site.Error(field, -1,
+                         "a name of " + std::to_string(name.size()) + " characters; at most " +
+                             std::to_string(kMaxScenarioName) + " are accepted");
+      }
+      for (const char c : name) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+          throw site.Error(field, -1, "a name may not hold control characters");
+        }
+      }
+    };
+    check_name(root_, "name", msg_.name());
+    for (int i = 0; i < msg_.robot_size(); ++i) {
+      check_name(root_.Nested("robot", i), "name", msg_.robot(i).name());
+    }
+    for (int i = 0; i < msg_.surface_size(); ++i) {
+      const Site site = root_.Nested("surface", i);
+      const proto::Surface& s = msg_.surface(i);
+      check_name(site, "name", s.name());
+      for (const auto& [field, count] :
+           {std::pair("vertex", s.vertex_size()), std::pair("point", s.point_size()),
+            std::pair("contact_with", s.contact_with_size())}) {
+        if (count > kMaxPolygonVertices) {
+          throw site.Error(field, kMaxPolygonVertices,
+                           std::to_string(count) + " given, at most " +
+                               std::to_string(kMaxPolygonVertices) + " are accepted");
+        }
+      }
+    }
+  }
+
   void BuildRobots() {
     const MeshHullOptions mesh_options = MeshOptions();
     std::set<std::string> names;

@@ -122,8 +122,8 @@ TEST(ScenarioLoader, EveryNonFiniteNumberIsRefusedWithItsLineAndField) {
       {"position { z: 0.1 }", "position { z: -nan }", "start_configuration[0].base.position.z",
        "nan"},
       {"value: 0.3", "value: NaN", "start_configuration[1].joint[0].value", "nan"},
-      {"position { x: 1 z: 0.1 }", "position { x: inf z: 0.1 }",
-       "goal.frames.target[0].position.x", "inf"},
+      {"position { x: 1 z: 0.1 }", "position { x: inf z: 0.1 }", "goal.frames.target[0].position.x",
+       "inf"},
       {"epsilon: 0.02", "epsilon: nan", "planner.epsilon", "nan"},
   };
   for (const Case& c : cases) {
@@ -132,6 +132,20 @@ TEST(ScenarioLoader, EveryNonFiniteNumberIsRefusedWithItsLineAndField) {
     ExpectLocated(e, LineOf(text, c.to),
                   std::string(c.field) + ": " + c.value + " is not a finite number");
   }
+}
+
+TEST(ScenarioLoader, SizesAndNamesAreBounded) {
+  std::string many;  // with the surface's other three vertices, 257
+  for (int i = 0; i < 254; ++i) many += "vertex { x: " + std::to_string(i) + " y: 0 } ";
+  const std::string vertices = Edit("vertex { x: -2 y: -2 }", many);
+  ExpectLocated(ErrorOf(vertices), LineOf(vertices, "vertex { x: 0 y: 0 }"),
+                "surface[0].vertex[256]: 257 given, at most 256 are accepted");
+  const std::string long_name = Edit("name: \"top\"", "name: \"" + std::string(129, 't') + "\"");
+  ExpectLocated(ErrorOf(long_name), LineOf(long_name, "ttt"),
+                "surface[0].name: a name of 129 characters; at most 128 are accepted");
+  const std::string control = Edit("name: \"arm\"", "name: \"a\\033[2Jrm\"");
+  ExpectLocated(ErrorOf(control), LineOf(control, "a\\033"),
+                "robot[2].name: a name may not hold control characters");
 }
 
 TEST(ScenarioLoader, UnknownRobotNamesField) {
