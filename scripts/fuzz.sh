@@ -10,6 +10,7 @@ secs="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${2:-$root/build-fuzz}"
 targets=(fuzz_scenario fuzz_urdf fuzz_plan fuzz_mcap)
+"$root/scripts/setup.sh" --fuzz
 
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DMCSP_FUZZ=ON -DMCSP_SANITIZE=address,undefined -DMCSP_BUILD_TESTS=OFF >/dev/null

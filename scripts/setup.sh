@@ -2,7 +2,10 @@
 # Installs every package mcsp needs to build, test and run on a fresh Debian 12 machine, and the
 # viewer's npm packages (block at the end).
 # Safe to run again: apt-get skips what is already installed. Needs root (or sudo).
+# --fuzz: also clang 14 and its libFuzzer and sanitizer runtimes, for scripts/fuzz.sh.
 set -euo pipefail
+fuzz=0
+if [ "${1:-}" = "--fuzz" ]; then fuzz=1; fi
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -28,6 +31,8 @@ PACKAGES=(
   # test hosts in network namespaces
   iproute2 procps
 )
+
+if [ "$fuzz" -eq 1 ]; then PACKAGES+=(clang-14 libclang-rt-14-dev); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
