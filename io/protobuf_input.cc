@@ -48,8 +48,11 @@ void Walk(const pb::Message& msg, const std::string& source, const Tree* tree,
     const int count = f->is_repeated() ? r->FieldSize(msg, f) : 1;
     for (int i = 0; i < count; ++i) {
       const int index = f->is_repeated() ? i : -1;
-      const std::string name = (path.empty() ? "" : path + ".") + f->name() +
-                               (index >= 0 ? "[" + std::to_string(i) + "]" : "");
+      // Built only where needed: a plan or scenario holds many numbers and few messages.
+      auto name = [&] {
+        return (path.empty() ? "" : path + ".") + f->name() +
+               (index >= 0 ? "[" + std::to_string(i) + "]" : "");
+      };
       double value = 0.0;
       switch (f->cpp_type()) {
         case pb::FieldDescriptor::CPPTYPE_DOUBLE:
@@ -61,7 +64,7 @@ void Walk(const pb::Message& msg, const std::string& source, const Tree* tree,
         case pb::FieldDescriptor::CPPTYPE_MESSAGE: {
           const pb::Message& sub =
               f->is_repeated() ? r->GetRepeatedMessage(msg, f, i) : r->GetMessage(msg, f);
-          Walk(sub, source, tree ? tree->GetTreeForNested(f, index) : nullptr, name);
+          Walk(sub, source, tree ? tree->GetTreeForNested(f, index) : nullptr, name());
           continue;
         }
         default:
@@ -74,7 +77,7 @@ void Walk(const pb::Message& msg, const std::string& source, const Tree* tree,
         if (loc.line >= 0)
           at += ":" + std::to_string(loc.line + 1) + ":" + std::to_string(loc.column + 1);
       }
-      throw InputError(at + ": " + name + ": " + Number(value) + " is not a finite number");
+      throw InputError(at + ": " + name() + ": " + Number(value) + " is not a finite number");
     }
   }
 }
