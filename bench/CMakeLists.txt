@@ -1,6 +1,8 @@
-# Benchmarks: Google Benchmark micro-benchmarks of posture solves.
+# Benchmarks: Google Benchmark micro-benchmarks of posture solves and collision distances.
 find_package(benchmark REQUIRED)
-add_executable(mcsp-bench-solver solver_bench.cc)
+# Collision distances per call too (distance_bench.cc, with the unit tests' shape cases).
+add_executable(mcsp-bench-solver solver_bench.cc distance_bench.cc
+               ${PROJECT_SOURCE_DIR}/tests/solver/shape_cases.cc)
 target_link_libraries(mcsp-bench-solver PRIVATE mcsp::solver mcsp::io benchmark::benchmark)
 target_compile_definitions(mcsp-bench-solver PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(mcsp-bench-solver PRIVATE ${MCSP_WARNINGS})

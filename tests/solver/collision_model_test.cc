@@ -20,86 +20,13 @@
 #include "core/kinematics.h"
 #include "io/convex_hull_builder.h"
 #include "io/urdf_loader.h"
+#include "tests/solver/shape_cases.h"
 
 namespace mcsp {
 namespace {
 
+using namespace mcsp::testing;  // NOLINT: the shared shape cases
 using Shape = CollisionGeometry::Shape;
-
-CollisionGeometry Geom(Shape shape, const Vector3& size,
-                       const Isometry3& X_BG = Isometry3::Identity()) {
-  CollisionGeometry g;
-  g.shape = shape;
-  g.size = size;
-  g.X_BG = X_BG;
-  return g;
-}
-
-// The convex hull of the points, as a mesh becomes one.
-CollisionGeometry Hull(const std::vector<Vector3>& points,
-                       const Isometry3& X_BG = Isometry3::Identity()) {
-  CollisionGeometry g;
-  g.shape = Shape::kConvex;
-  g.hull = std::make_shared<const ConvexHull>(BuildConvexHull(points, HullOptions{}, "test").hull);
-  g.X_BG = X_BG;
-  return g;
-}
-
-// The corners of a box of these sides, centred at the origin.
-std::vector<Vector3> BoxCorners(const Vector3& size) {
-  std::vector<Vector3> out;
-  for (double x : {-0.5, 0.5})
-    for (double y : {-0.5, 0.5})
-      for (double z : {-0.5, 0.5}) out.push_back(Vector3(x, y, z).cwiseProduct(size));
-  return out;
-}
-
-// An irregular convex polytope of robot-link size: 40 points on an ellipsoid.
-std::vector<Vector3> EllipsoidPoints() {
-  std::mt19937 rng(5);
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::vector<Vector3> out;
-  for (int i = 0; i < 40; ++i) {
-    out.push_back(
-        Vector3(n(rng), n(rng), n(rng)).normalized().cwiseProduct(Vector3(0.12, 0.06, 0.04)));
-  }
-  return out;
-}
-
-RobotModel Object(const std::string& name, std::vector<CollisionGeometry> geometries) {
-  Body b;
-  b.name = name;
-  b.mass = 1.0;
-  b.inertia = Matrix3::Identity();
-  b.geometries = std::move(geometries);
-  return RobotModel(name, RobotKind::kRigidObject, {b});
-}
-
-// One single-body rigid object per entry; pair (i, j) is {{i, 0}, {j, 0}}.
-CollisionModel ObjectsModel(const std::vector<std::vector<CollisionGeometry>>& objects) {
-  std::vector<RobotModel> robots;
-  for (size_t i = 0; i < objects.size(); ++i) {
-    robots.push_back(Object("object" + std::to_string(i), objects[i]));
-  }
-  return CollisionModel(RobotSystem(std::move(robots), {}));
-}
-
-CollisionPair P(int i, int j) { return {{i, 0}, {j, 0}}; }
-
-Isometry3 At(const Vector3& p, const Matrix3& R = Matrix3::Identity()) {
-  return MakeIsometry(R, p);
-}
-
-Matrix3 RandomRotation(std::mt19937* rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Quaterniond q(n(*rng), n(*rng), n(*rng), n(*rng));
-  return q.normalized().toRotationMatrix();
-}
-
-Vector3 RandomUnit(std::mt19937* rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Vector3(n(*rng), n(*rng), n(*rng)).normalized();
-}
 
 // The contract every result must meet, whatever the case.
 void ExpectConsistent(const CollisionDistance& d) {
@@ -316,41 +243,6 @@ TEST(CollisionDistance, TouchingShapesGetAUsableNormal) {
   }
 }
 
-struct ShapeCase {
-  const char* name;
-  CollisionGeometry geometry;
-};
-
-// Robot-sized shapes with offsets in their body frames, so that body and geometry frames
-// differ in every check below.
-std::vector<ShapeCase> RobotSizedShapes() {
-  const Isometry3 offset = At({0.02, -0.03, 0.05}, RotationFromRpy(Vector3(0.3, -0.2, 0.5)));
-  return {{"box", Geom(Shape::kBox, Vector3(0.23, 0.131, 0.03), offset)},
-          {"cylinder", Geom(Shape::kCylinder, Vector3(0.05, 0.22, 0), offset)},
-          {"sphere", Geom(Shape::kSphere, Vector3(0.045, 0, 0), offset)},
-          {"box2", Geom(Shape::kBox, Vector3(0.22, 0.24, 0.24), offset.inverse())},
-          {"cylinder2", Geom(Shape::kCylinder, Vector3(0.045, 0.08, 0), offset.inverse())},
-          {"hull", Hull(EllipsoidPoints(), offset)}};
-}
-
-// Places B so that its geometry centre lies along dir from A's geometry centre, at the distance
-// target (bisection on the distance; centres coinciding means penetration).
-Isometry3 PlaceAtDistance(const CollisionModel& m, const CollisionPair& pair, const Isometry3& X_WA,
-                          const CollisionGeometry& ga, const Matrix3& R_WB,
-                          const CollisionGeometry& gb, const Vector3& dir, double target) {
-  const Vector3 centre_a = X_WA * ga.X_BG.translation();
-  auto place = [&](double t) {
-    return At(centre_a + t * dir - R_WB * gb.X_BG.translation(), R_WB);
-  };
-  double lo = 0.0;
-  double hi = 2.0;
-  for (int k = 0; k < 80; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (m.Distance(pair, X_WA, place(mid)).distance < target ? lo : hi) = mid;
-  }
-  return place(hi);
-}
-
 TEST(CollisionDistance, PenetrationDepthIsSeparatingAndTight) {
   // For random penetrations of every shape pair, checked by FCL's GJK (which decides the sign
   // of every distance below): translating B along the normal by the reported depth plus 1e-7
@@ -556,47 +448,6 @@ TEST(CollisionDistance, IsAPureFunctionOfItsInputs) {
     EXPECT_EQ(again.distance, first[i].distance);
     EXPECT_EQ(again.p_WA, first[i].p_WA);
     EXPECT_EQ(again.normal_W, first[i].normal_W);
-  }
-}
-
-TEST(CollisionDistance, TimePerCall) {
-  const std::vector<ShapeCase> shapes = RobotSizedShapes();
-  std::vector<std::vector<CollisionGeometry>> objects;
-  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
-  const CollisionModel m = ObjectsModel(objects);
-  struct Timed {
-    const char* what;
-    CollisionPair pair;
-    double distance;
-  };
-  const Timed cases[] = {
-      {"box-box separated", P(0, 3), 0.05},           {"cylinder-box separated", P(1, 0), 0.05},
-      {"cylinder-cylinder separated", P(1, 4), 0.05}, {"sphere-box separated", P(2, 0), 0.05},
-      {"box-box penetrating", P(0, 3), -0.01},        {"cylinder-box penetrating", P(1, 0), -0.01},
-      {"sphere-box penetrating", P(2, 0), -0.01},     {"hull-box penetrating", P(5, 0), -0.01},
-      {"cylinder-hull penetrating", P(1, 5), -0.01}};
-  std::mt19937 rng(3);
-  for (const Timed& c : cases) {
-    const int poses = 50;
-    const int repeats = 40;
-    std::vector<std::pair<Isometry3, Isometry3>> at;
-    for (int i = 0; i < poses; ++i) {
-      const Isometry3 X_WA = At(Vector3::Zero(), RandomRotation(&rng));
-      const Matrix3 R_WB = RandomRotation(&rng);
-      at.push_back(
-          {X_WA, PlaceAtDistance(m, c.pair, X_WA, objects[static_cast<size_t>(c.pair.a.robot)][0],
-                                 R_WB, objects[static_cast<size_t>(c.pair.b.robot)][0],
-                                 RandomUnit(&rng), c.distance)});
-    }
-    double sink = 0.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int r = 0; r < repeats; ++r) {
-      for (const auto& [X_WA, X_WB] : at) sink += m.Distance(c.pair, X_WA, X_WB).distance;
-    }
-    const double us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
-        (poses * repeats);
-    std::printf("  Distance, %s: %.2f us per call (checksum %.3f)\n", c.what, us, sink);
   }
 }
 
