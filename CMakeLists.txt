@@ -22,6 +22,12 @@ if(MCSP_SANITIZE)
   add_compile_options(-fsanitize=${MCSP_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${MCSP_SANITIZE})
+  if(MCSP_SANITIZE MATCHES "undefined")
+    # Eigen 3.4 takes a block of an empty matrix (an environment's zero-column Jacobian) by
+    # adding the offset to its null data pointer; UBSan's pointer-overflow check reports that
+    # in Eigen's headers on every such call, which would hide everything else.
+    add_compile_options(-fno-sanitize=pointer-overflow)
+  endif()
 endif()
 if(MCSP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -231,7 +231,9 @@ TEST(ScenarioLoader, UpAxisTurnsAPlacedModelSoItsUpIsWorldZ) {
   EXPECT_LT((arm.base_placement().linear() * Vector3::UnitY() - Vector3::UnitZ()).norm(), 1e-12);
   EXPECT_LT((arm.base_placement().translation() - Vector3(0.5, 0, 0)).norm(), 1e-12);
   const std::string x_up = Edit("kind: FIXED_BASE", "kind: FIXED_BASE up_axis: X_UP");
-  const RobotModel& arm_x = LoadText(x_up).scenario.system.robot(*sc.system.FindRobot("arm"));
+  // Kept alive: a reference into the temporary's robots dangled (AddressSanitizer found it).
+  const Scenario sc_x = LoadText(x_up).scenario;
+  const RobotModel& arm_x = sc_x.system.robot(*sc_x.system.FindRobot("arm"));
   EXPECT_LT((arm_x.base_placement().linear() * Vector3::UnitX() - Vector3::UnitZ()).norm(), 1e-12);
   const std::string free = Edit("kind: RIGID_OBJECT", "kind: RIGID_OBJECT up_axis: Y_UP");
   ExpectLocated(ErrorOf(free), LineOf(free, "up_axis"),
