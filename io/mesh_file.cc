@@ -4,7 +4,6 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <fstream>
 
 #include "core/error.h"
 #include "core/input_file.h"

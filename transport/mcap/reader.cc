@@ -1,10 +1,7 @@
 #include "transport/mcap/reader.h"
 
-#include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/input_file.h"
