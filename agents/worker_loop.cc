@@ -9,8 +9,8 @@
 #include <memory>
 #include <random>
 
+#include "agents/scenario_message_load.h"
 #include "core/error.h"
-#include "io/scenario_loader.h"
 #include "solver/inverse_stance_solver.h"
 #include "transport/message_checks.h"
 
@@ -88,31 +88,9 @@ class Worker {
         continue;
       }
       if (!r.valid_data || plans_.count(plan_id) > 0) continue;
-      std::map<std::string, std::string> urdfs;
-      for (const auto& u : r.value.urdfs) urdfs[u.path] = u.text;
       try {
         auto ctx = std::make_unique<PlanContext>();
-        ScenarioReaders readers;
-        readers.read_urdf = [&](const std::string& path) {
-          auto it = urdfs.find(path);
-          if (it == urdfs.end())
-            throw InputError(r.value.source + ": URDF '" + path + "' is not in the message");
-          return it->second;
-        };
-        // The coordinator's hulls, as sent: no mesh file is read here.
-        std::vector<MeshHullRecord> hulls;
-        for (const auto& h : r.value.mesh_hulls) {
-          MeshHullRecord record;
-          record.urdf = h.urdf;
-          record.filename = h.filename;
-          record.scale = h.scale;
-          record.hull = std::make_shared<const ConvexHull>(h.hull);
-          hulls.push_back(std::move(record));
-        }
-        const MeshHullReader recorded = RecordedMeshHulls(std::move(hulls));
-        readers.mesh_hulls = [&](const std::string&, const MeshHullOptions&) { return recorded; };
-        ctx->loaded = std::make_unique<LoadedScenario>(
-            LoadScenarioText(r.value.text, r.value.source, readers));
+        ctx->loaded = std::make_unique<LoadedScenario>(LoadScenarioMessage(r.value));
         const RobotSystem& system = ctx->loaded->scenario.system;
         if (options_.role == transport::WorkerRole::kAgent && !options_.robot.empty()) {
           bool found = false;

@@ -248,6 +248,7 @@ ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
   if (plan.steps.empty()) fail(0, "the plan has no steps");
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     const PlanStep& s = plan.steps[i];
+    CheckStanceIndices(system, s.stance);
     ValidationInput in;
     in.geometry = &s.geometry;
     in.forces = &s.force_stance;

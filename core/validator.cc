@@ -25,11 +25,23 @@ bool Checked(const ValidationInput& in, int robot) {
 
 }  // namespace
 
+void CheckStanceIndices(const RobotSystem& system, const Stance& stance) {
+  const int num_surfaces = static_cast<int>(system.surfaces().size());
+  for (const Contact& c : stance.contacts()) {
+    const SurfacePair& p = c.pair;
+    MCSP_THROW_UNLESS(p.s1 >= 0 && p.s1 < num_surfaces && p.s2 >= 0 && p.s2 < num_surfaces,
+                      "a contact names a surface index out of range");
+    MCSP_THROW_UNLESS(system.surface(p.s1).robot == p.r1 && system.surface(p.s2).robot == p.r2,
+                      "a contact names a surface of another robot");
+  }
+}
+
 std::vector<Eigen::VectorXd> ContactGeneralizedForces(
     const RobotSystem& system, const SystemConfiguration& q, const Stance& forces,
     const std::vector<ContactForce>& contact_forces) {
   MCSP_THROW_UNLESS(contact_forces.size() == forces.size(),
                     "one ContactForce per force-bearing contact is needed");
+  CheckStanceIndices(system, forces);
   std::vector<RobotData> data;
   std::vector<Eigen::VectorXd> tau;
   for (int r = 0; r < system.num_robots(); ++r) {
@@ -75,6 +87,8 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
                     "validator input is incomplete");
   MCSP_THROW_UNLESS(in.contact_forces->size() == in.forces->size(),
                     "one ContactForce per force-bearing contact is needed");
+  CheckStanceIndices(system, *in.geometry);
+  CheckStanceIndices(system, *in.forces);
   const SystemConfiguration& q = *in.q;
   MCSP_THROW_UNLESS(static_cast<int>(q.size()) == system.num_robots(),
                     "configuration has the wrong number of robots");

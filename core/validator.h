@@ -67,6 +67,10 @@ struct ValidationReport {
   int collision_pairs = 0;    // pairs checked (the fewest of any step, over a plan)
 };
 
+// Throws InputError unless every contact of stance names surfaces of the system, each of the
+// robot the pair says: a stance read from a file or a peer may name anything.
+void CheckStanceIndices(const RobotSystem& system, const Stance& stance);
+
 // tau = g(q) - sum_k J_k^T w_k of every robot under the forces of the force-bearing stance
 // (bearer +w, other -w); empty vectors for robots without degrees of freedom.
 std::vector<Eigen::VectorXd> ContactGeneralizedForces(

@@ -2,14 +2,15 @@
 # The libFuzzer targets (tests/fuzz) built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (Debian's clang 14): every regression input in tests/fuzz/regressions/TARGET/ is replayed,
 # then each target runs for SECONDS (default 60) from its seeds (the bundled scenarios, URDFs,
-# a plan and a recording written by fuzz_seeds) and the regressions. A crash, a sanitizer
-# report or an uncaught exception fails the script and leaves the input in the build folder.
+# and what fuzz_seeds writes: a plan, a recording, DDS samples) and the regressions. A crash, a
+# sanitizer report or an uncaught exception fails the script and leaves the input in the build
+# folder.
 # Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR]
 set -euo pipefail
 secs="${1:-60}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${2:-$root/build-fuzz}"
-targets=(fuzz_scenario fuzz_urdf fuzz_plan fuzz_mcap)
+targets=(fuzz_scenario fuzz_urdf fuzz_plan fuzz_mcap fuzz_wire)
 "$root/scripts/setup.sh" --fuzz
 
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -20,7 +21,7 @@ cmake --build "$build" --target "${targets[@]}" fuzz_seeds
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 seeds="$build/fuzz/seeds"
-mkdir -p "$seeds/mcap" "$seeds/plan"
+mkdir -p "$seeds/mcap" "$seeds/plan" "$seeds/wire"
 "$build/fuzz/fuzz_seeds" "$seeds" >/dev/null 2>&1
 
 seed_dirs() {
@@ -29,6 +30,7 @@ seed_dirs() {
     fuzz_urdf) echo "$root/scenarios/models" "$root/tests/data" ;;
     fuzz_plan) echo "$seeds/plan" ;;
     fuzz_mcap) echo "$seeds/mcap" ;;
+    fuzz_wire) echo "$seeds/wire" ;;
   esac
 }
 

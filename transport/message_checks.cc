@@ -1,5 +1,7 @@
 #include "transport/message_checks.h"
 
+#include "core/contact_patch.h"
+
 namespace mcsp::transport {
 namespace {
 
@@ -64,6 +66,15 @@ std::string CheckResultShape(const RobotSystem& system, const InverseStanceQuery
   if (result.forces.size() != result.force_stance.size())
     return "forces: " + std::to_string(result.forces.size()) + " for " +
            std::to_string(result.force_stance.size()) + " force-bearing contacts";
+  for (size_t k = 0; k < result.forces.size(); ++k) {
+    // The validator and the plan writer index a contact's forces by its bearer's vertices.
+    const ContactPatch patch = MakeContactPatch(system, result.force_stance.contacts()[k]);
+    const size_t vertices = result.forces[k].vertex_forces.size();
+    if (patch.type != ContactType::kBilateral && vertices != patch.p_bearer.size())
+      return "forces: " + std::to_string(vertices) + " vertex forces for contact " +
+             system.PairName(result.force_stance.contacts()[k].pair) + ", which has " +
+             std::to_string(patch.p_bearer.size()) + " vertices";
+  }
   if (query.type == QueryType::kType3 && !result.geometry.Contains(query.added))
     return "geometry: the added contact is missing";
   return {};

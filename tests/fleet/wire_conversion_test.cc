@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/contact_patch.h"
 #include "io/scenario_loader.h"
 #include "transport/fleet_participant.h"
 #include "transport/message_checks.h"
@@ -290,7 +291,15 @@ TEST(MessageChecks, SizesAndIndicesAgainstTheSystem) {
   r.geometry = q.stance;
   r.force_stance = q.stance;
   r.forces.resize(q.stance.size());
+  for (size_t k = 0; k < q.stance.size(); ++k) {
+    const ContactPatch patch = MakeContactPatch(system, q.stance.contacts()[k]);
+    if (patch.type != ContactType::kBilateral)
+      r.forces[k].vertex_forces.assign(patch.p_bearer.size(), Vector3::Zero());
+  }
   EXPECT_EQ(CheckResultShape(system, q, r), "");
+  InverseStanceResult short_forces = r;
+  short_forces.forces.front().vertex_forces.pop_back();
+  EXPECT_NE(CheckResultShape(system, q, short_forces).find("vertex forces"), std::string::npos);
   r.forces.pop_back();
   EXPECT_NE(CheckResultShape(system, q, r).find("forces"), std::string::npos);
   r.status = InverseStanceStatus::kInfeasible;
