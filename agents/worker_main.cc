@@ -5,6 +5,7 @@
 #include <string>
 
 #include "agents/worker_loop.h"
+#include "transport/dds_configuration.h"
 #include "transport/process_lifetime.h"
 
 namespace mcsp {
@@ -77,6 +78,10 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
   if (role == transport::WorkerRole::kAgent && o.robot.empty()) {
     std::cerr << name << ": --robot NAME is required\n";
     PrintUsage(std::cerr, role);
+    return 2;
+  }
+  if (const std::string problem = transport::EnvironmentConfigurationProblem(); !problem.empty()) {
+    std::cerr << name << ": " << problem << "\n";
     return 2;
   }
   const std::atomic<bool>* stop = transport::InstallStopSignals();

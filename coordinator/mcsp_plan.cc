@@ -13,6 +13,7 @@
 #include "coordinator/local_fleet.h"
 #include "coordinator/plan_command.h"
 #include "core/error.h"
+#include "transport/dds_configuration.h"
 #include "transport/process_lifetime.h"
 
 namespace {
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
     } else {
       fleet.profile_uri = DefaultProfile();
     }
+    if (const std::string problem = mcsp::transport::DdsConfigurationProblem(fleet.profile_uri);
+        !problem.empty())
+      throw mcsp::InputError("mcsp-plan: " + problem);
     fleet.verbose_workers = args.verbose_workers;
     std::vector<std::string>& ca = fleet.coordinator_args;
     ca = {args.scenario, "--planner", args.planner};

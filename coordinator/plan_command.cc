@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/scenario.h"
 #include "io/plan_io.h"
+#include "transport/dds_configuration.h"
 #include "transport/fleet_participant.h"
 
 namespace mcsp {
@@ -144,6 +145,11 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
   }
   if (!a->out.empty() && !EndsWith(a->out, ".pb") && !EndsWith(a->out, ".pbtxt"))
     throw InputError(a->out + ": plan files end in .pb (binary) or .pbtxt (text)");
+  // mcsp-plan checks the profile it hands its fleet (CYCLONEDDS_URI or --profile) itself.
+  if (command == PlanCommand::kCoordinator) {
+    if (const std::string problem = transport::EnvironmentConfigurationProblem(); !problem.empty())
+      throw InputError(me + problem);
+  }
   return !a->scenario.empty();
 }
 

@@ -53,7 +53,17 @@ std::vector<std::string> RosPackagePath() {
     const size_t colon = value.find(':', start);
     const std::string part =
         value.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
-    if (!part.empty()) out.push_back(part);
+    if (!part.empty()) {
+      // Every mesh of every URDF is looked for under every root: bound what that can cost.
+      MCSP_THROW_UNLESS(out.size() < kMaxPackagePathEntries,
+                        "ROS_PACKAGE_PATH: more than " + std::to_string(kMaxPackagePathEntries) +
+                            " folders; at most that many are searched");
+      MCSP_THROW_UNLESS(part.size() <= kMaxPackagePathEntryLength,
+                        "ROS_PACKAGE_PATH: a folder name of " + std::to_string(part.size()) +
+                            " characters; at most " + std::to_string(kMaxPackagePathEntryLength) +
+                            " are accepted");
+      out.push_back(part);
+    }
     if (colon == std::string::npos) break;
     start = colon + 1;
   }

@@ -6,6 +6,7 @@
 // Search roots come from the scenario, then from ROS_PACKAGE_PATH.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,7 +18,10 @@ struct PackageSearch {
   std::vector<std::string> roots;                             // folders that hold packages
 };
 
-// The search roots of ROS_PACKAGE_PATH (':'-separated), or none.
+// The search roots of ROS_PACKAGE_PATH (':'-separated), or none. Throws InputError naming the
+// variable for more than kMaxPackagePathEntries folders or one longer than PATH_MAX.
+inline constexpr size_t kMaxPackagePathEntries = 256;
+inline constexpr size_t kMaxPackagePathEntryLength = 4096;
 std::vector<std::string> RosPackagePath();
 
 // The path of the file `uri` names, from the URDF at urdf_path. Throws InputError naming

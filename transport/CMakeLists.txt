@@ -6,6 +6,7 @@ idlc_generate(TARGET mcsp_fleet_idl FILES ${PROJECT_SOURCE_DIR}/idl/fleet.idl
               WARNINGS no-implicit-extensibility)
 
 add_library(mcsp_transport STATIC
+  dds_configuration.cc
   dds_domain.cc
   fleet_participant.cc
   fleet_types.cc

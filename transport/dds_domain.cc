@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "transport/dds_configuration.h"
+
 namespace mcsp::transport {
 
 DomainParticipant CreateDomainParticipant(const DomainOptions& options) {
@@ -9,6 +11,8 @@ DomainParticipant CreateDomainParticipant(const DomainOptions& options) {
   if (const std::string problem = TagProblem(options.tag); !problem.empty()) {
     throw TransportError("--tag: " + problem);  // the flag parsers say so first; this holds
   }
+  if (const std::string problem = EnvironmentConfigurationProblem(); !problem.empty())
+    throw TransportError(problem);  // the commands say so first, with their flags; this holds
   if (options.domain_id > 232) {
     throw TransportError("domain id " + std::to_string(options.domain_id) + " is not in 0..232");
   }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "solver/internal/heap_reuse.h"
 
 namespace mcsp::internal {
@@ -167,6 +168,18 @@ InverseStanceStatus Map(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+// MCSP_IPOPT_PRINT_LEVEL (0-12) shows Ipopt's iteration log, for diagnosing a query; it does
+// not change results. Anything else in it is refused by name rather than read as 0.
+int PrintLevelFromEnvironment() {
+  const char* level = std::getenv("MCSP_IPOPT_PRINT_LEVEL");
+  if (level == nullptr || *level == '\0') return 0;
+  char* end = nullptr;
+  const long value = std::strtol(level, &end, 10);
+  MCSP_THROW_UNLESS(*end == '\0' && value >= 0 && value <= 12,
+                    std::string("MCSP_IPOPT_PRINT_LEVEL: '") + level + "' is not an integer 0..12");
+  return static_cast<int>(value);
+}
+
 }  // namespace
 
 struct IpoptRunner::Impl {
@@ -179,10 +192,7 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   impl_->options = options;
   impl_->app = IpoptApplicationFactory();
   Ipopt::IpoptApplication& app = *impl_->app;
-  // MCSP_IPOPT_PRINT_LEVEL (0-12) shows Ipopt's iteration log, for diagnosing a query; it does
-  // not change results.
-  const char* level = std::getenv("MCSP_IPOPT_PRINT_LEVEL");
-  app.Options()->SetIntegerValue("print_level", level ? std::atoi(level) : 0);
+  app.Options()->SetIntegerValue("print_level", PrintLevelFromEnvironment());
   app.Options()->SetStringValue("sb", "yes");
   // First derivatives are analytic; second derivatives are approximated (L-BFGS).
   app.Options()->SetStringValue("hessian_approximation", "limited-memory");
@@ -212,6 +222,7 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   // same query must give the same result wherever it runs. For tuning experiments an Ipopt
   // options file can be named explicitly in MCSP_IPOPT_OPTIONS_FILE.
   const char* tuning = std::getenv("MCSP_IPOPT_OPTIONS_FILE");
+  if (tuning != nullptr) CheckInputFile(tuning, kMaxTextFileBytes, "MCSP_IPOPT_OPTIONS_FILE");
   std::istringstream no_options_file;
   const Ipopt::ApplicationReturnStatus init =
       tuning ? app.Initialize(std::string(tuning)) : app.Initialize(no_options_file);

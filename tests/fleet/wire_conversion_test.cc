@@ -10,6 +10,7 @@
 
 #include "core/contact_patch.h"
 #include "io/scenario_loader.h"
+#include "transport/dds_configuration.h"
 #include "transport/fleet_participant.h"
 #include "transport/message_checks.h"
 
@@ -61,6 +62,30 @@ TEST(DomainOptions, TagsThatCouldChangeCyclonesConfigurationAreRefused) {
             std::string::npos);
   for (const char* bad : {"a<b", "a&amp;", "x</Tag><Foo>", "a b", "a/b", "\xc3\xa9"}) {
     EXPECT_NE(transport::TagProblem(bad).find("a tag may hold only"), std::string::npos) << bad;
+  }
+}
+
+TEST(DdsConfiguration, ALongTagOrAnUnreadableFileIsRefusedBeforeCycloneSeesIt) {
+  EXPECT_EQ(transport::DdsConfigurationProblem(""), "");
+  EXPECT_EQ(transport::DdsConfigurationProblem("<Discovery><Tag>abc</Tag></Discovery>"), "");
+  // A comma inside inline XML is not a file name.
+  EXPECT_EQ(transport::DdsConfigurationProblem(
+                "<General><Interfaces>lo,eth0</Interfaces></General>,<Discovery/>"),
+            "");
+  const std::string long_tag = "<Discovery><tag>" + std::string(70000, 'x') + "</tag></Discovery>";
+  EXPECT_NE(transport::DdsConfigurationProblem(long_tag).find("a Discovery/Tag of 70000"),
+            std::string::npos);
+  EXPECT_NE(transport::DdsConfigurationProblem("<Domain/>,file:///dev/zero").find("/dev/zero"),
+            std::string::npos);
+  EXPECT_NE(transport::DdsConfigurationProblem("/nonexistent/cyclone.xml").find("cannot open"),
+            std::string::npos);
+  EXPECT_EQ(transport::DdsConfigurationProblem("file://${HOME}/cyclone.xml"), "")
+      << "expansions are Cyclone's to follow";
+  EXPECT_NE(transport::DdsConfigurationProblem(std::string(2 << 20, ' ')).find("bytes; at most"),
+            std::string::npos);
+  for (const char* profile : {"loopback.xml", "lan-multicast.xml", "unicast-peers.xml"}) {
+    const std::string path = std::string(MCSP_SOURCE_DIR) + "/deploy/cyclonedds/" + profile;
+    EXPECT_EQ(transport::DdsConfigurationProblem("file://" + path), "") << profile;
   }
 }
 

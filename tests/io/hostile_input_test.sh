@@ -80,4 +80,20 @@ expect_refused "mcsp-solver --tag with '&'" "--tag: a tag may hold only" "$bin/m
 expect_refused "mcsp-agent --tag too long" "--tag: a tag of 65540 characters" \
   "$bin/mcsp-agent" --robot hrp2 --tag "$long"
 expect_refused "--domain 233" "--domain wants" "$bin/mcsp-plan" "$scenario" --domain 233
+# Environment variables, checked with the flags.
+long_tag="<Discovery><Tag>$(head -c 70000 /dev/zero | tr '\0' x)</Tag></Discovery>"
+CYCLONEDDS_URI="$long_tag" expect_refused "CYCLONEDDS_URI with a 70,000-character tag" \
+  "a Discovery/Tag of 70000 characters" "$bin/mcsp-solver" --domain 7
+CYCLONEDDS_URI="$long_tag" expect_refused "mcsp-record, CYCLONEDDS_URI with a long tag" \
+  "a Discovery/Tag of 70000 characters" "$bin/mcsp-record" -o "$tmp/r.mcap"
+CYCLONEDDS_URI="file:///dev/zero" expect_refused "CYCLONEDDS_URI of /dev/zero" \
+  "CYCLONEDDS_URI: /dev/zero: is .*, not a Cyclone configuration file" "$bin/mcsp-agent" --robot x
+expect_refused "--profile of a folder" "CYCLONEDDS_URI: $tmp: is .*, not a Cyclone configuration" \
+  "$bin/mcsp-plan" "$scenario" --profile "$tmp"
+expect_refused "mcsp-record --tag with '<'" "--tag: a tag may hold only" \
+  "$bin/mcsp-record" -o "$tmp/r.mcap" --tag 'a<b'
+MCSP_IPOPT_PRINT_LEVEL=loud expect_refused "MCSP_IPOPT_PRINT_LEVEL=loud" \
+  "MCSP_IPOPT_PRINT_LEVEL: 'loud' is not an integer 0..12" "$bin/mcsp-plan" "$scenario" --in-process
+MCSP_IPOPT_OPTIONS_FILE=/dev/zero expect_refused "MCSP_IPOPT_OPTIONS_FILE=/dev/zero" \
+  "/dev/zero: is .*, not a MCSP_IPOPT_OPTIONS_FILE file" "$bin/mcsp-plan" "$scenario" --in-process
 echo "all refused"

@@ -191,6 +191,35 @@ TEST(PackagePath, PackageRelativeAndFileUris) {
             kMeshes + "/unit_cube.obj");
 }
 
+TEST(PackagePath, AnOverlongRosPackagePathIsRefusedByName) {
+  const char* saved = std::getenv("ROS_PACKAGE_PATH");
+  const std::string before = saved ? saved : "";
+  std::string many;
+  for (size_t i = 0; i <= kMaxPackagePathEntries; ++i) many += "/p" + std::to_string(i) + ":";
+  setenv("ROS_PACKAGE_PATH", many.c_str(), 1);
+  EXPECT_THROW(
+      {
+        try {
+          RosPackagePath();
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("ROS_PACKAGE_PATH: more than 256"),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      InputError);
+  setenv("ROS_PACKAGE_PATH", ("/a:/" + std::string(kMaxPackagePathEntryLength, 'x')).c_str(), 1);
+  EXPECT_THROW(RosPackagePath(), InputError);
+  setenv("ROS_PACKAGE_PATH", "/a::/b:", 1);
+  EXPECT_EQ(RosPackagePath(), (std::vector<std::string>{"/a", "/b"}));
+  if (saved) {
+    setenv("ROS_PACKAGE_PATH", before.c_str(), 1);
+  } else {
+    unsetenv("ROS_PACKAGE_PATH");
+  }
+}
+
 TEST(PackagePath, RosPackagePathIsSearched) {
   TempDir dir;
   const std::string other = dir.Write("robot.urdf", "<robot/>");

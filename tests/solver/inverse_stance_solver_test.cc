@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/contact_patch.h"
+#include "core/error.h"
 #include "core/kinematics.h"
 #include "io/scenario_loader.h"
 #include "io/urdf_loader.h"
@@ -345,6 +346,30 @@ TEST(Determinism, SameQuerySameAnswerBitForBit) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+TEST(SolverEnvironment, ABadIpoptPrintLevelOrOptionsFileIsRefusedByName) {
+  const Scenario sc = LoadData("biped_step.pbtxt");
+  const auto refused = [&](const char* variable, const char* value, const std::string& want) {
+    setenv(variable, value, 1);
+    try {
+      InverseStanceSolver solver(sc.system);
+      solver.Solve(StepQuery(sc, &solver));
+      ADD_FAILURE() << variable << "=" << value << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+    unsetenv(variable);
+  };
+  refused("MCSP_IPOPT_PRINT_LEVEL", "13", "MCSP_IPOPT_PRINT_LEVEL: '13' is not an integer 0..12");
+  refused("MCSP_IPOPT_PRINT_LEVEL", "5x", "'5x' is not an integer");
+  refused("MCSP_IPOPT_OPTIONS_FILE", "/dev/zero", "not a MCSP_IPOPT_OPTIONS_FILE file");
 }
 
 }  // namespace
