@@ -338,6 +338,20 @@ TEST(McapTest, TruncatedFilesGiveAnErrorWithFileAndOffset) {
   std::remove(path.c_str());
 }
 
+TEST(McapTest, ARecordLengthBeyondTheCapIsNamedAsSuch) {
+  const std::string path = TempPath("huge");
+  WriteSample(path);
+  std::string bytes = Slurp(path);
+  // The Header record follows the 8-byte magic: opcode, then its length (little-endian u64).
+  const uint64_t huge = uint64_t{3} << 30;
+  for (int i = 0; i < 8; ++i) bytes[9 + i] = static_cast<char>((huge >> (8 * i)) & 0xff);
+  const std::string err = ReadBytes("huge.mcap", bytes);
+  EXPECT_NE(err.find("Header record of 3221225472 bytes; records of at most 1073741824"),
+            std::string::npos)
+      << err;
+  std::remove(path.c_str());
+}
+
 TEST(McapTest, EveryCorruptedByteIsDetectedAndNothingCrashes) {
   const std::string path = TempPath("orig");
   WriteSample(path);

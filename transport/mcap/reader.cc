@@ -12,6 +12,9 @@ namespace {
 
 constexpr uint64_t kRecordPrefix = 9;  // opcode + content length
 constexpr uint64_t kFooterRecord = kRecordPrefix + 20;
+// No record mcsp writes comes near this (a chunk is about 1 MiB, a scenario sample a few MiB);
+// a length beyond it is damage or a hostile file, said as such rather than followed.
+constexpr uint64_t kMaxRecordBytes = uint64_t{1} << 30;
 
 std::string OpName(uint8_t op) {
   switch (static_cast<Op>(op)) {
@@ -68,6 +71,10 @@ Framed Frame(std::string_view span, uint64_t base, uint64_t at, const char* wher
   f.op = r.U8();
   if (f.op == 0) r.FailAt(f.offset, "opcode 0 is not a valid record");
   const uint64_t len = r.U64();
+  if (len > kMaxRecordBytes)
+    r.FailAt(f.offset, OpName(f.op) + " record of " + std::to_string(len) +
+                           " bytes; records of at most " + std::to_string(kMaxRecordBytes) +
+                           " bytes are read");
   if (len > r.remaining())
     r.FailAt(f.offset, OpName(f.op) + " record of " + std::to_string(len) +
                            " bytes is cut short: only " + std::to_string(r.remaining()) +
