@@ -49,6 +49,7 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # SRDF files (urdfd
 
 set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
 
+include(cmake/mcsp_layers.cmake)
 include(cmake/mcsp_test.cmake)
 
 add_subdirectory(idl)

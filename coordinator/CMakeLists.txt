@@ -10,6 +10,7 @@ add_library(mcsp_planner STATIC
   stance_distance.cc
 )
 add_library(mcsp::planner ALIAS mcsp_planner)
+mcsp_layer(mcsp_planner coordinator)
 target_link_libraries(mcsp_planner PUBLIC mcsp::core mcsp::solver)
 target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "solver/inverse_stance_query.h"
+#include "core/inverse_stance_query.h"
 
 namespace mcsp {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "solver/inverse_stance_query.h"
+#include "core/inverse_stance_query.h"
 
 namespace mcsp {
 

@@ -12,6 +12,7 @@ add_library(mcsp_core STATIC
   curved_surface.cc
   flat_faces.cc
   input_file.cc
+  inverse_stance_query.cc
   kinematics.cc
   plan.cc
   reach.cc
@@ -23,6 +24,6 @@ add_library(mcsp_core STATIC
   validator.cc
 )
 add_library(mcsp::core ALIAS mcsp_core)
-target_include_directories(mcsp_core PUBLIC ${PROJECT_SOURCE_DIR})
+mcsp_layer(mcsp_core core)
 target_link_libraries(mcsp_core PUBLIC Eigen3::Eigen)
 target_compile_options(mcsp_core PRIVATE ${MCSP_WARNINGS})

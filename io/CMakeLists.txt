@@ -12,6 +12,7 @@ add_library(mcsp_io STATIC
   urdf_loader.cc
 )
 add_library(mcsp::io ALIAS mcsp_io)
+mcsp_layer(mcsp_io io)
 target_link_libraries(mcsp_io PUBLIC mcsp::core
   PRIVATE mcsp::proto urdfdom::urdfdom_model assimp::assimp Qhull::qhull_r
   PkgConfig::TINYXML)

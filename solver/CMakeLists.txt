@@ -19,5 +19,6 @@ add_library(mcsp_solver STATIC
   unit_quaternion_constraint.cc
 )
 add_library(mcsp::solver ALIAS mcsp_solver)
+mcsp_layer(mcsp_solver solver)
 target_link_libraries(mcsp_solver PUBLIC mcsp::core PRIVATE fcl PkgConfig::IPOPT)
 target_compile_options(mcsp_solver PRIVATE ${MCSP_WARNINGS})

@@ -8,9 +8,9 @@
 #include <memory>
 #include <vector>
 
+#include "core/inverse_stance_query.h"
 #include "solver/collision_model.h"
 #include "solver/constraint_term.h"
-#include "solver/inverse_stance_query.h"
 #include "solver/posture_cost.h"
 #include "solver/solver_options.h"
 

@@ -9,8 +9,8 @@
 
 #include <memory>
 
+#include "core/inverse_stance_query.h"
 #include "core/validator.h"
-#include "solver/inverse_stance_query.h"
 #include "solver/solver_options.h"
 
 namespace mcsp {

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(layers)
 add_subdirectory(scenarios)
 add_subdirectory(solver)
 add_subdirectory(coordinator)

@@ -16,9 +16,10 @@ add_library(mcsp_transport STATIC
 )
 add_library(mcsp::transport ALIAS mcsp_transport)
 target_link_libraries(mcsp_transport
-  PUBLIC mcsp::core mcsp::solver
+  PUBLIC mcsp::core
   PRIVATE mcsp_fleet_idl CycloneDDS::ddsc)
 target_include_directories(mcsp_transport PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+mcsp_layer(mcsp_transport transport)
 target_compile_options(mcsp_transport PRIVATE ${MCSP_WARNINGS})
 
 # mcsp::mcap — the MCAP file format (transport/mcap/): writer, reader, recovery. Plain C++ with no
@@ -35,7 +36,7 @@ add_library(mcsp_mcap STATIC
   mcap/writer.cc
 )
 add_library(mcsp::mcap ALIAS mcsp_mcap)
-target_include_directories(mcsp_mcap PUBLIC ${PROJECT_SOURCE_DIR})
+mcsp_layer(mcsp_mcap transport/mcap)
 target_link_libraries(mcsp_mcap PRIVATE mcsp::core)  # core/input_file.h: bounded reads
 target_compile_options(mcsp_mcap PRIVATE ${MCSP_WARNINGS})
 
@@ -65,7 +66,7 @@ add_library(mcsp_recording STATIC
 )
 add_library(mcsp::recording ALIAS mcsp_recording)
 target_link_libraries(mcsp_recording PUBLIC mcsp::mcap mcsp::transport CycloneDDS::ddsc)
-target_include_directories(mcsp_recording PUBLIC ${PROJECT_SOURCE_DIR})
+mcsp_layer(mcsp_recording transport/recording)
 target_compile_options(mcsp_recording PRIVATE ${MCSP_WARNINGS})
 target_compile_definitions(mcsp_recording PRIVATE MCSP_VERSION="${PROJECT_VERSION}")
 

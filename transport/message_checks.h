@@ -6,8 +6,8 @@
 
 #include <string>
 
+#include "core/inverse_stance_query.h"
 #include "core/robot_system.h"
-#include "solver/inverse_stance_query.h"
 
 namespace mcsp::transport {
 

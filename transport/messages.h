@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/convex_hull.h"
+#include "core/inverse_stance_query.h"
 #include "core/plan.h"
-#include "solver/inverse_stance_query.h"
 
 namespace mcsp::transport {
 

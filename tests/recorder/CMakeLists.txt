@@ -22,7 +22,7 @@ idlc_generate(TARGET mcsp_probe_types_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/prob
 foreach(probe probe_publisher rival_writers)
   add_executable(${probe} ${probe}.cc)
   target_link_libraries(${probe} PRIVATE mcsp_probe_types_idl CycloneDDS::ddsc)
-  target_include_directories(${probe} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_include_directories(${probe} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   target_compile_options(${probe} PRIVATE ${MCSP_WARNINGS})
   set_target_properties(${probe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_dependencies(recorder_test ${probe})

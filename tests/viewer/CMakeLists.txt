@@ -9,6 +9,7 @@ endif()
 add_executable(start_plan_json start_plan_json.cc)
 target_link_libraries(start_plan_json PRIVATE mcsp::planner mcsp::io)
 target_compile_options(start_plan_json PRIVATE ${MCSP_WARNINGS})
+target_include_directories(start_plan_json PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(start_plan_json PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(viewer_dir ${PROJECT_SOURCE_DIR}/viewer)
