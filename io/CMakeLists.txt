@@ -10,6 +10,7 @@ add_library(mcsp_io STATIC
   scenario_loader.cc
   srdf_file.cc
   urdf_loader.cc
+  xml_text.cc
 )
 add_library(mcsp::io ALIAS mcsp_io)
 mcsp_layer(mcsp_io io)

@@ -3,11 +3,13 @@
 #include <tinyxml.h>
 
 #include "core/error.h"
+#include "io/xml_text.h"
 
 namespace mcsp {
 
 std::vector<SrdfDisabledPair> ParseSrdfDisabledCollisions(const std::string& text,
                                                           const std::string& source) {
+  CheckXmlText(text, source);
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error()) {

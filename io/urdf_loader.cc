@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "io/mesh_hulls.h"
+#include "io/xml_text.h"
 
 namespace mcsp {
 namespace {
@@ -242,6 +243,7 @@ std::string ReadTextFile(const std::string& path) {
 
 UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
                      const UrdfOptions& options) {
+  CheckXmlText(xml, source);
   urdf::ModelInterfaceSharedPtr model;
   CapturingHandler handler;
   {

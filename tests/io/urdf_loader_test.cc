@@ -128,6 +128,32 @@ TEST(UrdfLoader, MalformedXmlNamesFile) {
   EXPECT_NE(e.find("malformed.urdf"), std::string::npos) << e;
 }
 
+TEST(UrdfLoader, TextThatIsNotUtf8IsRefusedAtItsLineAndColumnBeforeTinyXml) {
+  // The shape fuzz_wire found: an attribute value cut short by a 4-byte lead at the very end,
+  // over which TinyXML read past the buffer.
+  const std::string cut = "<robot name=\"r\">\n  <link name=\"a\">\n    <mass value=\"16.1\xf4";
+  const auto error = [](const std::string& text) {
+    try {
+      ParseUrdf(text, "cut.urdf", UrdfOptions{});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error(cut), "cut.urdf:3:22: byte 0xf4 is not UTF-8 text here");
+  EXPECT_NE(error("<robot name=\"a\xc0\xaf\"/>").find("cut.urdf:1:15: byte 0xc0"),
+            std::string::npos)
+      << "an overlong form";
+  EXPECT_NE(error("<robot name=\"\xed\xa0\x80\"/>").find("byte 0xed"), std::string::npos)
+      << "a surrogate";
+  EXPECT_NE(error(std::string("<robot name=\"a\"/>\0", 19)).find("(NUL)"), std::string::npos);
+  // Well-formed multi-byte text passes this check (and the robot is then parsed as usual).
+  EXPECT_EQ(
+      error("<robot name=\"r\xc3\xa9\xe2\x82\xac\xf0\x9f\xa4\x96\"><link name=\"a\"/></robot>")
+          .find("UTF-8"),
+      std::string::npos);
+}
+
 TEST(UrdfLoader, MissingFileNamesIt) {
   const std::string e = ErrorOf("does_not_exist.urdf");
   EXPECT_NE(e.find("does_not_exist.urdf: cannot open"), std::string::npos) << e;
