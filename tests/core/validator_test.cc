@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <utility>
 
+#include "core/error.h"
 #include "core/robot_system.h"
 #include "tests/core/test_robots.h"
 
@@ -184,6 +186,82 @@ TEST_F(CubeOnGround, RobotWithGeometryButNoPairCheckedFails) {
   ASSERT_EQ(r.failures.size(), 1u);
   EXPECT_NE(r.failures[0].find("robot cube has collision geometry but no pair"), std::string::npos)
       << r.failures[0];
+}
+
+TEST_F(CubeOnGround, AStanceNamingASurfaceTheSystemLacksIsRefused) {
+  Stance stance = stance_;
+  SurfacePair pair = stance.contacts().front().pair;
+  pair.s1 = 99;
+  stance_ = Stance({Contact{pair, Placement{}}});
+  EXPECT_THROW(Check(), InputError);
+  pair.s1 = stance.contacts().front().pair.s2;  // a surface of the other robot
+  stance_ = Stance({Contact{pair, Placement{}}});
+  EXPECT_THROW(Check(), InputError);
+  stance_ = stance;
+  EXPECT_TRUE(Check().ok);
+}
+
+// A fixed-base pendulum held by its joint alone: a 2 kg point mass 0.5 m out on a hinge about
+// y, so gravity needs a joint torque of 2 * 9.81 * 0.5 * cos(q) = 9.81 cos(q) N m.
+class Pendulum : public ::testing::Test {
+ protected:
+  static RobotSystem Make(double effort) {
+    Body base;
+    base.name = "base";
+    Body arm;
+    arm.name = "arm";
+    arm.parent = 0;
+    arm.joint.name = "hinge";
+    arm.joint.type = JointType::kRevolute;
+    arm.joint.axis = Vector3::UnitY();
+    arm.joint.limits.lower = -1.0;
+    arm.joint.limits.upper = 1.2;
+    arm.joint.limits.effort = effort;
+    arm.mass = 2.0;
+    arm.com = Vector3(0.5, 0.0, 0.0);
+    return RobotSystem({RobotModel("pendulum", RobotKind::kFixedBase, {base, arm})}, {});
+  }
+  static ValidationReport Check(const RobotSystem& system, double q) {
+    const Stance none;
+    const std::vector<ContactForce> no_forces;
+    const SystemConfiguration config = {Eigen::VectorXd::Constant(1, q)};
+    ValidationInput in;
+    in.geometry = &none;
+    in.forces = &none;
+    in.contact_forces = &no_forces;
+    in.q = &config;
+    return Validate(system, in);
+  }
+};
+
+TEST_F(Pendulum, TheTorqueGravityNeedsIsCheckedAgainstTheJointsEffort) {
+  const ValidationReport strong = Check(Make(20.0), 0.0);
+  EXPECT_TRUE(strong.ok) << (strong.failures.empty() ? "" : strong.failures.front());
+  const ValidationReport weak = Check(Make(5.0), 0.0);
+  EXPECT_FALSE(weak.ok);
+  EXPECT_NEAR(weak.max_torque_violation, 9.81 - 5.0, 1e-9);
+  ASSERT_EQ(weak.failures.size(), 1u);
+  EXPECT_NE(weak.failures[0].find("joint pendulum/hinge torque over its limit by"),
+            std::string::npos)
+      << weak.failures[0];
+  // Tilted by 60 degrees the arm needs half the torque, which 5 N m holds.
+  const ValidationReport tilted = Check(Make(5.0), M_PI / 3);
+  EXPECT_TRUE(tilted.ok) << (tilted.failures.empty() ? "" : tilted.failures.front());
+  EXPECT_NEAR(tilted.max_torque_violation, 0.0, 0.0);
+}
+
+TEST_F(Pendulum, AJointBeyondItsLimitIsCaughtByHowFar) {
+  const RobotSystem system = Make(100.0);
+  EXPECT_TRUE(Check(system, 1.2).ok);
+  const ValidationReport above = Check(system, 1.45);
+  EXPECT_FALSE(above.ok);
+  EXPECT_NEAR(above.max_joint_limit_violation, 0.25, 1e-12);
+  ASSERT_EQ(above.failures.size(), 1u);
+  EXPECT_NE(above.failures[0].find("joint pendulum/hinge beyond its limit by"), std::string::npos)
+      << above.failures[0];
+  const ValidationReport below = Check(system, -1.5);
+  EXPECT_FALSE(below.ok);
+  EXPECT_NEAR(below.max_joint_limit_violation, 0.5, 1e-12);
 }
 
 }  // namespace
