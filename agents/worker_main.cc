@@ -5,6 +5,7 @@
 #include <string>
 
 #include "agents/worker_loop.h"
+#include "solver/heap_reuse.h"
 #include "transport/dds_configuration.h"
 #include "transport/process_lifetime.h"
 
@@ -33,6 +34,7 @@ void PrintUsage(std::ostream& os, transport::WorkerRole role) {
 }  // namespace
 
 int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
+  KeepFreedHeapForReuse();  // a solving process
   WorkerOptions o;
   o.role = role;
   const char* name = role == transport::WorkerRole::kAgent ? "mcsp-agent" : "mcsp-solver";

@@ -23,6 +23,7 @@
 #include "core/error.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
+#include "solver/heap_reuse.h"
 
 extern char** environ;
 
@@ -196,6 +197,7 @@ void PrintUsage(FILE* f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcsp::KeepFreedHeapForReuse();
   BenchOptions o;
   try {
     for (int i = 1; i < argc; ++i) {

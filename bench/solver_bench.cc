@@ -13,6 +13,7 @@
 #include "core/contact_component.h"
 #include "io/convex_hull_builder.h"
 #include "io/scenario_loader.h"
+#include "solver/heap_reuse.h"
 #include "solver/inverse_stance_solver.h"
 
 namespace mcsp {
@@ -201,4 +202,11 @@ MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball, type3, "dexterous_ball.pbtxt", Query
 }  // namespace
 }  // namespace mcsp
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  mcsp::KeepFreedHeapForReuse();  // as the solving processes do
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -13,6 +13,7 @@
 #include "coordinator/local_fleet.h"
 #include "coordinator/plan_command.h"
 #include "core/error.h"
+#include "solver/heap_reuse.h"
 #include "transport/dds_configuration.h"
 #include "transport/process_lifetime.h"
 
@@ -34,6 +35,7 @@ std::string DefaultProfile() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcsp::KeepFreedHeapForReuse();  // it may solve in process
   mcsp::PlanCommandArgs args;
   try {
     if (!mcsp::ParsePlanArgs(argc, argv, mcsp::PlanCommand::kPlan, &args)) {

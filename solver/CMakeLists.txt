@@ -7,8 +7,8 @@ add_library(mcsp_solver STATIC
   contact_constraint.cc
   fcl_collision_checker.cc
   friction_constraint.cc
+  heap_reuse.cc
   support_margin_constraint.cc
-  internal/heap_reuse.cc
   internal/ipopt_adapter.cc
   inverse_stance_problem.cc
   inverse_stance_solver.cc

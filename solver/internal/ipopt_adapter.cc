@@ -11,7 +11,6 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
-#include "solver/internal/heap_reuse.h"
 
 namespace mcsp::internal {
 namespace {
@@ -188,7 +187,6 @@ struct IpoptRunner::Impl {
 };
 
 IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<Impl>()) {
-  KeepFreedHeapForReuse();
   impl_->options = options;
   impl_->app = IpoptApplicationFactory();
   Ipopt::IpoptApplication& app = *impl_->app;

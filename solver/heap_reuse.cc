@@ -1,4 +1,4 @@
-#include "solver/internal/heap_reuse.h"
+#include "solver/heap_reuse.h"
 
 #include <mutex>
 
@@ -6,7 +6,7 @@
 #include <malloc.h>
 #endif
 
-namespace mcsp::internal {
+namespace mcsp {
 
 void KeepFreedHeapForReuse() {
 #if defined(__GLIBC__)
@@ -23,4 +23,4 @@ void KeepFreedHeapForReuse() {
 #endif
 }
 
-}  // namespace mcsp::internal
+}  // namespace mcsp
