@@ -4,11 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <regex>
+#include <string>
+#include <utility>
 
 #include "core/contact_equations.h"
 #include "core/error.h"
 #include "io/urdf_loader.h"
+#include "scenario.pb.h"  // generated: the defaults a file gets
 #include "solver/solver_options.h"
 
 namespace mcsp {
@@ -346,6 +350,90 @@ TEST(ScenarioLoader, GuideStageErrorsNameTheStage) {
   const std::string unknown =
       Edit("goal {", "goal {\n  guide { target { robot: \"nobody\" position { x: 1 } } }");
   EXPECT_NE(ErrorOf(unknown).find("unknown robot 'nobody'"), std::string::npos) << ErrorOf(unknown);
+}
+
+}  // namespace
+}  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+// Defaults live in three places: idl/scenario.proto (what a file that says nothing gets),
+// core/scenario.h (PlannerOptions{}, what code that builds a scenario gets) and
+// solver/solver_options.h (SolverOptions{}, a solve without a scenario). Reflection over the
+// proto's fields makes a field added there without an entry here fail.
+TEST(Defaults, ProtoCoreAndSolverAgree) {
+  const std::string text = Edit("planner { epsilon: 0.02 delta: 0.04 }", "");
+  const PlannerOptions loaded = LoadText(text).scenario.options;
+  const PlannerOptions core;
+  const std::map<std::string, std::pair<double, double>> planner = {
+      {"epsilon", {loaded.epsilon, core.epsilon}},
+      {"delta", {loaded.delta, core.delta}},
+      {"rotation_scale", {loaded.rotation_scale, core.rotation_scale}},
+      {"time_limit_s", {loaded.time_limit_s, core.time_limit_s}},
+      {"max_expansions", {loaded.max_expansions, core.max_expansions}},
+      {"discrete_grid_step", {loaded.discrete_grid_step, core.discrete_grid_step}},
+      {"discrete_cost_increment", {loaded.discrete_cost_increment, core.discrete_cost_increment}},
+      {"posture_stall_iterations",
+       {loaded.posture_stall_iterations, core.posture_stall_iterations}},
+      {"posture_max_iterations", {loaded.posture_max_iterations, core.posture_max_iterations}},
+      {"posture_lbfgs_system",
+       {static_cast<double>(loaded.posture_lbfgs_system),
+        static_cast<double>(core.posture_lbfgs_system)}},
+      {"support_margin", {loaded.support_margin, core.support_margin}},
+      {"friction_margin", {loaded.friction_margin, core.friction_margin}},
+  };
+  const std::map<std::string, std::pair<double, double>> weights = {
+      {"joint", {loaded.weights.joint, core.weights.joint}},
+      {"base_position", {loaded.weights.base_position, core.weights.base_position}},
+      {"base_orientation", {loaded.weights.base_orientation, core.weights.base_orientation}},
+      {"surface_position", {loaded.weights.surface_position, core.weights.surface_position}},
+      {"surface_pull_limit", {loaded.weights.surface_pull_limit, core.weights.surface_pull_limit}},
+      {"surface_pull_reach", {loaded.weights.surface_pull_reach, core.weights.surface_pull_reach}},
+  };
+  const auto agree = [](const google::protobuf::Descriptor* d,
+                        const std::map<std::string, std::pair<double, double>>& values) {
+    for (int i = 0; i < d->field_count(); ++i) {
+      const google::protobuf::FieldDescriptor* f = d->field(i);
+      if (f->type() == google::protobuf::FieldDescriptor::TYPE_MESSAGE) continue;
+      const auto it = values.find(f->name());
+      ASSERT_NE(it, values.end()) << d->name() << "." << f->name() << " has no C++ default here";
+      double proto = 0.0;
+      switch (f->cpp_type()) {
+        case google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE:
+          proto = f->default_value_double();
+          break;
+        case google::protobuf::FieldDescriptor::CPPTYPE_INT32:
+          proto = f->default_value_int32();
+          break;
+        case google::protobuf::FieldDescriptor::CPPTYPE_ENUM:
+          // The enum's values are listed in the same order as LbfgsSystem's.
+          proto = f->default_value_enum()->index();
+          break;
+        default:
+          ADD_FAILURE() << f->name() << ": a type this test does not compare";
+      }
+      EXPECT_EQ(it->second.first, proto) << d->name() << "." << f->name() << " as loaded";
+      EXPECT_EQ(it->second.second, proto) << d->name() << "." << f->name() << " in core";
+    }
+    EXPECT_EQ(static_cast<size_t>(d->field_count()) - (d->name() == "PlannerOptions" ? 1 : 0),
+              values.size())
+        << "an entry here names no field of " << d->name();
+  };
+  agree(proto::PlannerOptions::descriptor(), planner);
+  agree(proto::CostWeights::descriptor(), weights);
+
+  // The solver's defaults are the paper's; a scenario's plan runs with SolverOptionsFor. They
+  // agree but for the support margin, which the paper does not have (0 in the solver, 0.15 for
+  // scenarios, whose searches were tuned with it).
+  const SolverOptions solver;
+  const SolverOptions planned = SolverOptionsFor(core);
+  EXPECT_EQ(planned.max_iterations, solver.max_iterations);
+  EXPECT_EQ(planned.stall_iterations, solver.stall_iterations);
+  EXPECT_EQ(planned.lbfgs_system, solver.lbfgs_system);
+  EXPECT_EQ(planned.friction_margin, solver.friction_margin);
+  EXPECT_EQ(solver.support_margin, 0.0);
+  EXPECT_EQ(planned.support_margin, 0.15);
 }
 
 }  // namespace
