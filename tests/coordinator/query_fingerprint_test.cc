@@ -9,6 +9,15 @@
 namespace mcsp {
 namespace {
 
+// A field added to the query (or to what it holds) changes these sizes, and this file stops
+// compiling: add the field to QueryFingerprint and a perturbation of it below, then the size
+// here. Without it, two queries differing only in the new field would share one cached answer.
+static_assert(sizeof(InverseStanceQuery) == 208, "a query field QueryFingerprint may not know");
+static_assert(sizeof(CostWeights) == 6 * sizeof(double), "a weight QueryFingerprint may not know");
+static_assert(sizeof(Contact) == sizeof(SurfacePair) + sizeof(Placement), "a contact field");
+static_assert(sizeof(SurfacePair) == 4 * sizeof(int), "a surface pair field");
+static_assert(sizeof(Placement) == 3 * sizeof(double), "a placement field");
+
 InverseStanceQuery SomeQuery() {
   InverseStanceQuery q;
   q.type = QueryType::kType3;
@@ -42,6 +51,30 @@ TEST(QueryFingerprint, EqualQueriesAgreeAndAnyDifferenceShows) {
   d = q;
   d.goal = q.warm_start;
   EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  d = q;
+  d.removed = {1, 2, 0, 0};
+  EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  d = q;
+  d.persistent = {{1, 2, 0, 0}};
+  EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  d = q;
+  d.component = {0, 1};
+  EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  d = q;
+  d.stance = Stance(std::vector<Contact>{Contact{{1, 2, 0, 1}, {0.1, 0.2, 0.3}}});
+  EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  // Every weight, each alone.
+  double CostWeights::*const weights[] = {&CostWeights::joint,
+                                          &CostWeights::base_position,
+                                          &CostWeights::base_orientation,
+                                          &CostWeights::surface_position,
+                                          &CostWeights::surface_pull_limit,
+                                          &CostWeights::surface_pull_reach};
+  for (double CostWeights::*w : weights) {
+    d = q;
+    d.weights.*w += 0.5;
+    EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  }
 }
 
 }  // namespace
