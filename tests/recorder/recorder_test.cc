@@ -299,26 +299,38 @@ TEST_F(RecorderTest, ReplayRateWindowAndTopics) {
   const TopicStream& status = a.at("mcsp/worker_status");
   const uint64_t a0 = FirstLogTime(a);
 
-  // Twice as fast, worker status only, from 0.5 s to 1.5 s into the recording.
+  // The window opens just before the first worker status of the recording and lasts 1 s, so it
+  // holds at least that message: a recording without any would be a recorder's failure.
+  double first_status = 1e300;
+  for (const WriterStream& w : status.Writers())
+    for (uint64_t t : w.log_times)
+      first_status = std::min(first_status, static_cast<double>(t - a0) * 1e-9);
+  ASSERT_LT(first_status, 1e300) << "the recording has no worker status";
+  const double start = std::max(0.0, first_status - 0.01), end = start + 1.0;
+
+  // Twice as fast, worker status only, over that window.
   const std::string again = dir_ + "/window.mcap";
   const std::string tag = Tag("window");
   Child rec = StartRecorder(again, tag);
-  Child replay = Run("mcsp-replay",
-                     {original, "--tag", tag, "--rate", "2", "--start", "0.5", "--end", "1.5",
-                      "--topics", "mcsp/worker_*", "--wait-for-readers", "20"},
-                     "replay");
+  Child replay =
+      Run("mcsp-replay",
+          {original, "--tag", tag, "--rate", "2", "--start", std::to_string(start), "--end",
+           std::to_string(end), "--topics", "mcsp/worker_*", "--wait-for-readers", "20"},
+          "replay");
   ASSERT_EQ(replay.Wait(120), 0) << replay.Output();
   ASSERT_EQ(Stop(rec), 0) << rec.Output();
   const auto b = Streams(again);
   // Per writer (their relative order is a reader's, see TopicStream): the recorded messages
-  // inside the window, with their offsets into the recording.
+  // inside the window, with their offsets into the recording. std::to_string rounds to 1 us;
+  // the window here is the one the replayer was given.
+  const double from = std::stod(std::to_string(start)), to = std::stod(std::to_string(end));
   std::vector<WriterStream> expected;
   double first = 1e300;
   for (const WriterStream& w : status.Writers()) {
     WriterStream in;
     for (size_t i = 0; i < w.payloads.size(); ++i) {
       const double t = static_cast<double>(w.log_times[i] - a0) * 1e-9;
-      if (t < 0.5 || t > 1.5) continue;
+      if (t < from || t > to) continue;
       in.payloads.push_back(w.payloads[i]);
       in.log_times.push_back(w.log_times[i]);
       first = std::min(first, t);
@@ -326,7 +338,7 @@ TEST_F(RecorderTest, ReplayRateWindowAndTopics) {
     if (!in.payloads.empty()) expected.push_back(in);
   }
   std::sort(expected.begin(), expected.end());
-  if (expected.empty()) GTEST_SKIP() << "no worker status between 0.5 s and 1.5 s";
+  ASSERT_FALSE(expected.empty()) << "the window holds the first worker status";
   ASSERT_EQ(b.size(), 1u) << "only mcsp/worker_status";
   const std::vector<WriterStream> got = b.at("mcsp/worker_status").Writers();
   ASSERT_EQ(got.size(), expected.size()) << "writers with messages in the window";
