@@ -16,10 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "coordinator/best_first_stance_planner.h"
-#include "coordinator/discrete_stance_planner.h"
 #include "coordinator/in_process_evaluator.h"
 #include "coordinator/local_fleet.h"
+#include "coordinator/stance_planner.h"
 #include "core/error.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
@@ -49,7 +48,7 @@ const std::map<std::string, PaperRow>& TableOne() {
 
 struct BenchOptions {
   std::vector<std::string> scenarios;
-  std::string planner = "continuous";
+  mcsp::PlannerKind planner = mcsp::PlannerKind::kContinuous;
   bool in_process = false;
   int workers = 1;
   double time_limit = 0.0;  // 0: the scenario's own
@@ -66,14 +65,7 @@ mcsp::Plan PlanInProcess(const BenchOptions& o, const mcsp::Scenario& sc) {
   mcsp::InProcessEvaluator evaluator(sc.system, options);
   mcsp::PlannerRunOptions run;
   run.time_limit_s = o.time_limit;
-  mcsp::Plan plan;
-  if (o.planner == "discrete") {
-    mcsp::DiscreteStancePlanner planner(sc, &evaluator, options);
-    plan = planner.Run(run);
-  } else {
-    mcsp::BestFirstStancePlanner planner(sc, &evaluator, options);
-    plan = planner.Run(run);
-  }
+  const mcsp::Plan plan = mcsp::RunStancePlanner(o.planner, sc, &evaluator, options, run);
   const std::string json = JsonPath(o, sc);
   if (!json.empty() && plan.status == mcsp::PlanStatus::kSolved)
     mcsp::WriteTextFile(json, mcsp::PlanToJson(sc, plan));
@@ -92,7 +84,7 @@ mcsp::Plan PlanThroughFleet(const BenchOptions& o, const std::string& path,
                                    "--workers",
                                    std::to_string(o.workers),
                                    "--planner",
-                                   o.planner,
+                                   mcsp::ToString(o.planner),
                                    "--quiet",
                                    "--stats",
                                    stats};
@@ -207,9 +199,7 @@ int main(int argc, char** argv) {
         return argv[++i];
       };
       if (a == "--planner") {
-        o.planner = value();
-        if (o.planner != "continuous" && o.planner != "discrete")
-          throw mcsp::InputError("mcsp-bench-plans: --planner wants continuous or discrete");
+        o.planner = mcsp::ParsePlannerKind(value(), "mcsp-bench-plans: --planner");
       } else if (a == "--time-limit") {
         const std::string v = value();
         char* end = nullptr;

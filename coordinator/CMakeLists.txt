@@ -8,6 +8,7 @@ add_library(mcsp_planner STATIC
   planning_goal.cc
   stance_tree.cc
   stance_distance.cc
+  stance_planner.cc
 )
 add_library(mcsp::planner ALIAS mcsp_planner)
 mcsp_layer(mcsp_planner coordinator)

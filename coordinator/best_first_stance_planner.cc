@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "coordinator/stance_distance.h"
+#include "coordinator/stance_planner.h"
 #include "coordinator/stance_tree.h"
 #include "core/adjacency.h"
 #include "core/contact_component.h"
@@ -133,8 +134,8 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   PlanStatistics stats;
   im.tree.Clear();
   auto finish = [&](Plan plan) {
-    return FinishRun(std::move(plan), sc.system, im.solver_options, im.tree, stats, "continuous",
-                     start);
+    return FinishRun(std::move(plan), sc.system, im.solver_options, im.tree, stats,
+                     ToString(PlannerKind::kContinuous), start);
   };
   StanceTreeNode root;
   Plan failed;

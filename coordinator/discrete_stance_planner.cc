@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "coordinator/stance_distance.h"
+#include "coordinator/stance_planner.h"
 #include "coordinator/stance_tree.h"
 #include "core/adjacency.h"
 #include "core/contact_component.h"
@@ -157,8 +158,8 @@ Plan DiscreteStancePlanner::Run(const PlannerRunOptions& options) {
   PlanStatistics stats;
   im.tree.Clear();
   auto finish = [&](Plan plan) {
-    return FinishRun(std::move(plan), sc.system, im.solver_options, im.tree, stats, "discrete",
-                     start);
+    return FinishRun(std::move(plan), sc.system, im.solver_options, im.tree, stats,
+                     ToString(PlannerKind::kDiscrete), start);
   };
   StanceTreeNode root;
   Plan failed;

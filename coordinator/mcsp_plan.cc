@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
       throw mcsp::InputError("mcsp-plan: " + problem);
     fleet.verbose_workers = args.verbose_workers;
     std::vector<std::string>& ca = fleet.coordinator_args;
-    ca = {args.scenario, "--planner", args.planner};
+    ca = {args.scenario, "--planner", mcsp::ToString(args.planner)};
     if (!args.out.empty()) ca.insert(ca.end(), {"--out", args.out});
     if (!args.json.empty()) ca.insert(ca.end(), {"--json", args.json});
     if (!args.stats.empty()) ca.insert(ca.end(), {"--stats", args.stats});

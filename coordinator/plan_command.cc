@@ -4,8 +4,6 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "coordinator/best_first_stance_planner.h"
-#include "coordinator/discrete_stance_planner.h"
 #include "core/error.h"
 #include "core/scenario.h"
 #include "io/plan_io.h"
@@ -106,9 +104,7 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
     } else if (s == "--max-expansions") {
       a->max_expansions = Count(me + "--max-expansions", value(), 1, 1 << 30);
     } else if (s == "--planner") {
-      a->planner = value();
-      if (a->planner != "continuous" && a->planner != "discrete")
-        throw InputError(me + "--planner wants continuous or discrete, got '" + a->planner + "'");
+      a->planner = ParsePlannerKind(value(), me + "--planner");
     } else if (s == "--quiet") {
       a->quiet = true;
     } else if (s == "--domain") {
@@ -170,14 +166,7 @@ int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* e
     }
     if (on_progress) on_progress(p);
   };
-  Plan plan;
-  if (args.planner == "discrete") {
-    DiscreteStancePlanner planner(sc, evaluator, solver_options);
-    plan = planner.Run(run);
-  } else {
-    BestFirstStancePlanner planner(sc, evaluator, solver_options);
-    plan = planner.Run(run);
-  }
+  const Plan plan = RunStancePlanner(args.planner, sc, evaluator, solver_options, run);
   if (!quiet) std::fprintf(stderr, "\n");
   const PlanStatistics& st = plan.stats;
   std::printf(

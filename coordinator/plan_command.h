@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coordinator/evaluator.h"
+#include "coordinator/stance_planner.h"
 #include "coordinator/stance_tree.h"
 #include "core/plan.h"
 #include "io/scenario_loader.h"
@@ -16,7 +17,8 @@
 namespace mcsp {
 
 struct PlanCommandArgs {
-  std::string scenario, out, json, stats, planner = "continuous";
+  std::string scenario, out, json, stats;
+  PlannerKind planner = PlannerKind::kContinuous;
   double time_limit = 0.0;
   int max_expansions = 0;
   bool quiet = false;
