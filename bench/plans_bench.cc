@@ -4,7 +4,6 @@
 // paper's Table I figures (N robots, dim C, steps, tree size, time) and the ratio of times. By
 // default each plan runs through the DDS fleet: mcsp-plan --workers N, from this program's
 // folder, its statistics read from the file it writes (--stats), found or not.
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "coordinator/child_process.h"
 #include "coordinator/in_process_evaluator.h"
 #include "coordinator/local_fleet.h"
 #include "coordinator/stance_planner.h"
@@ -23,8 +23,6 @@
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
 #include "solver/heap_reuse.h"
-
-extern char** environ;
 
 namespace {
 
@@ -91,17 +89,10 @@ mcsp::Plan PlanThroughFleet(const BenchOptions& o, const std::string& path,
   if (o.time_limit > 0) args.insert(args.end(), {"--time-limit", std::to_string(o.time_limit)});
   const std::string json = JsonPath(o, sc);
   if (!json.empty()) args.insert(args.end(), {"--json", json});
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   // The child's own summary line goes to stderr with its logs: stdout holds the table alone.
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw mcsp::InputError("mcsp-bench-plans: cannot start " + args[0]);
+  mcsp::SpawnOptions spawn;
+  spawn.stdout_to_stderr = true;
+  const pid_t pid = mcsp::SpawnChild(args[0], {args.begin() + 1, args.end()}, spawn);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
   }

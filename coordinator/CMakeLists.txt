@@ -15,7 +15,7 @@ mcsp_layer(mcsp_planner coordinator)
 target_link_libraries(mcsp_planner PUBLIC mcsp::core mcsp::solver)
 target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 
-add_library(mcsp_plan_command STATIC plan_command.cc dds_evaluator.cc local_fleet.cc
+add_library(mcsp_plan_command STATIC plan_command.cc child_process.cc dds_evaluator.cc local_fleet.cc
             query_fingerprint.cc)
 target_link_libraries(mcsp_plan_command PUBLIC mcsp::planner mcsp::io mcsp::transport)
 target_compile_options(mcsp_plan_command PRIVATE ${MCSP_WARNINGS})

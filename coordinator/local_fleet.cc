@@ -1,7 +1,6 @@
 #include "coordinator/local_fleet.h"
 
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,37 +11,13 @@
 #include <map>
 #include <thread>
 
+#include "coordinator/child_process.h"
 #include "core/error.h"
 
 namespace mcsp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-pid_t Spawn(const std::string& exe, const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw InputError("mcsp-plan: fork failed");
-  if (pid == 0) {
-    // If mcsp-plan dies, the kernel sends us SIGTERM; check it is not already gone.
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(1);
-    execv(exe.c_str(), argv.data());
-    std::fprintf(stderr, "mcsp-plan: cannot run %s\n", exe.c_str());
-    _exit(127);
-  }
-  return pid;
-}
-
-int ExitCodeOf(int status) {
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 1;
-}
 
 }  // namespace
 
@@ -62,11 +37,12 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
   };
   try {
     for (const std::string& robot : o.agent_robots)
-      children[Spawn(o.bin_dir + "/mcsp-agent",
-                     worker_args({"--robot", robot, "--id", "agent-" + robot}))] = "agent " + robot;
+      children[SpawnChild(o.bin_dir + "/mcsp-agent",
+                          worker_args({"--robot", robot, "--id", "agent-" + robot}))] =
+          "agent " + robot;
     for (int i = 0; i < o.workers; ++i)
-      children[Spawn(o.bin_dir + "/mcsp-solver",
-                     worker_args({"--id", "solver-" + std::to_string(i + 1)}))] =
+      children[SpawnChild(o.bin_dir + "/mcsp-solver",
+                          worker_args({"--id", "solver-" + std::to_string(i + 1)}))] =
           "solver " + std::to_string(i + 1);
   } catch (...) {
     for (auto& [pid, what] : children) kill(pid, SIGKILL);
@@ -77,7 +53,7 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
   ca.insert(ca.end(), dds.begin(), dds.end());
   ca.push_back("--expect-workers");
   ca.push_back(std::to_string(o.agent_robots.size() + static_cast<size_t>(o.workers)));
-  const pid_t coordinator = Spawn(o.bin_dir + "/mcsp-coordinator", ca);
+  const pid_t coordinator = SpawnChild(o.bin_dir + "/mcsp-coordinator", ca);
   children[coordinator] = "coordinator";
 
   int rc = 1;

@@ -4,7 +4,7 @@ target_include_directories(wire_conversion_test PRIVATE ${PROJECT_BINARY_DIR}/tr
 
 # Multi-process tests: they start the fleet's programs, so those must be built first.
 mcsp_add_test(fleet_test SOURCES fleet_test.cc fleet_harness.cc
-              DEPS mcsp::planner mcsp::io mcsp::transport)
+              DEPS mcsp_plan_command)
 target_include_directories(fleet_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(fleet_test mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver)
 

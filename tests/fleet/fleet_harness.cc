@@ -1,7 +1,6 @@
 #include "tests/fleet/fleet_harness.h"
 
 #include <dirent.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +11,7 @@
 #include <thread>
 
 #include "coordinator/best_first_stance_planner.h"
+#include "coordinator/child_process.h"
 #include "coordinator/in_process_evaluator.h"
 
 namespace mcsp::testing {
@@ -51,23 +51,10 @@ std::string ReadFile(const std::string& path) {
 
 Child::Child(const std::string& exe, const std::vector<std::string>& args, const std::string& log)
     : log_(log) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t parent = getpid();
-  pid_ = fork();
-  if (pid_ == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(1);
-    FILE* f = std::fopen(log.c_str(), "w");
-    if (f) {
-      dup2(fileno(f), 1);
-      dup2(fileno(f), 2);
-    }
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
+  SpawnOptions o;
+  o.death_signal = SIGKILL;  // a test that dies leaves nothing running
+  o.output_file = log;
+  pid_ = SpawnChild(exe, args, o);
 }
 
 Child::~Child() {
@@ -102,7 +89,7 @@ int Child::Wait(double timeout_s) {
   for (;;) {
     int st = 0;
     if (waitpid(pid_, &st, WNOHANG) == pid_) {
-      status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      status_ = ExitCodeOf(st);
       return status_;
     }
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= timeout_s)
