@@ -13,14 +13,12 @@
 namespace mcsp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = FleetChannel::Clock;
 using transport::InstanceState;
 using transport::PeerKey;
 using transport::WorkerRole;
 
-double Since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 struct WorkerEntry {
   transport::WorkerStatusMessage status;
@@ -47,7 +45,7 @@ struct Request {
 }  // namespace
 
 struct DdsEvaluator::Impl {
-  transport::FleetParticipant* participant;
+  FleetChannel* channel;
   const RobotSystem& system;
   DdsEvaluatorOptions options;
   DdsEvaluatorStats stats;
@@ -65,8 +63,8 @@ struct DdsEvaluator::Impl {
   std::vector<InverseStanceResult> results;
   size_t remaining = 0;
 
-  Impl(transport::FleetParticipant* p, const RobotSystem& s, DdsEvaluatorOptions o)
-      : participant(p), system(s), options(std::move(o)) {
+  Impl(FleetChannel* c, const RobotSystem& s, DdsEvaluatorOptions o)
+      : channel(c), system(s), options(std::move(o)) {
     if (!options.log) options.log = [](const std::string&) {};
   }
 
@@ -90,7 +88,7 @@ struct DdsEvaluator::Impl {
   }
 
   void ReadStatuses() {
-    for (auto& s : participant->TakeStatuses()) {
+    for (auto& s : channel->TakeStatuses()) {
       const std::string& id = s.value.worker_id;
       auto it = workers.find(id);
       if (s.state != InstanceState::kAlive) {
@@ -164,7 +162,7 @@ struct DdsEvaluator::Impl {
     r.done = true;
     r.result = result;
     Unassign(r);
-    participant->DisposeRequest(options.plan_id, r.id);
+    channel->Withdraw(options.plan_id, r.id);
     answered.push_back(r.id);
     if (r.batch_index >= 0) {
       results[static_cast<size_t>(r.batch_index)] = result;
@@ -174,7 +172,7 @@ struct DdsEvaluator::Impl {
   }
 
   void ReadResults() {
-    for (auto& rec : participant->TakeResults()) {
+    for (auto& rec : channel->TakeResults()) {
       if (rec.state != InstanceState::kAlive || !rec.valid_data) continue;
       const transport::SolveResultMessage& m = rec.value;
       if (m.plan_id != options.plan_id) {
@@ -214,7 +212,7 @@ struct DdsEvaluator::Impl {
   }
 
   void CheckDeadlines() {
-    const Clock::time_point now = Clock::now();
+    const Clock::time_point now = channel->Now();
     for (auto& [id, r] : requests) {
       if (r.done || r.worker.empty() || now < r.deadline) continue;
       Log("request " + std::to_string(id) + " unanswered by " + r.worker + " after " +
@@ -234,7 +232,7 @@ struct DdsEvaluator::Impl {
     int best_rank = 1 << 30;
     for (auto& [id, w] : workers) {
       if (w.requests.size() >= std::max<uint32_t>(1, w.status.capacity)) continue;
-      if (!participant->PeerReadsRequests(w.key)) continue;  // not ready: it would not hear
+      if (!channel->PeerReadsRequests(w.key)) continue;  // not ready: it would not hear
       int rank;
       if (!own_robot.empty()) {
         rank = w.status.role == WorkerRole::kAgent && w.status.robot == own_robot ? 0 : 2;
@@ -258,11 +256,11 @@ struct DdsEvaluator::Impl {
     m.attempt = ++r.attempt;
     m.worker_id = w.status.worker_id;
     m.query = r.query;
-    participant->Write(m);
+    channel->Send(m);
     r.worker = w.status.worker_id;
     r.sent_to.insert(w.key);
-    r.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(options.request_timeout_s));
+    r.deadline = channel->Now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(options.request_timeout_s));
     w.requests.insert(r.id);
   }
 
@@ -294,9 +292,9 @@ struct DdsEvaluator::Impl {
   }
 };
 
-DdsEvaluator::DdsEvaluator(transport::FleetParticipant* participant, const RobotSystem& system,
+DdsEvaluator::DdsEvaluator(FleetChannel* channel, const RobotSystem& system,
                            DdsEvaluatorOptions options)
-    : impl_(std::make_unique<Impl>(participant, system, std::move(options))) {}
+    : impl_(std::make_unique<Impl>(channel, system, std::move(options))) {}
 
 DdsEvaluator::~DdsEvaluator() = default;
 
@@ -304,15 +302,15 @@ const DdsEvaluatorStats& DdsEvaluator::stats() const { return impl_->stats; }
 
 bool DdsEvaluator::WaitForWorkers(int count, double timeout_s) {
   Impl& m = *impl_;
-  const Clock::time_point start = Clock::now();
+  const Clock::time_point start = m.channel->Now();
   for (;;) {
     m.ReadStatuses();
     int ready = 0;
-    for (auto& [id, w] : m.workers) ready += m.participant->PeerReadsRequests(w.key) ? 1 : 0;
+    for (auto& [id, w] : m.workers) ready += m.channel->PeerReadsRequests(w.key) ? 1 : 0;
     if (ready >= count) return true;
-    if (Since(start) > timeout_s) return false;
+    if (Seconds(m.channel->Now() - start) > timeout_s) return false;
     if (m.options.stop && m.options.stop()) throw EvaluationInterrupted("interrupted");
-    m.participant->Wait(0.05);
+    m.channel->Wait(0.05);
   }
 }
 
@@ -351,10 +349,10 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
   // Look-ahead not yet started belongs to guesses this expansion has overtaken.
   m.DropUnstartedLookAhead();
   for (size_t i : known) m.Speculate(i, m.results[i]);
-  Clock::time_point no_worker_since = Clock::now();
+  Clock::time_point no_worker_since = m.channel->Now();
   while (m.remaining > 0) {
     if (m.options.stop && m.options.stop()) throw EvaluationInterrupted("interrupted");
-    if (Clock::now() >= hints.deadline) {
+    if (m.channel->Now() >= hints.deadline) {
       // The run is over: what is still out comes back as a time limit; workers may finish
       // those solves, and their answers stay in the cache.
       for (auto& [id, r] : m.requests) {
@@ -372,12 +370,12 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
     m.Assign();
     if (m.remaining == 0) break;
     if (!m.workers.empty()) {
-      no_worker_since = Clock::now();
-    } else if (Since(no_worker_since) > m.options.worker_wait_s) {
+      no_worker_since = m.channel->Now();
+    } else if (Seconds(m.channel->Now() - no_worker_since) > m.options.worker_wait_s) {
       throw transport::TransportError("no worker in the fleet for " +
                                       std::to_string(m.options.worker_wait_s) + " s");
     }
-    m.participant->Wait(0.1);
+    m.channel->Wait(0.1);
   }
   // This expansion's requests are answered; they stay as cache entries only.
   for (auto& [id, r] : m.requests) r.batch_index = -1;

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "coordinator/evaluator.h"
-#include "transport/fleet_participant.h"
+#include "coordinator/fleet_channel.h"
 
 namespace mcsp {
 
@@ -50,8 +50,8 @@ struct DdsEvaluatorStats {
 
 class DdsEvaluator : public Evaluator {
  public:
-  DdsEvaluator(transport::FleetParticipant* participant, const RobotSystem& system,
-               DdsEvaluatorOptions options);
+  // The channel is the bus and the clock (coordinator/fleet_channel.h); it outlives this.
+  DdsEvaluator(FleetChannel* channel, const RobotSystem& system, DdsEvaluatorOptions options);
   ~DdsEvaluator() override;
   using Evaluator::Evaluate;
   std::vector<InverseStanceResult> Evaluate(const std::vector<InverseStanceQuery>& queries,

@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
     eo.stop = [stop] { return stop->load(); };
     eo.log = log;
     eo.max_speculative = args.look_ahead;
-    mcsp::DdsEvaluator evaluator(&participant, sc.system, eo);
+    mcsp::DdsFleetChannel channel(&participant);
+    mcsp::DdsEvaluator evaluator(&channel, sc.system, eo);
     if (!evaluator.WaitForWorkers(args.expect_workers, args.worker_wait)) {
       log("fewer than " + std::to_string(args.expect_workers) + " workers joined within " +
           std::to_string(args.worker_wait) + " s; is the fleet on the same domain and tag?");
