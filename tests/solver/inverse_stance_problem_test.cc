@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/contact_component.h"
+#include "core/contact_patch.h"
 #include "core/error.h"
 #include "io/scenario_loader.h"
 #include "solver/fcl_collision_checker.h"
@@ -86,6 +87,31 @@ TEST(InverseStanceProblem, Type2DerivativesMatchFiniteDifferences) {
   InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
   EXPECT_EQ(p.force_stance().size(), 1u);
   std::mt19937 rng(2);
+  CheckDerivatives(&p, RandomPoint(p, &rng));
+}
+
+// Bilateral contacts (grasps): the table carried by two humanoids, whose hands hold its handles
+// with one wrench each, applied to the hand and, opposite, to the table. Every row of the
+// coupled problem, the grasp wrench rows among them, against finite differences.
+TEST(InverseStanceProblem, GraspWrenchRowsOfACoupledProblemMatchFiniteDifferences) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/table_carry.pbtxt").scenario;
+  InverseStanceQuery q;
+  q.type = QueryType::kType1;
+  q.stance = sc.start_stance;
+  q.warm_start = sc.start_configuration;
+  q.goal = sc.start_configuration;
+  q.weights = sc.options.weights;
+  q.weights.base_orientation = 0.5;
+  const auto components = ContactComponents(sc.system, sc.start_stance);
+  ASSERT_EQ(components.size(), 1u);
+  q.component = components[0];
+  InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
+  int grasps = 0;
+  for (const Contact& c : p.force_stance().contacts())
+    grasps += MakeContactPatch(sc.system, c).type == ContactType::kBilateral ? 1 : 0;
+  ASSERT_GE(grasps, 2) << "the table is held by grasps";
+  std::mt19937 rng(5);
   CheckDerivatives(&p, RandomPoint(p, &rng));
 }
 
