@@ -37,16 +37,7 @@ std::chrono::steady_clock::time_point RunLimits::Deadline(
 bool SolveStart(const Scenario& sc, Evaluator* evaluator,
                 std::chrono::steady_clock::time_point deadline, PlanStatistics* stats,
                 PlanStep* start, Plan* failure) {
-  InverseStanceQuery q;
-  q.type = QueryType::kType1;
-  q.stance = sc.start_stance;
-  q.warm_start = sc.start_configuration;
-  q.goal = sc.start_configuration;
-  q.weights = sc.options.weights;
-  q.persistent = sc.persistent;
-  for (int r = 0; r < sc.system.num_robots(); ++r) {
-    if (sc.system.robot(r).kind() != RobotKind::kEnvironment) q.component.push_back(r);
-  }
+  const InverseStanceQuery q = StartQuery(sc);
   EvaluationHints hints;
   hints.deadline = deadline;
   const InverseStanceResult r = evaluator->Evaluate({q}, hints).front();

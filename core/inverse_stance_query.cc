@@ -24,4 +24,18 @@ const char* ToString(InverseStanceStatus s) {
   return "?";
 }
 
+InverseStanceQuery StartQuery(const Scenario& scenario) {
+  InverseStanceQuery q;
+  q.type = QueryType::kType1;
+  q.stance = scenario.start_stance;
+  q.warm_start = scenario.start_configuration;
+  q.goal = scenario.start_configuration;
+  q.weights = scenario.options.weights;
+  q.persistent = scenario.persistent;
+  for (int r = 0; r < scenario.system.num_robots(); ++r) {
+    if (scenario.system.robot(r).kind() != RobotKind::kEnvironment) q.component.push_back(r);
+  }
+  return q;
+}
+
 }  // namespace mcsp

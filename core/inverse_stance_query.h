@@ -62,4 +62,8 @@ struct InverseStanceResult {
   std::string message;
 };
 
+// The type 1 query of a scenario's start (F_sigma of the start stance): its start guess as warm
+// start and goal, its cost weights and persistent contacts, every robot but the environment.
+InverseStanceQuery StartQuery(const Scenario& scenario);
+
 }  // namespace mcsp

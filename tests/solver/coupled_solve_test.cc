@@ -19,12 +19,7 @@ TEST(TableCarry, TwoHumanoidsHoldTheTableInEquilibrium) {
   // Grasps link both humanoids and the table into one component.
   const auto components = ContactComponents(sc.system, sc.start_stance);
   ASSERT_EQ(components.size(), 1u);
-  InverseStanceQuery q;
-  q.type = QueryType::kType1;
-  q.stance = sc.start_stance;
-  q.warm_start = sc.start_configuration;
-  q.goal = sc.start_configuration;
-  q.weights = sc.options.weights;
+  InverseStanceQuery q = StartQuery(sc);
   q.component = components[0];
   InverseStanceSolver solver(sc.system);
   const InverseStanceResult r = solver.Solve(q);
@@ -54,12 +49,7 @@ TEST(DexterousBall, FourFingersHoldTheBallAgainstGravity) {
   const auto components = ContactComponents(sc.system, sc.start_stance);
   ASSERT_EQ(components.size(), 1u);
   ASSERT_EQ(components[0].size(), 5u);
-  InverseStanceQuery q;
-  q.type = QueryType::kType1;
-  q.stance = sc.start_stance;
-  q.warm_start = sc.start_configuration;
-  q.goal = sc.start_configuration;
-  q.weights = sc.options.weights;
+  InverseStanceQuery q = StartQuery(sc);
   q.component = components[0];
   InverseStanceSolver solver(sc.system);
   const InverseStanceResult r = solver.Solve(q);

@@ -96,16 +96,9 @@ TEST(InverseStanceProblem, Type2DerivativesMatchFiniteDifferences) {
 TEST(InverseStanceProblem, GraspWrenchRowsOfACoupledProblemMatchFiniteDifferences) {
   const Scenario sc =
       LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/table_carry.pbtxt").scenario;
-  InverseStanceQuery q;
-  q.type = QueryType::kType1;
-  q.stance = sc.start_stance;
-  q.warm_start = sc.start_configuration;
-  q.goal = sc.start_configuration;
-  q.weights = sc.options.weights;
+  InverseStanceQuery q = StartQuery(sc);
   q.weights.base_orientation = 0.5;
-  const auto components = ContactComponents(sc.system, sc.start_stance);
-  ASSERT_EQ(components.size(), 1u);
-  q.component = components[0];
+  ASSERT_EQ(ContactComponents(sc.system, sc.start_stance).size(), 1u) << "one coupled component";
   InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
   int grasps = 0;
   for (const Contact& c : p.force_stance().contacts())

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "transport/dds_configuration.h"
-#include "transport/fleet_participant.h"
 #include "transport/mcap/bytes.h"
 #include "transport/mcap/recovery.h"
 #include "transport/process_lifetime.h"
@@ -95,13 +93,8 @@ int main(int argc, char** argv) {
   }
 
   if (options.output.empty()) return Usage("-o FILE.mcap is required");
-  if (const std::string problem = mcsp::transport::TagProblem(options.domain.tag); !problem.empty())
-    return Usage("--tag: " + problem);
-  if (const std::string problem = mcsp::transport::EnvironmentConfigurationProblem();
-      !problem.empty()) {
-    std::cerr << "mcsp-record: " << problem << "\n";
-    return 2;
-  }
+  if (const std::string problem = mcsp::transport::DomainProblem(options.domain); !problem.empty())
+    return Usage(problem);
   const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals({10});
   try {
     Recorder recorder(options, std::cerr);

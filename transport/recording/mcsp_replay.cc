@@ -10,8 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "transport/dds_configuration.h"
-#include "transport/fleet_participant.h"
 #include "transport/mcap/bytes.h"
 #include "transport/mcap/recording_file.h"
 #include "transport/mcap/recording_info.h"
@@ -96,13 +94,8 @@ int main(int argc, char** argv) {
     }
   }
 
-  if (const std::string problem = mcsp::transport::TagProblem(options.domain.tag); !problem.empty())
-    return Usage("--tag: " + problem);
-  if (const std::string problem = mcsp::transport::EnvironmentConfigurationProblem();
-      !problem.empty()) {
-    std::cerr << "mcsp-replay: " << problem << "\n";
-    return 2;
-  }
+  if (const std::string problem = mcsp::transport::DomainProblem(options.domain); !problem.empty())
+    return Usage(problem);
   const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals({10});
   try {
     mcsp::transport::Replayer replayer(options, std::cerr);
