@@ -89,6 +89,13 @@ class Worker {
       }
       if (!r.valid_data || plans_.count(plan_id) > 0) continue;
       try {
+        // Each loaded plan holds a robot system and a solver: their number is bounded like
+        // everything a peer can grow. A plan ends (and frees its place) when its scenario is
+        // disposed or its coordinator is gone.
+        if (plans_.size() >= kMaxLoadedPlans) {
+          throw InputError("this worker holds " + std::to_string(kMaxLoadedPlans) +
+                           " plans already");
+        }
         auto ctx = std::make_unique<PlanContext>();
         ctx->loaded = std::make_unique<LoadedScenario>(LoadScenarioMessage(r.value));
         const RobotSystem& system = ctx->loaded->scenario.system;
@@ -251,6 +258,7 @@ class Worker {
   std::map<std::pair<std::string, uint64_t>, std::chrono::steady_clock::time_point> arrived_;
   std::map<std::string, std::string> rejected_plans_;  // plan id -> why its scenario was refused
   static constexpr size_t kMaxRejectedPlans = 64;
+  static constexpr size_t kMaxLoadedPlans = 32;
   static constexpr std::chrono::seconds kScenarioWait{30};
 };
 

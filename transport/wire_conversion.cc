@@ -150,8 +150,17 @@ ScenarioMessage FromWire(const mcsp_wire_Scenario& w) {
   m.plan_id = Str(w.plan_id);
   m.source = Str(w.source);
   m.text = Str(w.text);
-  for (uint32_t i = 0; i < w.urdfs._length; ++i)
+  if (w.urdfs._length > kMaxScenarioTexts)
+    throw WireError("scenario: " + std::to_string(w.urdfs._length) + " URDF texts, more than " +
+                    std::to_string(kMaxScenarioTexts));
+  uint64_t bytes = m.text.size();
+  for (uint32_t i = 0; i < w.urdfs._length; ++i) {
     m.urdfs.push_back({Str(w.urdfs._buffer[i].path), Str(w.urdfs._buffer[i].text)});
+    bytes += m.urdfs.back().path.size() + m.urdfs.back().text.size();
+    if (bytes > kMaxScenarioTextBytes)
+      throw WireError("scenario: more than " + std::to_string(kMaxScenarioTextBytes) +
+                      " bytes of scenario and URDF text");
+  }
   // Sizes bounded here; the loader checks each hull's shape (CheckConvexHull) before use.
   if (w.mesh_hulls._length > kMaxMeshHulls)
     throw WireError("scenario: " + std::to_string(w.mesh_hulls._length) +

@@ -21,6 +21,11 @@ class WireError : public std::runtime_error {
 
 // Most mesh hulls one scenario sample may carry (each within core's hull bounds).
 inline constexpr uint32_t kMaxMeshHulls = 4096;
+// Most URDF and SRDF texts one scenario sample may carry (a scenario names at most 64 robots,
+// each with a URDF and an SRDF), and the most text bytes in all: what a file-based scenario may
+// read (core/input_file.h), so a sample cannot ask a worker for more than a file could.
+inline constexpr uint32_t kMaxScenarioTexts = 128;
+inline constexpr uint64_t kMaxScenarioTextBytes = uint64_t{64} << 20;
 
 // A zero-initialised wire sample whose contents are freed with its type's descriptor.
 template <class W>

@@ -115,6 +115,27 @@ TEST(WireConversion, ScenarioRoundTrip) {
   EXPECT_NO_THROW(CheckConvexHull(b.mesh_hulls[0].hull, "round trip"));
 }
 
+TEST(WireConversion, AScenarioSampleCarriesNoMoreTextThanAFileMay) {
+  ScenarioMessage many{"plan-1", "a.pbtxt", "", {}, {}};
+  for (uint32_t i = 0; i <= transport::kMaxScenarioTexts; ++i)
+    many.urdfs.push_back({"m" + std::to_string(i) + ".urdf", "<robot/>"});
+  WireSample<mcsp_wire_Scenario> w(&mcsp_wire_Scenario_desc);
+  ToWire(many, w.get());
+  EXPECT_THROW(FromWire(*w), WireError);
+  ScenarioMessage big{"plan-1", "a.pbtxt", "", {}, {}};
+  const std::string half(transport::kMaxScenarioTextBytes / 2, 'x');
+  for (int i = 0; i < 3; ++i) big.urdfs.push_back({"m.urdf", half});
+  WireSample<mcsp_wire_Scenario> b(&mcsp_wire_Scenario_desc);
+  ToWire(big, b.get());
+  try {
+    FromWire(*b);
+    ADD_FAILURE() << "192 MiB of URDF text accepted";
+  } catch (const WireError& e) {
+    EXPECT_NE(std::string(e.what()).find("bytes of scenario and URDF text"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(WireConversion, MalformedMeshHullsAreRejected) {
   ScenarioMessage m{"plan-1", "a.pbtxt", "", {}, {}};
   MeshHullText hull;
