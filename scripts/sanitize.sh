@@ -2,8 +2,8 @@
 # The unit tests built with AddressSanitizer and UndefinedBehaviorSanitizer (clang 14,
 # -DMCSP_SANITIZE=address,undefined) and run: the pure layers (core, io, solver, the MCAP
 # format, wire conversion and message checks, the fleet scheduler on its in-memory channel),
-# where a memory or undefined-behaviour error
-# would hide. Any report fails the run. The multi-process tests stay in scripts/test.sh.
+# where a memory or undefined-behaviour error would hide. Any report fails the run. The
+# multi-process tests stay in scripts/test.sh.
 # Usage: scripts/sanitize.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
