@@ -214,9 +214,9 @@ class Worker {
 
   void Solve(const SolveRequestMessage& m, PlanContext& ctx) {
     const RobotSystem& system = ctx.loaded->scenario.system;
-    const std::string bad = transport::CheckQueryShape(system, m.query);
-    if (!bad.empty()) {
-      Reject(m, bad);
+    const transport::ShapeCheck shape = transport::CheckQueryShape(system, m.query);
+    if (!shape.fits()) {
+      Reject(m, shape.message);
       return;
     }
     status_.in_flight = 1;

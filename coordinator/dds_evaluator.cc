@@ -196,11 +196,11 @@ struct DdsEvaluator::Impl {
             " from a participant it was not sent to (claims worker '" + m.worker_id + "')");
         continue;
       }
-      const std::string bad = transport::CheckResultShape(system, r.query, m.result);
-      if (!bad.empty()) {
+      const transport::ShapeCheck shape = transport::CheckResultShape(system, r.query, m.result);
+      if (!shape.fits()) {
         ++stats.rejected;
         Log("rejected the result of request " + std::to_string(m.request_id) + " from " +
-            m.worker_id + ": " + bad);
+            m.worker_id + ": " + shape.message);
         continue;
       }
       if (r.done) {

@@ -317,19 +317,27 @@ TEST(MessageChecks, SizesAndIndicesAgainstTheSystem) {
   q.stance = sc.start_stance;
   q.component = {1};
   q.warm_start = sc.start_configuration;
-  EXPECT_EQ(CheckQueryShape(system, q), "");
+  EXPECT_TRUE(CheckQueryShape(system, q).fits()) << CheckQueryShape(system, q).message;
   InverseStanceQuery bad = q;
   bad.warm_start.pop_back();
-  EXPECT_NE(CheckQueryShape(system, bad).find("warm_start"), std::string::npos);
+  EXPECT_EQ(CheckQueryShape(system, bad).status, ShapeStatus::kConfiguration);
+  EXPECT_EQ(CheckQueryShape(system, bad).message.rfind("warm_start: ", 0), 0u);
   bad = q;
   bad.warm_start.back().conservativeResize(3);
-  EXPECT_NE(CheckQueryShape(system, bad).find("coordinates"), std::string::npos);
+  EXPECT_EQ(CheckQueryShape(system, bad).status, ShapeStatus::kConfiguration);
+  EXPECT_NE(CheckQueryShape(system, bad).message.find("coordinates"), std::string::npos);
   bad = q;
   bad.component = {99};
-  EXPECT_NE(CheckQueryShape(system, bad), "");
+  EXPECT_EQ(CheckQueryShape(system, bad).status, ShapeStatus::kRobotIndex);
   bad = q;
   bad.stance = Stance(std::vector<Contact>{Contact{{1, 999, 0, 0}, {}}});
-  EXPECT_NE(CheckQueryShape(system, bad).find("surface index"), std::string::npos);
+  EXPECT_EQ(CheckQueryShape(system, bad).status, ShapeStatus::kSurfaceIndex);
+  bad = q;
+  bad.component.clear();
+  EXPECT_EQ(CheckQueryShape(system, bad).status, ShapeStatus::kEmptyComponent);
+  bad = q;
+  bad.stance = Stance(std::vector<Contact>{Contact{{1, 0, 0, 0}, {}}});  // surface 0: ground's
+  EXPECT_EQ(CheckQueryShape(system, bad).status, ShapeStatus::kSurfaceOwner);
 
   InverseStanceResult r;
   r.status = InverseStanceStatus::kSolved;
@@ -342,14 +350,18 @@ TEST(MessageChecks, SizesAndIndicesAgainstTheSystem) {
     if (patch.type != ContactType::kBilateral)
       r.forces[k].vertex_forces.assign(patch.p_bearer.size(), Vector3::Zero());
   }
-  EXPECT_EQ(CheckResultShape(system, q, r), "");
+  EXPECT_TRUE(CheckResultShape(system, q, r).fits()) << CheckResultShape(system, q, r).message;
   InverseStanceResult short_forces = r;
   short_forces.forces.front().vertex_forces.pop_back();
-  EXPECT_NE(CheckResultShape(system, q, short_forces).find("vertex forces"), std::string::npos);
+  EXPECT_EQ(CheckResultShape(system, q, short_forces).status, ShapeStatus::kVertexForceCount);
+  InverseStanceQuery add = q;
+  add.type = QueryType::kType3;
+  add.added = {1, 0, 0, 0};
+  EXPECT_EQ(CheckResultShape(system, add, r).status, ShapeStatus::kMissingContact);
   r.forces.pop_back();
-  EXPECT_NE(CheckResultShape(system, q, r).find("forces"), std::string::npos);
+  EXPECT_EQ(CheckResultShape(system, q, r).status, ShapeStatus::kForceCount);
   r.status = InverseStanceStatus::kInfeasible;
-  EXPECT_EQ(CheckResultShape(system, q, r), "") << "a failure carries nothing to check";
+  EXPECT_TRUE(CheckResultShape(system, q, r).fits()) << "a failure carries nothing to check";
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ void Act(const mcsp_wire_Scenario& w) {
 template <>
 void Act(const mcsp_wire_SolveRequest& w) {
   const mcsp::transport::SolveRequestMessage m = mcsp::transport::FromWire(w);
-  if (!mcsp::transport::CheckQueryShape(BipedFlat().system, m.query).empty()) return;
+  if (!mcsp::transport::CheckQueryShape(BipedFlat().system, m.query).fits()) return;
   Solver().Solve(m.query);
 }
 
