@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
-#include "transport/fleet_participant.h"  // kMaxTagLength
 
 namespace mcsp::transport {
 namespace {
@@ -77,6 +76,11 @@ std::string DdsConfigurationProblem(const std::string& uri) {
 std::string EnvironmentConfigurationProblem() {
   const char* uri = std::getenv("CYCLONEDDS_URI");
   return uri == nullptr ? "" : DdsConfigurationProblem(uri);
+}
+
+std::string DomainProblem(const DomainOptions& domain) {
+  if (std::string problem = TagProblem(domain.tag); !problem.empty()) return "--tag: " + problem;
+  return EnvironmentConfigurationProblem();
 }
 
 }  // namespace mcsp::transport

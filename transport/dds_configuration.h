@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <string>
 
+#include "transport/fleet_participant.h"  // DomainOptions, TagProblem
+
 namespace mcsp::transport {
 
 // The inline text of the value, and each file it names.
@@ -20,5 +22,9 @@ std::string DdsConfigurationProblem(const std::string& uri);
 // DdsConfigurationProblem of CYCLONEDDS_URI; empty when it is unset. Every command checks it
 // with its flags, so that a bad value exits 2 with the reason before any DDS call.
 std::string EnvironmentConfigurationProblem();
+
+// Empty when the tag and the environment's Cyclone configuration are ones mcsp accepts, else
+// what is wrong, as the commands report it.
+std::string DomainProblem(const DomainOptions& domain);
 
 }  // namespace mcsp::transport

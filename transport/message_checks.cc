@@ -1,5 +1,7 @@
 #include "transport/message_checks.h"
 
+#include <utility>
+
 #include "core/contact_patch.h"
 
 namespace mcsp::transport {

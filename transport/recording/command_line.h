@@ -1,14 +1,10 @@
 // What mcsp-record and mcsp-replay share in reading their arguments: numbers (seconds, rates,
-// ids) that must be whole and non-negative, the list of patterns after --topics, and the check
-// of the domain they join (tag and CYCLONEDDS_URI) before any DDS call.
+// ids) that must be whole and non-negative and the list of patterns after --topics.
 #pragma once
 
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-#include "transport/dds_configuration.h"
-#include "transport/fleet_participant.h"
 
 namespace mcsp::transport {
 
@@ -24,13 +20,6 @@ inline std::vector<std::string> TakeValues(const std::vector<std::string>& args,
   std::vector<std::string> out;
   while (*i + 1 < args.size() && args[*i + 1].rfind("-", 0) != 0) out.push_back(args[++*i]);
   return out;
-}
-
-// Empty when the tag and the environment's Cyclone configuration are ones mcsp accepts, else
-// what is wrong, as the commands report it.
-inline std::string DomainProblem(const DomainOptions& domain) {
-  if (std::string problem = TagProblem(domain.tag); !problem.empty()) return "--tag: " + problem;
-  return EnvironmentConfigurationProblem();
 }
 
 }  // namespace mcsp::transport

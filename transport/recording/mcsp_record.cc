@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "transport/dds_configuration.h"
 #include "transport/mcap/bytes.h"
 #include "transport/mcap/recovery.h"
 #include "transport/process_lifetime.h"

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "transport/dds_configuration.h"
 #include "transport/mcap/bytes.h"
 #include "transport/mcap/recording_file.h"
 #include "transport/mcap/recording_info.h"
