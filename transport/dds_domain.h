@@ -11,17 +11,19 @@
 
 namespace mcsp::transport {
 
-// The participant and, if a tag was given, the domain entity created for it (0 otherwise),
-// which the caller deletes after the participant.
+// The participant and, if a tag was given, the domain entity it lives in (0 otherwise), shared
+// by this process's participants of that domain id. DeleteDomainParticipant ends both.
 struct DomainParticipant {
   dds_entity_t domain = 0;
   dds_entity_t participant = 0;
+  uint32_t domain_id = 0;
 };
 
 // Throws TransportError naming the DDS call and CYCLONEDDS_URI if it fails.
 DomainParticipant CreateDomainParticipant(const DomainOptions& options);
 
-// Deletes both entities (participant first); safe on a zero-initialised value.
+// Deletes the participant, and the domain entity with its last participant; safe on a
+// zero-initialised value.
 void DeleteDomainParticipant(const DomainParticipant& dp);
 
 }  // namespace mcsp::transport

@@ -58,6 +58,10 @@ PlanMessage KeyFromWire(const mcsp_wire_Plan& w) {
 struct TopicQos {
   bool transient_local = false;
   bool keep_all = false;
+  // Keep-last topics: samples our reader keeps per instance until taken. More than the
+  // writers' one, so that a second writer of an instance (a stranger reusing a plan id or a
+  // worker id) cannot overwrite the first's sample before we take it.
+  int32_t reader_depth = 8;
 };
 
 dds_qos_t* MakeTopicQos(const TopicQos& t) {
@@ -96,7 +100,10 @@ struct Endpoint {
       Check(writer, name);
     }
     if (read) {
-      reader = dds_create_reader(pp, topic, nullptr, nullptr);
+      dds_qos_t* rq = MakeTopicQos(tq);
+      if (!tq.keep_all) dds_qset_history(rq, DDS_HISTORY_KEEP_LAST, tq.reader_depth);
+      reader = dds_create_reader(pp, topic, rq, nullptr);
+      dds_delete_qos(rq);
       Check(reader, name);
       readcond = dds_create_readcondition(reader, DDS_ANY_STATE);
       Check(readcond, name);
@@ -199,7 +206,8 @@ FleetEndpoints FleetEndpoints::Everything() {
 }
 
 struct FleetParticipant::Impl {
-  dds_entity_t domain = 0, participant = 0, waitset = 0;
+  DomainParticipant dp;
+  dds_entity_t participant = 0, waitset = 0;
   Endpoint<mcsp_wire_Scenario, ScenarioMessage> scenario;
   Endpoint<mcsp_wire_SolveRequest, SolveRequestMessage> request;
   Endpoint<mcsp_wire_SolveResult, SolveResultMessage> result;
@@ -215,9 +223,8 @@ struct FleetParticipant::Impl {
 FleetParticipant::FleetParticipant(const DomainOptions& domain, const FleetEndpoints& e)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  const DomainParticipant dp = CreateDomainParticipant(domain);
-  m.domain = dp.domain;
-  m.participant = dp.participant;
+  m.dp = CreateDomainParticipant(domain);
+  m.participant = m.dp.participant;
   try {
     m.waitset = dds_create_waitset(m.participant);
     Check(m.waitset, "dds_create_waitset");
@@ -235,8 +242,7 @@ FleetParticipant::FleetParticipant(const DomainOptions& domain, const FleetEndpo
     m.plan.Create(pp, ws, &mcsp_wire_Plan_desc, "mcsp/plan", {true, false}, e.read_plan,
                   e.write_plan);
   } catch (...) {
-    dds_delete(m.participant);
-    if (m.domain > 0) dds_delete(m.domain);
+    DeleteDomainParticipant(m.dp);
     throw;
   }
 }
@@ -244,8 +250,7 @@ FleetParticipant::FleetParticipant(const DomainOptions& domain, const FleetEndpo
 FleetParticipant::~FleetParticipant() {
   // Deleting the participant deletes its writers, which dispose their instances (a clean
   // exit, as opposed to a lost lease).
-  dds_delete(impl_->participant);
-  if (impl_->domain > 0) dds_delete(impl_->domain);
+  DeleteDomainParticipant(impl_->dp);
 }
 
 PeerKey FleetParticipant::key() const {

@@ -90,6 +90,8 @@ struct PeerKey {
   friend bool operator!=(const PeerKey& a, const PeerKey& b) { return !(a == b); }
   friend bool operator<(const PeerKey& a, const PeerKey& b) { return a.bytes < b.bytes; }
 };
+// Hex of the participant's GUID prefix, for log lines.
+std::string PeerName(const PeerKey& peer);
 
 enum class InstanceState {
   kAlive,

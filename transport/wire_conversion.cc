@@ -1,6 +1,7 @@
 #include "transport/wire_conversion.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "core/error.h"
@@ -118,6 +119,17 @@ PlanStatus PlanStatusFromString(const std::string& s) {
 }  // namespace
 
 const char* ToString(WorkerRole role) { return role == WorkerRole::kAgent ? "agent" : "solver"; }
+
+std::string PeerName(const PeerKey& peer) {
+  // The GUID prefix is 12 bytes; the last 4 are the participant's entity id, always the same.
+  std::string s;
+  char b[3];
+  for (size_t i = 0; i < 12; ++i) {
+    std::snprintf(b, sizeof(b), "%02x", peer.bytes[i]);
+    s += b;
+  }
+  return s;
+}
 
 void ToWire(const ScenarioMessage& m, mcsp_wire_Scenario* w) {
   w->plan_id = Dup(m.plan_id);
