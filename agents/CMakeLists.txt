@@ -1,5 +1,5 @@
 # The solving processes: mcsp-agent (one per robot) and mcsp-solver (joint solver workers).
-add_library(mcsp_agents STATIC scenario_message_load.cc worker_loop.cc worker_main.cc)
+add_library(mcsp_agents STATIC scenario_message_load.cc work_admission.cc worker_loop.cc worker_main.cc)
 mcsp_layer(mcsp_agents agents)
 target_link_libraries(mcsp_agents PUBLIC mcsp::transport mcsp::solver mcsp::io)
 target_compile_options(mcsp_agents PRIVATE ${MCSP_WARNINGS})

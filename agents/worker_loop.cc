@@ -8,9 +8,12 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "agents/scenario_message_load.h"
+#include "agents/work_admission.h"
 #include "core/error.h"
+#include "solver/heap_reuse.h"
 #include "solver/inverse_stance_solver.h"
 #include "transport/message_checks.h"
 
@@ -61,7 +64,11 @@ class Worker {
     participant_.Write(status_);
     Log("ready (incarnation " + std::to_string(status_.incarnation) + ")");
     while (!stop_->load()) {
-      participant_.Wait(queue_.empty() ? 0.2 : 0.0);
+      // Wait for traffic unless a queued request can be answered now: one waiting for a
+      // scenario that has not come must not turn the loop into a busy poll.
+      const bool busy = HasWorkNow();
+      participant_.Wait(busy ? 0.0 : 0.2);
+      if (!busy) TrimWhenIdle();
       ReadScenarios();
       ReadRequests();
       SolveNext();
@@ -73,21 +80,82 @@ class Worker {
   }
 
  private:
+  // A request waiting to be solved, with the plan it is for: its id and its real sender.
+  struct Queued {
+    SolveRequestMessage m;
+    PlanKey plan;
+    std::chrono::steady_clock::time_point arrived;
+  };
+
   void Log(const std::string& s) const {
     std::fprintf(stderr, "[%s %s] %s\n", transport::ToString(options_.role), id_.c_str(),
                  s.c_str());
   }
+  // Logs a refusal the first time its cause is seen.
+  void LogOnce(const std::string& cause, const std::string& s) {
+    if (admission_.FirstTime(cause)) Log(s + " (logged once)");
+  }
+  static std::string Name(const PlanKey& plan) {
+    return plan.plan_id + " (from participant " + transport::PeerName(plan.owner) + ")";
+  }
 
+  // What a flood of samples made Cyclone and this loop allocate is freed once taken, but the
+  // solving heap keeps freed memory for reuse (solver/heap_reuse.h): give it back when idle,
+  // at most once a second, so that a flood does not leave the worker large.
+  void TrimWhenIdle() {
+    const auto now = std::chrono::steady_clock::now();
+    if (!took_since_trim_ || now - last_trim_ < std::chrono::seconds(1)) return;
+    ReturnFreedHeap();
+    took_since_trim_ = false;
+    last_trim_ = now;
+  }
+
+  bool HasWorkNow() const {
+    for (const Queued& q : queue_)
+      if (plans_.count(q.plan) > 0 || rejected_plans_.count(q.plan) > 0) return true;
+    return false;
+  }
+
+  void EndPlan(const PlanKey& plan) {
+    rejected_plans_.erase(plan);
+    const bool loaded = plans_.erase(plan) > 0;
+    admission_.EndPlan(plan);
+    DropQueued([&](const Queued& q) { return q.plan == plan; });
+    if (loaded) Log("plan " + plan.plan_id + " ended");
+    // A plan's robot system and solver can be large: give their memory back now rather than
+    // hold it for a plan that may never come (the solving heap keeps freed memory otherwise).
+    ReturnFreedHeap();
+  }
+
+  // A sample with data is its writer's, whatever the instance's state says (a stranger's
+  // dispose of the same plan id shows on the coordinator's unread sample too); a sample
+  // without data is a change of state by its sender.
   void ReadScenarios() {
     for (auto& r : participant_.TakeScenarios()) {
-      const std::string& plan_id = r.value.plan_id;
-      if (r.state != InstanceState::kAlive) {
-        rejected_plans_.erase(plan_id);
-        if (plans_.erase(plan_id) > 0) Log("plan " + plan_id + " ended");
-        DropQueued([&](const SolveRequestMessage& m) { return m.plan_id == plan_id; });
+      took_since_trim_ = true;
+      const PlanKey plan{r.publisher, r.value.plan_id};
+      if (!r.valid_data) {
+        if (r.state == InstanceState::kDisposed) {
+          EndPlan(plan);  // its publisher ended it
+        } else if (r.state == InstanceState::kNoWriters) {
+          std::vector<PlanKey> ended;  // every writer of the id is gone, whoever they were
+          for (const auto& [key, ctx] : plans_)
+            if (key.plan_id == plan.plan_id) ended.push_back(key);
+          for (const auto& [key, why] : rejected_plans_)
+            if (key.plan_id == plan.plan_id) ended.push_back(key);
+          for (const PlanKey& key : ended) EndPlan(key);
+        }
         continue;
       }
-      if (!r.valid_data || plans_.count(plan_id) > 0) continue;
+      // Written, then all its writers gone before we took it: nobody will ask for it.
+      if (r.state == InstanceState::kNoWriters) continue;
+      if (plans_.count(plan) > 0 || rejected_plans_.count(plan) > 0) continue;
+      const Admission a = admission_.AdmitPlan(plan);
+      if (a != Admission::kAccepted) {
+        LogOnce("scenario " + transport::PeerName(plan.owner),
+                "ignored the scenario of plan " + Name(plan) + ": " + ToString(a));
+        continue;
+      }
       try {
         // Each loaded plan holds a robot system and a solver: their number is bounded like
         // everything a peer can grow. A plan ends (and frees its place) when its scenario is
@@ -103,19 +171,23 @@ class Worker {
           bool found = false;
           for (const RobotModel& m : system.robots()) found = found || m.name() == options_.robot;
           if (!found)
-            Log("plan " + plan_id + " has no robot " + options_.robot + "; overflow only");
+            Log("plan " + plan.plan_id + " has no robot " + options_.robot + "; overflow only");
         }
         ctx->solver = std::make_unique<InverseStanceSolver>(
             system, SolverOptionsFor(ctx->loaded->scenario.options));
-        plans_[plan_id] = std::move(ctx);
-        Log("plan " + plan_id + " loaded: " + r.value.source);
+        plans_[plan] = std::move(ctx);
+        Log("plan " + plan.plan_id + " loaded: " + r.value.source + " (from participant " +
+            transport::PeerName(plan.owner) + ")");
       } catch (const InputError& e) {
-        Log("plan " + plan_id + " rejected: " + e.what());
+        Log("plan " + Name(plan) + " rejected: " + e.what());
         // Its requests are answered as rejected rather than left to wait for a scenario
         // that will never load; the memory of it is bounded like everything a peer can grow.
-        if (rejected_plans_.size() >= kMaxRejectedPlans)
-          rejected_plans_.erase(rejected_plans_.begin());
-        rejected_plans_[plan_id] = e.what();
+        if (rejected_plans_.size() >= kMaxRejectedPlans) {
+          const PlanKey oldest = rejected_plans_.begin()->first;
+          EndPlan(oldest);
+        }
+        rejected_plans_[plan] = e.what();
+        ReturnFreedHeap();
       }
     }
   }
@@ -124,7 +196,7 @@ class Worker {
   void DropQueued(Pred pred) {
     for (auto it = queue_.begin(); it != queue_.end();) {
       if (pred(*it)) {
-        arrived_.erase({it->plan_id, it->request_id});
+        admission_.Dequeued(it->plan);
         it = queue_.erase(it);
       } else {
         ++it;
@@ -134,24 +206,40 @@ class Worker {
 
   void ReadRequests() {
     for (auto& r : participant_.TakeRequests()) {
+      took_since_trim_ = true;
       SolveRequestMessage& m = r.value;
-      const auto same = [&](const SolveRequestMessage& q) {
-        return q.plan_id == m.plan_id && q.request_id == m.request_id;
+      // A request is its sender's: for the plan that sender published.
+      const PlanKey plan{r.publisher, m.plan_id};
+      const uint64_t request_id = m.request_id;
+      const auto same = [&](const Queued& q) {
+        return q.plan == plan && q.m.request_id == request_id;
       };
-      if (r.state != InstanceState::kAlive || !r.valid_data) {
-        // The coordinator has its answer (or is gone): forget the request and our result.
-        DropQueued(same);
-        if (r.state == InstanceState::kDisposed)
-          participant_.UnregisterResult(m.plan_id, m.request_id);
+      if (!r.valid_data) {
+        if (r.state == InstanceState::kNoWriters) {
+          // Its writers are gone: whoever queued it will not want its answer.
+          DropQueued([&](const Queued& q) {
+            return q.m.plan_id == m.plan_id && q.m.request_id == request_id;
+          });
+        } else if (r.state == InstanceState::kDisposed) {
+          // Its sender has its answer: forget the request, and our result if it was for a
+          // plan of that sender's (a stranger's dispose must not withdraw our answer to
+          // someone else).
+          DropQueued(same);
+          if (plans_.count(plan) > 0 || rejected_plans_.count(plan) > 0)
+            participant_.UnregisterResult(m.plan_id, request_id);
+        }
         continue;
       }
-      if (m.worker_id != id_) {
-        DropQueued(same);  // reassigned to another worker
+      DropQueued(same);  // reassigned to another worker, or a new attempt replaces the old one
+      if (m.worker_id != id_) continue;
+      const Admission a = admission_.AdmitRequest(plan);
+      if (a != Admission::kAccepted) {
+        LogOnce("queue " + transport::PeerName(plan.owner),
+                "ignored requests of plan " + Name(plan) + ": " + ToString(a));
         continue;
       }
-      DropQueued(same);  // a new attempt replaces the old one
-      arrived_[{m.plan_id, m.request_id}] = std::chrono::steady_clock::now();
-      queue_.push_back(std::move(m));
+      admission_.Queued(plan);
+      queue_.push_back(Queued{std::move(m), plan, std::chrono::steady_clock::now()});
     }
   }
 
@@ -159,32 +247,30 @@ class Worker {
     // Requests wait for their plan's scenario, which may arrive after them, but not forever:
     // a request for a plan nobody publishes is dropped.
     const auto now = std::chrono::steady_clock::now();
+    DropQueued([&](const Queued& q) {
+      if (plans_.count(q.plan) > 0 || rejected_plans_.count(q.plan) > 0 ||
+          now - q.arrived <= kScenarioWait)
+        return false;
+      LogOnce("no scenario " + transport::PeerName(q.plan.owner),
+              "dropped request " + std::to_string(q.m.request_id) + ": no scenario for plan " +
+                  Name(q.plan));
+      return true;
+    });
     for (auto it = queue_.begin(); it != queue_.end();) {
-      const auto key = std::make_pair(it->plan_id, it->request_id);
-      if (plans_.count(it->plan_id) == 0 && now - arrived_[key] > kScenarioWait) {
-        Log("dropped request " + std::to_string(it->request_id) + ": no scenario for plan " +
-            it->plan_id);
-        arrived_.erase(key);
-        it = queue_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    for (auto it = queue_.begin(); it != queue_.end();) {
-      const auto refused = rejected_plans_.find(it->plan_id);
-      if (refused == rejected_plans_.end() || plans_.count(it->plan_id) > 0) {
+      const auto refused = rejected_plans_.find(it->plan);
+      if (refused == rejected_plans_.end()) {
         ++it;
         continue;
       }
-      arrived_.erase({it->plan_id, it->request_id});
-      Reject(*it, "the plan's scenario was refused: " + refused->second);
+      admission_.Dequeued(it->plan);
+      Reject(it->m, "the plan's scenario was refused: " + refused->second);
       it = queue_.erase(it);
     }
     for (auto it = queue_.begin(); it != queue_.end(); ++it) {
-      auto plan = plans_.find(it->plan_id);
+      auto plan = plans_.find(it->plan);
       if (plan == plans_.end()) continue;
-      arrived_.erase({it->plan_id, it->request_id});
-      SolveRequestMessage m = std::move(*it);
+      admission_.Dequeued(it->plan);
+      SolveRequestMessage m = std::move(it->m);
       queue_.erase(it);
       Solve(m, *plan->second);
       return;
@@ -253,10 +339,12 @@ class Worker {
   std::string id_;
   transport::FleetParticipant participant_;
   transport::WorkerStatusMessage status_;
-  std::map<std::string, std::unique_ptr<PlanContext>> plans_;
-  std::deque<SolveRequestMessage> queue_;
-  std::map<std::pair<std::string, uint64_t>, std::chrono::steady_clock::time_point> arrived_;
-  std::map<std::string, std::string> rejected_plans_;  // plan id -> why its scenario was refused
+  std::map<PlanKey, std::unique_ptr<PlanContext>> plans_;
+  std::deque<Queued> queue_;
+  WorkAdmission admission_;
+  bool took_since_trim_ = false;
+  std::chrono::steady_clock::time_point last_trim_;
+  std::map<PlanKey, std::string> rejected_plans_;  // why each plan's scenario was refused
   static constexpr size_t kMaxRejectedPlans = 64;
   static constexpr size_t kMaxLoadedPlans = 32;
   static constexpr std::chrono::seconds kScenarioWait{30};

@@ -14,12 +14,22 @@ void KeepFreedHeapForReuse() {
   std::call_once(once, [] {
     // Setting any of these turns glibc's own adaptive thresholds off, so set all three: keep
     // freed memory at the top of the heap (trim), grow it in steps that absorb a solve's
-    // arrays (top pad), and serve arrays up to 32 MiB (glibc's maximum) from the heap, not from
-    // a fresh mmap each time.
+    // arrays (top pad), and serve arrays up to 4 MiB from the heap, not from a fresh mmap each
+    // time. The solves' arrays are below that (humanoid and table solves made the same page
+    // faults with 4 and 32 MiB); larger blocks, such as a peer's 20 MB sample that Cyclone's
+    // receive thread allocates in an arena of its own, stay mmapped and go back to the kernel
+    // when freed, where the heap of a thread arena would keep them (ReturnFreedHeap cannot
+    // shrink a thread arena's top).
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     mallopt(M_TOP_PAD, 16 << 20);
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_MMAP_THRESHOLD, 4 << 20);
   });
+#endif
+}
+
+void ReturnFreedHeap() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
 #endif
 }
 

@@ -13,4 +13,9 @@ namespace mcsp {
 // glibc.
 void KeepFreedHeapForReuse();
 
+// Gives the heap's free pages back to the kernel now (malloc_trim): for a long-lived process
+// after it drops something large — a worker when a plan ends or a scenario is refused — so
+// that what a peer once made it hold is not kept for the process's lifetime. A no-op off glibc.
+void ReturnFreedHeap();
+
 }  // namespace mcsp
