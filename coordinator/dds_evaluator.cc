@@ -5,6 +5,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "coordinator/query_fingerprint.h"
@@ -20,10 +21,18 @@ using transport::WorkerRole;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-struct WorkerEntry {
+// A status under a known worker id from another participant than the one holding it.
+struct Claim {
   transport::WorkerStatusMessage status;
   PeerKey key;
+};
+
+struct WorkerEntry {
+  transport::WorkerStatusMessage status;
+  PeerKey key;                  // the participant that holds the id
   std::set<uint64_t> requests;  // ours, assigned and unanswered
+  std::optional<Claim> claim;
+  bool ending = false;  // its status came disposed: it leaves when its participant is gone
 };
 
 // One solve request, from creation until its answer leaves the cache.
@@ -50,7 +59,7 @@ struct DdsEvaluator::Impl {
   DdsEvaluatorOptions options;
   DdsEvaluatorStats stats;
   std::map<std::string, WorkerEntry> workers;
-  std::set<std::string> foreign_plans;  // plan ids of results not ours, logged once
+  std::set<std::string> logged;  // causes of refusals already logged
   uint64_t next_request_id = 1;
 
   std::map<uint64_t, Request> requests;  // by id: outstanding, and answered ones kept as cache
@@ -87,32 +96,116 @@ struct DdsEvaluator::Impl {
     w.requests.clear();
   }
 
+  // Logs s the first time its cause is seen. The memory of causes is bounded like everything
+  // a peer can grow: past the bound a cause may be logged again, which costs a line.
+  void LogOnce(const std::string& cause, const std::string& s) {
+    if (logged.count(cause) > 0) return;
+    if (logged.size() >= 1024) logged.clear();
+    logged.insert(cause);
+    Log(s + " (logged once)");
+  }
+
+  // A worker id belongs to the participant that announced it first, for as long as that
+  // participant hears requests; a second participant's status under the id waits as its claim
+  // and takes over only when the first is gone (a restart: its lease ran out). So nobody can
+  // take a live worker's id, and a worker restarted under its id is still seen.
+  void Join(const std::string& id, const transport::WorkerStatusMessage& status,
+            const PeerKey& key) {
+    Log("worker " + id + " joined: " + transport::ToString(status.role) +
+        (status.robot.empty() ? "" : " for " + status.robot) + " on " + status.host + ", pid " +
+        std::to_string(status.pid));
+    WorkerEntry& w = workers[id];
+    w.status = status;
+    w.key = key;
+  }
+
+  void Leave(std::map<std::string, WorkerEntry>::iterator it, bool crashed) {
+    Log("worker " + it->first + (crashed ? " lost (lease expired)" : " left"));
+    Requeue(it->second, crashed ? "worker lost" : "worker left");
+    workers.erase(it);
+  }
+
+  void PromoteClaims() {
+    for (auto it = workers.begin(); it != workers.end();) {
+      WorkerEntry& w = it->second;
+      if ((!w.claim && !w.ending) || channel->PeerReadsRequests(w.key)) {
+        ++it;
+        continue;
+      }
+      if (w.claim) {
+        Log("worker " + it->first + " restarted (new incarnation " +
+            std::to_string(w.claim->status.incarnation) + ", new participant)");
+        Requeue(w, "worker restarted");
+        w.status = w.claim->status;
+        w.key = w.claim->key;
+        w.claim.reset();
+        ++it;
+      } else if (w.ending) {
+        Leave(it++, false);  // its dispose came with its last status, and now it is gone
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  // A sample with data is its writer's, whatever the instance's state says (a stranger's
+  // dispose of the same worker id shows on the worker's unread status too); a sample without
+  // data is a change of state by its sender.
   void ReadStatuses() {
     for (auto& s : channel->TakeStatuses()) {
       const std::string& id = s.value.worker_id;
       auto it = workers.find(id);
-      if (s.state != InstanceState::kAlive) {
+      if (!s.valid_data) {
         if (it == workers.end()) continue;
-        const bool crashed = s.state == InstanceState::kNoWriters;
-        Log("worker " + id + (crashed ? " lost (lease expired)" : " left"));
-        Requeue(it->second, crashed ? "worker lost" : "worker left");
-        workers.erase(it);
+        WorkerEntry& w = it->second;
+        if (s.state == InstanceState::kDisposed && s.publisher != w.key) {
+          if (w.claim && w.claim->key == s.publisher) {
+            w.claim.reset();  // the claimant left
+          } else {
+            LogOnce("dispose " + id,
+                    "ignored a dispose of worker " + id + "'s status from another participant");
+          }
+          continue;
+        }
+        if (s.state != InstanceState::kAlive) Leave(it, s.state == InstanceState::kNoWriters);
         continue;
       }
-      if (!s.valid_data) continue;
+      if (!options.accepted_workers.empty() && options.accepted_workers.count(id) == 0) {
+        LogOnce("foreign " + id, "ignored worker " + id + ": not one of this plan's workers");
+        continue;
+      }
       if (it == workers.end()) {
-        Log("worker " + id + " joined: " + transport::ToString(s.value.role) +
-            (s.value.robot.empty() ? "" : " for " + s.value.robot) + " on " + s.value.host +
-            ", pid " + std::to_string(s.value.pid));
-        it = workers.emplace(id, WorkerEntry{}).first;
-      } else if (it->second.status.incarnation != s.value.incarnation) {
+        if (s.state == InstanceState::kNoWriters) continue;  // came and went unseen
+        if (workers.size() >= options.max_workers) {
+          LogOnce("full " + id, "ignored worker " + id + ": " +
+                                    std::to_string(options.max_workers) + " workers known already");
+          continue;
+        }
+        Join(id, s.value, s.publisher);
+        continue;
+      }
+      WorkerEntry& w = it->second;
+      if (s.publisher != w.key) {
+        LogOnce("claim " + id, "worker " + id +
+                                   ": a status from another participant; it is held until the "
+                                   "first participant is gone");
+        w.claim = Claim{s.value, s.publisher};
+        continue;
+      }
+      if (w.status.incarnation != s.value.incarnation) {
         Log("worker " + id + " restarted (new incarnation " + std::to_string(s.value.incarnation) +
             ")");
-        Requeue(it->second, "worker restarted");
+        Requeue(w, "worker restarted");
       }
-      it->second.status = s.value;
-      it->second.key = s.publisher;
+      w.status = s.value;
+      w.ending = false;
+      if (s.state == InstanceState::kNoWriters) {
+        Leave(it, true);
+      } else if (s.state == InstanceState::kDisposed) {
+        w.ending = true;  // its own dispose, or a stranger's: settled when it stops hearing
+      }
     }
+    PromoteClaims();
   }
 
   // Forgets look-ahead requests no worker has started.
@@ -173,27 +266,32 @@ struct DdsEvaluator::Impl {
 
   void ReadResults() {
     for (auto& rec : channel->TakeResults()) {
-      if (rec.state != InstanceState::kAlive || !rec.valid_data) continue;
+      // A result with data counts whatever its instance's state: a worker unregisters its
+      // result once it sees the request withdrawn, which may be before we took it.
+      if (!rec.valid_data) continue;
       const transport::SolveResultMessage& m = rec.value;
       if (m.plan_id != options.plan_id) {
-        if (foreign_plans.insert(m.plan_id).second)
-          Log("ignoring results of plan '" + m.plan_id + "': not this plan");
+        LogOnce("plan " + m.plan_id, "ignoring results of plan '" + m.plan_id + "': not this plan");
         continue;
       }
       auto it = requests.find(m.request_id);
       if (it == requests.end()) {
         if (m.request_id >= next_request_id) {
           ++stats.rejected;
-          Log("rejected a result for request " + std::to_string(m.request_id) +
-              ", never sent (from worker '" + m.worker_id + "')");
+          LogOnce("never sent " + transport::PeerName(rec.publisher),
+                  "rejected a result for request " + std::to_string(m.request_id) +
+                      ", never sent (from worker '" + m.worker_id + "', participant " +
+                      transport::PeerName(rec.publisher) + ")");
         }
         continue;  // else: a late answer to a request long forgotten
       }
       Request& r = it->second;
       if (r.sent_to.count(rec.publisher) == 0) {
         ++stats.rejected;
-        Log("rejected a result for request " + std::to_string(m.request_id) +
-            " from a participant it was not sent to (claims worker '" + m.worker_id + "')");
+        LogOnce("not sent to " + transport::PeerName(rec.publisher),
+                "rejected a result for request " + std::to_string(m.request_id) +
+                    " from a participant it was not sent to (claims worker '" + m.worker_id +
+                    "', participant " + transport::PeerName(rec.publisher) + ")");
         continue;
       }
       const transport::ShapeCheck shape = transport::CheckResultShape(system, r.query, m.result);

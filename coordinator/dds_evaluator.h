@@ -12,11 +12,14 @@
 // query alone.
 // A result is valid when it comes from the participant the request was assigned to (by its DDS
 // identity, not by what the sample says), answers a request of this plan, and fits the robot
-// system (transport/message_checks.h); anything else is logged and dropped.
+// system (transport/message_checks.h); anything else is logged and dropped. A worker id is
+// held by the participant that announced it: another's status or dispose under it is ignored
+// while that participant lives.
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "coordinator/evaluator.h"
@@ -32,6 +35,10 @@ struct DdsEvaluatorOptions {
   std::function<void(const std::string&)> log;
   int max_speculative = 8;     // look-ahead solves outstanding at once; 0 turns look-ahead off
   size_t cache_entries = 512;  // answers kept for queries asked again or solved ahead
+  // The worker ids this plan may use; empty: any that announces itself. mcsp-plan names the
+  // workers it started, so a stranger on the tag is never handed a request.
+  std::set<std::string> accepted_workers;
+  size_t max_workers = 1024;  // worker ids known at once
 };
 
 class EvaluationInterrupted : public std::runtime_error {

@@ -13,6 +13,7 @@
 
 #include "coordinator/child_process.h"
 #include "core/error.h"
+#include "transport/dds_configuration.h"
 
 namespace mcsp {
 namespace {
@@ -27,7 +28,10 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
     if (access(path.c_str(), X_OK) != 0)
       throw InputError("mcsp-plan: " + path + " not found; build the fleet's programs");
   }
-  setenv("CYCLONEDDS_URI", o.profile_uri.c_str(), 1);
+  // Every child's configuration is checked before the first one starts.
+  const std::string agent_uri = ChildConfiguration(o, "agent");
+  const std::string solver_uri = ChildConfiguration(o, "solver");
+  const std::string coordinator_uri = ChildConfiguration(o, "coordinator");
   const std::vector<std::string> dds = {"--domain", std::to_string(o.domain), "--tag", o.tag};
   std::map<pid_t, std::string> children;  // pid -> what it is
   auto worker_args = [&](std::vector<std::string> a) {
@@ -35,14 +39,22 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
     if (o.verbose_workers) a.push_back("--verbose");
     return a;
   };
+  std::string worker_ids;  // the coordinator uses these and no stranger on the tag
+  auto add_id = [&](const std::string& id) {
+    worker_ids += (worker_ids.empty() ? "" : ",") + id;
+    return id;
+  };
   try {
+    // The children inherit the environment: each gets its role's configuration.
+    setenv("CYCLONEDDS_URI", agent_uri.c_str(), 1);
     for (const std::string& robot : o.agent_robots)
       children[SpawnChild(o.bin_dir + "/mcsp-agent",
-                          worker_args({"--robot", robot, "--id", "agent-" + robot}))] =
+                          worker_args({"--robot", robot, "--id", add_id("agent-" + robot)}))] =
           "agent " + robot;
+    setenv("CYCLONEDDS_URI", solver_uri.c_str(), 1);
     for (int i = 0; i < o.workers; ++i)
       children[SpawnChild(o.bin_dir + "/mcsp-solver",
-                          worker_args({"--id", "solver-" + std::to_string(i + 1)}))] =
+                          worker_args({"--id", add_id("solver-" + std::to_string(i + 1))}))] =
           "solver " + std::to_string(i + 1);
   } catch (...) {
     for (auto& [pid, what] : children) kill(pid, SIGKILL);
@@ -53,6 +65,9 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
   ca.insert(ca.end(), dds.begin(), dds.end());
   ca.push_back("--expect-workers");
   ca.push_back(std::to_string(o.agent_robots.size() + static_cast<size_t>(o.workers)));
+  ca.push_back("--accept-workers");
+  ca.push_back(worker_ids);
+  setenv("CYCLONEDDS_URI", coordinator_uri.c_str(), 1);
   const pid_t coordinator = SpawnChild(o.bin_dir + "/mcsp-coordinator", ca);
   children[coordinator] = "coordinator";
 
@@ -102,6 +117,22 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return rc;
+}
+
+std::string ChildConfiguration(const LocalFleetOptions& o, const std::string& role) {
+  std::string uri = o.profile_uri;
+  if (!o.security_dir.empty()) {
+    const std::string fragment = o.security_dir + "/" + role + "/security.xml";
+    if (access(fragment.c_str(), R_OK) != 0) {
+      throw InputError("mcsp-plan: --security " + o.security_dir + ": no readable " + fragment +
+                       " (make the identities with deploy/security/make-security.sh " +
+                       o.security_dir + ")");
+    }
+    uri += (uri.empty() ? "" : ",") + std::string("file://") + fragment;
+  }
+  if (const std::string problem = transport::DdsConfigurationProblem(uri); !problem.empty())
+    throw InputError("mcsp-plan: " + problem);
+  return uri;
 }
 
 std::string ExecutableDir() {

@@ -17,10 +17,18 @@ struct LocalFleetOptions {
   int domain = 0;
   std::string tag;
   std::string profile_uri;  // CYCLONEDDS_URI given to every child
+  // A folder of identities (deploy/security/make-security.sh): each child runs DDS Security
+  // with DIR/<its role>/security.xml added to its profile. Empty: no DDS Security.
+  std::string security_dir;
   bool verbose_workers = false;
   std::vector<std::string> coordinator_args;  // SCENARIO and the planning options
   double stop_grace_s = 5.0;                  // SIGTERM, then SIGKILL after this
 };
+
+// The CYCLONEDDS_URI of a child in role ("coordinator", "agent" or "solver"): the profile, and
+// with security_dir the role's security fragment. Throws InputError naming the missing or
+// unusable file, and how to make it.
+std::string ChildConfiguration(const LocalFleetOptions& options, const std::string& role);
 
 // Runs the fleet until the coordinator exits; returns its exit status (128 + signal if it was
 // killed). *stop (set by a signal handler) stops everything early.

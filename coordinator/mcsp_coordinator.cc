@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
     eo.stop = [stop] { return stop->load(); };
     eo.log = log;
     eo.max_speculative = args.look_ahead;
+    eo.accepted_workers.insert(args.accept_workers.begin(), args.accept_workers.end());
     mcsp::DdsFleetChannel channel(&participant);
     mcsp::DdsEvaluator evaluator(&channel, sc.system, eo);
     if (!evaluator.WaitForWorkers(args.expect_workers, args.worker_wait)) {

@@ -72,6 +72,17 @@ int main(int argc, char** argv) {
     if (const std::string problem = mcsp::transport::DdsConfigurationProblem(fleet.profile_uri);
         !problem.empty())
       throw mcsp::InputError("mcsp-plan: " + problem);
+    fleet.security_dir = args.security;
+    if (fleet.security_dir.empty()) {
+      if (const char* dir = std::getenv("MCSP_SECURITY"); dir && *dir) fleet.security_dir = dir;
+    }
+    if (!fleet.security_dir.empty()) {
+      // Cyclone reads file: paths as given, from each child's working directory.
+      char resolved[PATH_MAX];
+      if (realpath(fleet.security_dir.c_str(), resolved) == nullptr)
+        throw mcsp::InputError("mcsp-plan: --security " + fleet.security_dir + ": no such folder");
+      fleet.security_dir = resolved;
+    }
     fleet.verbose_workers = args.verbose_workers;
     std::vector<std::string>& ca = fleet.coordinator_args;
     ca = {args.scenario, "--planner", mcsp::ToString(args.planner)};

@@ -37,6 +37,22 @@ int Count(const std::string& name, const std::string& v, int min, int max) {
   return static_cast<int>(n);
 }
 
+// Worker ids separated by commas, each non-empty; at most 1024 of them.
+std::vector<std::string> WorkerIdList(const std::string& name, const std::string& v) {
+  std::vector<std::string> ids;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = v.find(',', start);
+    const std::string id = v.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (id.empty())
+      throw InputError(name + " wants worker ids separated by commas, got '" + v + "'");
+    ids.push_back(id);
+    if (ids.size() > 1024) throw InputError(name + ": more than 1024 worker ids");
+    if (comma == std::string::npos) return ids;
+    start = comma + 1;
+  }
+}
+
 }  // namespace
 
 void PrintPlanUsage(std::ostream& os, PlanCommand command) {
@@ -53,6 +69,9 @@ void PrintPlanUsage(std::ostream& os, PlanCommand command) {
           "recorder\n"
           "  --domain D     DDS domain id (default 0)\n"
           "  --profile URI  CYCLONEDDS_URI for the fleet (default deploy/cyclonedds/loopback.xml)\n"
+          "  --security DIR      DDS Security for the fleet, with the identities\n"
+          "                      DIR/{coordinator,agent,solver}/ that\n"
+          "                      deploy/security/make-security.sh DIR makes (or MCSP_SECURITY)\n"
           "  --verbose-workers   a log line per solve from every worker\n"
           "  --look-ahead N      idle workers solve up to N follow-up queries ahead (default 8)\n";
   } else {
@@ -67,6 +86,7 @@ void PrintPlanUsage(std::ostream& os, PlanCommand command) {
           "  --expect-workers N    start searching once N workers are ready (default 1)\n"
           "  --request-timeout S   reassign a request not answered in S s (default 60)\n"
           "  --worker-wait S       give up when no worker is there for S s (default 30)\n"
+          "  --accept-workers ID,ID...   use only these workers (default: any on the tag)\n"
           "  --look-ahead N        idle workers solve up to N follow-up queries ahead (default 8,\n"
           "                        0: none); the plan is the same either way\n";
   }
@@ -119,6 +139,10 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
       a->workers = Count(me + "--workers", value(), 0, 64);
     } else if (plan && s == "--profile") {
       a->profile = value();
+    } else if (plan && s == "--security") {
+      a->security = value();
+    } else if (!plan && s == "--accept-workers") {
+      a->accept_workers = WorkerIdList(me + "--accept-workers", value());
     } else if (plan && s == "--verbose-workers") {
       a->verbose_workers = true;
     } else if (!plan && s == "--plan-id") {

@@ -34,6 +34,11 @@ struct PlanCommandArgs {
   int expect_workers = 1;  // the coordinator starts when this many workers are matched
   int look_ahead = 8;      // look-ahead solves outstanding at once (0: none)
   bool verbose_workers = false;
+  // The worker ids the coordinator may use (--accept-workers); empty: any on the tag.
+  std::vector<std::string> accept_workers;
+  // mcsp-plan: a folder made by deploy/security/make-security.sh (--security, or
+  // MCSP_SECURITY): every child runs DDS Security with its role's identity from it.
+  std::string security;
 };
 
 enum class PlanCommand { kPlan, kCoordinator };

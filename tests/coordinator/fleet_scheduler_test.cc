@@ -222,6 +222,7 @@ TEST_F(FleetScheduler, ARestartedWorkerIsSentItsRequestAgain) {
       if (!restarted) {
         restarted = true;  // it crashed and came back under the same id, as a new participant
         channel_.Status("solver-a", WorkerRole::kSolver, "", Key(9), /*incarnation=*/2);
+        channel_.deaf.insert(Key(1));  // the crashed participant's lease ran out
       } else {
         channel_.Answer(r, Key(9), 9);
       }
@@ -233,6 +234,49 @@ TEST_F(FleetScheduler, ARestartedWorkerIsSentItsRequestAgain) {
   EXPECT_EQ(channel_.sent[1].worker_id, "solver-a");
   EXPECT_EQ(channel_.sent[1].attempt, 2u);
   EXPECT_EQ(evaluator.stats().reassigned, 1);
+}
+
+TEST_F(FleetScheduler, ALiveWorkersIdCannotBeTakenByAnotherParticipant) {
+  channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1), /*incarnation=*/1);
+  std::vector<std::string> log;
+  options_.log = [&](const std::string& s) { log.push_back(s); };
+  channel_.on_wait = [&] {
+    for (; answered_ < channel_.sent.size(); ++answered_) {
+      const SolveRequestMessage& r = channel_.sent[answered_];
+      // A stranger announces itself under the id, then disposes it: neither counts.
+      channel_.Status("solver-a", WorkerRole::kSolver, "", Key(7), /*incarnation=*/99);
+      channel_.Status("solver-a", WorkerRole::kSolver, "", Key(8), 1, InstanceState::kDisposed);
+      channel_.Answer(r, Key(1), 1);
+    }
+  };
+  DdsEvaluator evaluator(&channel_, scenario_.system, options_);
+  EXPECT_EQ(evaluator.Evaluate({Query(true)})[0].iterations, 1);
+  ASSERT_EQ(channel_.sent.size(), 1u);
+  EXPECT_EQ(evaluator.stats().reassigned, 0);
+  // The next request still goes to the participant holding the id.
+  channel_.on_wait = [&] {
+    for (; answered_ < channel_.sent.size(); ++answered_)
+      channel_.Answer(channel_.sent[answered_], Key(1), 2);
+  };
+  EXPECT_EQ(evaluator.Evaluate({Query(true, 1)})[0].iterations, 2);
+  int claims = 0, disposes = 0;
+  for (const std::string& s : log) {
+    claims += s.find("solver-a: a status from another participant") != std::string::npos;
+    disposes += s.find("ignored a dispose of worker solver-a") != std::string::npos;
+  }
+  EXPECT_EQ(claims, 1) << "logged once";
+  EXPECT_EQ(disposes, 1);
+}
+
+TEST_F(FleetScheduler, OnlyAcceptedWorkersAreUsed) {
+  options_.accepted_workers = {"solver-a"};
+  channel_.Status("solver-x", WorkerRole::kSolver, "", Key(7));  // a stranger, first
+  channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1));
+  AnswerAddressed({{"solver-a", {Key(1), 1}}, {"solver-x", {Key(7), 7}}});
+  DdsEvaluator evaluator(&channel_, scenario_.system, options_);
+  EXPECT_FALSE(evaluator.WaitForWorkers(2, 1.0)) << "the stranger does not count";
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(evaluator.Evaluate({Query(true, i)})[0].iterations, 1);
+  for (const SolveRequestMessage& r : channel_.sent) EXPECT_EQ(r.worker_id, "solver-a");
 }
 
 TEST_F(FleetScheduler, RogueDuplicateAndForeignResultsDoNotCount) {
