@@ -240,9 +240,14 @@ TEST_F(FleetTest, RogueSamplesAreRejectedAndThePlanIsUnchanged) {
   agent.Signal(SIGTERM);
   solver.Signal(SIGTERM);
   ASSERT_EQ(solver.Wait(10), 0);
+  // Its malformed requests name the coordinator's plan id but come from the rogue, which
+  // published no such plan: they wait for a scenario of the rogue's and are never solved
+  // (tests/fleet/fleet_attack_test.cc). Its broken scenario is a plan of its own, refused.
   const std::string wlog = solver.Output();
-  EXPECT_NE(wlog.find("rejected request"), std::string::npos) << wlog;
-  EXPECT_NE(wlog.find("plan rogue-plan rejected"), std::string::npos) << wlog;
+  EXPECT_NE(wlog.find("plan rogue-plan (from participant " + transport::PeerName(rogue.key()) +
+                      ") rejected"),
+            std::string::npos)
+      << wlog;
 }
 
 TEST_F(FleetTest, StartSolveHonoursTheTimeLimitWithNoWorkerToAnswer) {
