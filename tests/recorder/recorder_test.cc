@@ -291,6 +291,30 @@ TEST_F(RecorderTest, ReplayIntoAnotherTagIsByteIdenticalWithItsTiming) {
   std::cout << "replay timing: worst offset difference " << worst * 1e3 << " ms\n";
 }
 
+// A replay into a tag where a fleet is live would make its workers solve the recorded requests
+// again: refused, unless asked for with --force.
+TEST_F(RecorderTest, ReplayIntoALiveFleetNeedsForce) {
+  const std::string original = dir_ + "/run.mcap";
+  RecordPlanningRun(original);
+  if (HasFatalFailure()) return;
+  const std::string tag = Tag("live");
+  Child worker = Run("mcsp-solver", {"--id", "live-solver", "--tag", tag}, "live-solver");
+  ASSERT_TRUE(WaitForOutput(worker, "ready", 30)) << worker.Output();
+  Child refused = Run("mcsp-replay", {original, "--tag", tag}, "replay-refused");
+  ASSERT_EQ(refused.Wait(60), 2) << refused.Output();
+  EXPECT_NE(refused.Output().find("has a live fleet (another participant writes mcsp/"),
+            std::string::npos)
+      << refused.Output();
+  EXPECT_EQ(worker.Output().find("loaded"), std::string::npos) << worker.Output();
+  Child forced = Run("mcsp-replay", {original, "--tag", tag, "--force"}, "replay-forced");
+  ASSERT_EQ(forced.Wait(120), 0) << forced.Output();
+  worker.Signal(SIGTERM);
+  ASSERT_EQ(worker.Wait(10), 0);
+  EXPECT_NE(worker.Output().find("loaded"), std::string::npos)
+      << "with --force the recorded scenario reached the live worker\n"
+      << worker.Output();
+}
+
 TEST_F(RecorderTest, ReplayRateWindowAndTopics) {
   const std::string original = dir_ + "/run.mcap";
   RecordPlanningRun(original);

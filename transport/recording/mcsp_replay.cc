@@ -1,9 +1,10 @@
 // mcsp-replay: publishes a recording made by mcsp-record into a DDS domain, or describes it.
 //   mcsp-replay FILE.mcap [--domain D] [--tag T] [--rate R] [--start S] [--end S]
-//               [--topics GLOB...] [--wait-for-readers S] [--min-readers N]
+//               [--topics GLOB...] [--wait-for-readers S] [--min-readers N] [--force]
 //   mcsp-replay --info FILE.mcap [--samples]
 // Without --domain and --tag the samples go to the recorded domain under the tag
-// "<recorded tag>-replay", never into the run that was recorded.
+// "<recorded tag>-replay", never into the run that was recorded; into a domain and tag where a
+// fleet is live (a coordinator or worker writes there) only with --force.
 // Exit codes: 0 done, 1 samples were refused, 2 bad arguments or a bad file, 3 DDS failure.
 #include <cstdlib>
 #include <iostream>
@@ -22,7 +23,8 @@ namespace {
 
 const char* kUsage =
     "usage: mcsp-replay FILE.mcap [--domain D] [--tag T] [--rate R] [--start S] [--end S]\n"
-    "                   [--topics GLOB...] [--wait-for-readers S] [--min-readers N]\n"
+    "                   [--topics GLOB...] [--wait-for-readers S] [--min-readers N] [--force]\n"
+    "  --force   publish even where a fleet is live (its workers would solve again)\n"
     "       mcsp-replay --info FILE.mcap [--samples]\n";
 
 int Usage(const std::string& why) {
@@ -47,6 +49,8 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--info") {
       info = true;
+    } else if (a == "--force") {
+      options.force = true;
     } else if (a == "--samples") {
       samples = true;
     } else if (a == "--domain") {

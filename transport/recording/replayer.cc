@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -158,6 +159,37 @@ struct Replayer::Impl {
     }
   }
 
+  // A participant other than ours that writes one of the fleet's own topics: a coordinator or
+  // a worker, live on this domain and tag. Watches discovery for `seconds` (and no longer than
+  // it takes to find one); empty if none showed up.
+  std::string LiveFleetWriter(double seconds, const std::atomic<bool>* stop) {
+    const dds_entity_t reader =
+        dds_create_reader(dp.participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+    Check(reader, "dds_create_reader DCPSPublication");
+    dds_guid_t own;
+    Check(dds_get_guid(dp.participant, &own), "dds_get_guid");
+    const std::set<std::string> fleet = {"mcsp/scenario", "mcsp/solve_request", "mcsp/solve_result",
+                                         "mcsp/worker_status"};
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    std::string found;
+    while (found.empty() && std::chrono::steady_clock::now() < until && !(stop && *stop)) {
+      void* buf[16] = {nullptr};
+      dds_sample_info_t info[16];
+      const dds_return_t n = dds_take(reader, buf, info, 16, 16);
+      for (int i = 0; i < n; ++i) {
+        const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(buf[i]);
+        if (!info[i].valid_data || !ep->topic_name || fleet.count(ep->topic_name) == 0) continue;
+        // Our own participant's prefix: the replay's writers are not a fleet.
+        if (std::memcmp(ep->participant_key.v, own.v, 12) == 0) continue;
+        found = ep->topic_name;
+      }
+      if (n > 0) dds_return_loan(reader, buf, n);
+      if (found.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    dds_delete(reader);
+    return found;
+  }
+
   void WaitForReaders(const std::atomic<bool>* stop) {
     const auto until = std::chrono::steady_clock::now() +
                        std::chrono::duration<double>(options.wait_for_readers_s);
@@ -203,6 +235,16 @@ ReplayTotals Replayer::Run(const std::atomic<bool>* stop) {
   m.log.flush();
   if (m.plan.empty()) return totals;
   m.WaitForReaders(stop);
+  // Discovery has had the readers' wait, and has half a second more, to show a live fleet.
+  if (!m.options.force) {
+    const std::string topic = m.LiveFleetWriter(0.5, stop);
+    if (!topic.empty())
+      throw std::runtime_error(
+          "domain " + std::to_string(m.options.domain.domain_id) + " tag '" + m.options.domain.tag +
+          "' has a live fleet (another participant writes " + topic +
+          "): its workers would solve the recorded requests again; replay into it with "
+          "--force, or under another --tag");
+  }
 
   using Clock = std::chrono::steady_clock;
   auto start = Clock::now();

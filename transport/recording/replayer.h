@@ -28,6 +28,10 @@ struct ReplayOptions {
   // Before the first sample, up to this long for every writer to have min_readers readers.
   double wait_for_readers_s = 2.0;
   int min_readers = 1;
+  // Publish even where a live fleet runs (a participant other than ours writes worker status,
+  // scenarios, requests or results on the domain and tag): its workers would solve the
+  // recorded requests again. Without it such a replay is refused.
+  bool force = false;
 };
 
 struct ReplayTotals {
