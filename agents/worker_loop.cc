@@ -110,6 +110,22 @@ class Worker {
     last_trim_ = now;
   }
 
+  bool Known(const PlanKey& plan) const {
+    return plans_.count(plan) > 0 || rejected_plans_.count(plan) > 0;
+  }
+  // A participant touching a plan id that another participant published: it reaches only a
+  // plan of its own under that id, never the other's. Said once per participant.
+  void NoteStranger(const PlanKey& plan, const char* what) {
+    for (const auto& [key, ctx] : plans_) {
+      if (key.plan_id != plan.plan_id) continue;
+      LogOnce("stranger " + transport::PeerName(plan.owner),
+              "participant " + transport::PeerName(plan.owner) + " " + what + " plan " +
+                  plan.plan_id + ", which participant " + transport::PeerName(key.owner) +
+                  " published: it counts only for a plan of its own under that id");
+      return;
+    }
+  }
+
   bool HasWorkNow() const {
     for (const Queued& q : queue_)
       if (plans_.count(q.plan) > 0 || rejected_plans_.count(q.plan) > 0) return true;
@@ -136,6 +152,7 @@ class Worker {
       const PlanKey plan{r.publisher, r.value.plan_id};
       if (!r.valid_data) {
         if (r.state == InstanceState::kDisposed) {
+          if (!Known(plan)) NoteStranger(plan, "disposes");
           EndPlan(plan);  // its publisher ended it
         } else if (r.state == InstanceState::kNoWriters) {
           std::vector<PlanKey> ended;  // every writer of the id is gone, whoever they were
@@ -230,6 +247,7 @@ class Worker {
         }
         continue;
       }
+      if (!Known(plan)) NoteStranger(plan, "sends requests for");
       DropQueued(same);  // reassigned to another worker, or a new attempt replaces the old one
       if (m.worker_id != id_) continue;
       const Admission a = admission_.AdmitRequest(plan);

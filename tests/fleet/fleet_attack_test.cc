@@ -189,6 +189,9 @@ TEST_F(FleetAttack, AttacksDuringAPlanAreRefusedAndThePlanIsUnchanged) {
     EXPECT_EQ(wlog.find("plan " + plan_id + " ended"), wlog.rfind("plan " + plan_id + " ended"))
         << "ended once, by its coordinator\n"
         << wlog;
+    EXPECT_EQ(Count(wlog, "] participant " + transport::PeerName(attacker_->key())), 1u)
+        << "its touching the coordinator's plan id is logged, once\n"
+        << wlog;
     // The attacker's scenario under the same id is a plan of its own, refused on its merits.
     EXPECT_NE(wlog.find("plan " + plan_id + " (from participant " +
                         transport::PeerName(attacker_->key()) + ") rejected: attacker.pbtxt"),
@@ -282,6 +285,14 @@ TEST_F(FleetAttack, FloodsAndLargeScenariosLeaveTheWorkerBoundedIdleAndWorking) 
                             "coordinator");
   ASSERT_EQ(coordinator.Wait(150), 0) << coordinator.Output();
   EXPECT_EQ(PlanDifference(reference, ReadPlanFile(dir_ + "/plan.pb", sc)), "");
+  // The plan over, the worker gives back what it held for it.
+  ASSERT_TRUE(
+      WaitFor([&] { return solver.Output().find("plan after ended") != std::string::npos; }, 30))
+      << solver.Output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const double ended_mib = ResidentMiB(solver.pid());
+  std::printf("after a plan through it ended: %.1f MiB\n", ended_mib);
+  EXPECT_LT(ended_mib, idle_mib + 40) << "idle " << idle_mib << " MiB";
   (void)worker;
   solver.Signal(SIGTERM);
   EXPECT_EQ(solver.Wait(10), 0);
