@@ -82,6 +82,11 @@ int main(int argc, char** argv) {
       if (realpath(fleet.security_dir.c_str(), resolved) == nullptr)
         throw mcsp::InputError("mcsp-plan: --security " + fleet.security_dir + ": no such folder");
       fleet.security_dir = resolved;
+      // Cyclone 0.10's governance parser refuses domain ids above 230, and the kit's governance
+      // covers 0..230: say so here rather than let every child fail to start.
+      if (fleet.domain > 230)
+        throw mcsp::InputError("mcsp-plan: --security: DDS Security covers domains 0..230, not " +
+                               std::to_string(fleet.domain));
     }
     fleet.verbose_workers = args.verbose_workers;
     std::vector<std::string>& ca = fleet.coordinator_args;

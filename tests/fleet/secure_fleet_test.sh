@@ -260,6 +260,11 @@ rc=$?
 [ "$rc" -eq 2 ] || fail "f: mcsp-plan --security with an empty folder exited $rc, not 2"
 grep -q "no readable $tmp/empty-kit/agent/security.xml" "$tmp/f3-plan.log" ||
   fail "f: the refusal does not name the missing file"
+timeout -s KILL 30 "$bin/mcsp-plan" "$scenario" --quiet --security "$kit" --domain 231 \
+  >"$tmp/f4-plan.log" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "covers domains 0..230" "$tmp/f4-plan.log" ||
+  fail "f: mcsp-plan --security --domain 231 exited $rc without naming the domain range"
 echo "f: mcsp-plan --security DIR equals the in-process plan (${took} s); MCSP_SECURITY too; an empty DIR exits 2"
 
 # e. Revocation. The thief keeps a copy of the solver's files and drops the revocation list.
