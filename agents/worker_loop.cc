@@ -45,12 +45,11 @@ struct PlanContext {
 
 class Worker {
  public:
-  Worker(const WorkerOptions& options, const std::atomic<bool>* stop)
+  Worker(const WorkerOptions& options, WorkerChannel* channel, const std::atomic<bool>* stop)
       : options_(options),
+        channel_(channel),
         stop_(stop),
-        id_(options.worker_id.empty() ? DefaultWorkerId(options) : options.worker_id),
-        participant_(options.domain, transport::FleetEndpoints::Worker()) {
-    participant_.SetRejectHandler([this](const std::string& s) { Log(s); });
+        id_(options.worker_id.empty() ? DefaultWorkerId(options) : options.worker_id) {
     status_.worker_id = id_;
     status_.role = options.role;
     status_.robot = options.robot;
@@ -58,24 +57,25 @@ class Worker {
     status_.incarnation = NewIncarnation();
     status_.host = HostName();
     status_.pid = static_cast<int32_t>(getpid());
+    last_trim_ = channel_->Now();
   }
 
   int Run() {
-    participant_.Write(status_);
+    channel_->Write(status_);
     Log("ready (incarnation " + std::to_string(status_.incarnation) + ")");
     while (!stop_->load()) {
       // Wait for traffic unless a queued request can be answered now: one waiting for a
       // scenario that has not come must not turn the loop into a busy poll.
       const bool busy = HasWorkNow();
-      participant_.Wait(busy ? 0.0 : 0.2);
+      channel_->Wait(busy ? 0.0 : 0.2);
       if (!busy) TrimWhenIdle();
       ReadScenarios();
       ReadRequests();
       SolveNext();
     }
     Log("stopping");
-    participant_.DisposeStatus(id_);
-    participant_.Flush(1.0);
+    channel_->DisposeStatus(id_);
+    channel_->Flush(1.0);
     return 0;
   }
 
@@ -88,8 +88,13 @@ class Worker {
   };
 
   void Log(const std::string& s) const {
-    std::fprintf(stderr, "[%s %s] %s\n", transport::ToString(options_.role), id_.c_str(),
-                 s.c_str());
+    const std::string line =
+        "[" + std::string(transport::ToString(options_.role)) + " " + id_ + "] " + s;
+    if (options_.log) {
+      options_.log(line);
+    } else {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
   }
   // Logs a refusal the first time its cause is seen.
   void LogOnce(const std::string& cause, const std::string& s) {
@@ -103,7 +108,7 @@ class Worker {
   // solving heap keeps freed memory for reuse (solver/heap_reuse.h): give it back when idle,
   // at most once a second, so that a flood does not leave the worker large.
   void TrimWhenIdle() {
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = channel_->Now();
     if (!took_since_trim_ || now - last_trim_ < std::chrono::seconds(1)) return;
     ReturnFreedHeap();
     took_since_trim_ = false;
@@ -147,7 +152,7 @@ class Worker {
   // dispose of the same plan id shows on the coordinator's unread sample too); a sample
   // without data is a change of state by its sender.
   void ReadScenarios() {
-    for (auto& r : participant_.TakeScenarios()) {
+    for (auto& r : channel_->TakeScenarios()) {
       took_since_trim_ = true;
       const PlanKey plan{r.publisher, r.value.plan_id};
       if (!r.valid_data) {
@@ -222,7 +227,7 @@ class Worker {
   }
 
   void ReadRequests() {
-    for (auto& r : participant_.TakeRequests()) {
+    for (auto& r : channel_->TakeRequests()) {
       took_since_trim_ = true;
       SolveRequestMessage& m = r.value;
       // A request is its sender's: for the plan that sender published.
@@ -243,7 +248,7 @@ class Worker {
           // someone else).
           DropQueued(same);
           if (plans_.count(plan) > 0 || rejected_plans_.count(plan) > 0)
-            participant_.UnregisterResult(m.plan_id, request_id);
+            channel_->UnregisterResult(m.plan_id, request_id);
         }
         continue;
       }
@@ -257,14 +262,14 @@ class Worker {
         continue;
       }
       admission_.Queued(plan);
-      queue_.push_back(Queued{std::move(m), plan, std::chrono::steady_clock::now()});
+      queue_.push_back(Queued{std::move(m), plan, channel_->Now()});
     }
   }
 
   void SolveNext() {
     // Requests wait for their plan's scenario, which may arrive after them, but not forever:
     // a request for a plan nobody publishes is dropped.
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = channel_->Now();
     DropQueued([&](const Queued& q) {
       if (plans_.count(q.plan) > 0 || rejected_plans_.count(q.plan) > 0 ||
           now - q.arrived <= kScenarioWait)
@@ -313,7 +318,7 @@ class Worker {
     transport::SolveResultMessage out = AnswerTo(m);
     out.result.status = InverseStanceStatus::kRejected;
     out.result.message = why;
-    participant_.Write(out);
+    channel_->Write(out);
   }
 
   void Solve(const SolveRequestMessage& m, PlanContext& ctx) {
@@ -324,7 +329,7 @@ class Worker {
       return;
     }
     status_.in_flight = 1;
-    participant_.Write(status_);
+    channel_->Write(status_);
     transport::SolveResultMessage out = AnswerTo(m);
     try {
       out.result = ctx.solver->Solve(m.query);
@@ -334,10 +339,10 @@ class Worker {
       out.result.message = std::string("malformed query: ") + e.what();
       Log("request " + std::to_string(m.request_id) + ": " + out.result.message);
     }
-    participant_.Write(out);
+    channel_->Write(out);
     ++status_.solved;
     status_.in_flight = 0;
-    participant_.Write(status_);
+    channel_->Write(status_);
     if (options_.verbose) {
       const InverseStanceQuery& q = m.query;
       std::string what = q.type == QueryType::kType1 ? "type 1"
@@ -353,9 +358,9 @@ class Worker {
   }
 
   const WorkerOptions& options_;
+  WorkerChannel* channel_;
   const std::atomic<bool>* stop_;
   std::string id_;
-  transport::FleetParticipant participant_;
   transport::WorkerStatusMessage status_;
   std::map<PlanKey, std::unique_ptr<PlanContext>> plans_;
   std::deque<Queued> queue_;
@@ -376,10 +381,26 @@ std::string DefaultWorkerId(const WorkerOptions& options) {
   return id + "-" + HostName() + "-" + std::to_string(getpid());
 }
 
+int RunWorkerLoop(const WorkerOptions& options, WorkerChannel* channel,
+                  const std::atomic<bool>* stop) {
+  Worker w(options, channel, stop);
+  return w.Run();
+}
+
 int RunWorker(const WorkerOptions& options, const std::atomic<bool>* stop) {
   try {
-    Worker w(options, stop);
-    return w.Run();
+    const std::string who =
+        std::string(transport::ToString(options.role)) + " " +
+        (options.worker_id.empty() ? DefaultWorkerId(options) : options.worker_id);
+    DdsWorkerChannel channel(options.domain, [&options, who](const std::string& s) {
+      const std::string line = "[" + who + "] " + s;
+      if (options.log) {
+        options.log(line);
+      } else {
+        std::fprintf(stderr, "%s\n", line.c_str());
+      }
+    });
+    return RunWorkerLoop(options, &channel, stop);
   } catch (const transport::TransportError& e) {
     std::fprintf(stderr, "[%s] DDS error: %s\n", transport::ToString(options.role), e.what());
     return 3;

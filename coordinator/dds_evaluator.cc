@@ -33,7 +33,14 @@ struct WorkerEntry {
   std::set<uint64_t> requests;  // ours, assigned and unanswered
   std::optional<Claim> claim;
   bool ending = false;  // its status came disposed: it leaves when its participant is gone
+  // Whether its participant has been seen hearing requests: until then, not hearing them means
+  // discovery is not done, not that it is gone.
+  bool heard = false;
+  Clock::time_point joined;
 };
+
+// How long a worker that was never seen hearing requests keeps its id against a claim.
+constexpr double kUnheardGraceS = 10.0;
 
 // One solve request, from creation until its answer leaves the cache.
 struct Request {
@@ -107,8 +114,9 @@ struct DdsEvaluator::Impl {
 
   // A worker id belongs to the participant that announced it first, for as long as that
   // participant hears requests; a second participant's status under the id waits as its claim
-  // and takes over only when the first is gone (a restart: its lease ran out). So nobody can
-  // take a live worker's id, and a worker restarted under its id is still seen.
+  // and takes over only when the first is gone (a restart: its lease ran out) — not while the
+  // first is still being discovered. So nobody can take a live worker's id, and a worker
+  // restarted under its id is still seen.
   void Join(const std::string& id, const transport::WorkerStatusMessage& status,
             const PeerKey& key) {
     Log("worker " + id + " joined: " + transport::ToString(status.role) +
@@ -117,6 +125,20 @@ struct DdsEvaluator::Impl {
     WorkerEntry& w = workers[id];
     w.status = status;
     w.key = key;
+    w.joined = channel->Now();
+  }
+
+  // Whether w's participant hears requests now; remembers that it did.
+  bool Hears(WorkerEntry& w) {
+    const bool hears = channel->PeerReadsRequests(w.key);
+    w.heard = w.heard || hears;
+    return hears;
+  }
+  // Whether w's participant is gone: it heard requests once and no longer does (or never did,
+  // long after it joined).
+  bool Gone(WorkerEntry& w) {
+    if (Hears(w)) return false;
+    return w.heard || Seconds(channel->Now() - w.joined) > kUnheardGraceS;
   }
 
   void Leave(std::map<std::string, WorkerEntry>::iterator it, bool crashed) {
@@ -128,7 +150,7 @@ struct DdsEvaluator::Impl {
   void PromoteClaims() {
     for (auto it = workers.begin(); it != workers.end();) {
       WorkerEntry& w = it->second;
-      if ((!w.claim && !w.ending) || channel->PeerReadsRequests(w.key)) {
+      if ((!w.claim && !w.ending) || !Gone(w)) {
         ++it;
         continue;
       }
@@ -330,7 +352,7 @@ struct DdsEvaluator::Impl {
     int best_rank = 1 << 30;
     for (auto& [id, w] : workers) {
       if (w.requests.size() >= std::max<uint32_t>(1, w.status.capacity)) continue;
-      if (!channel->PeerReadsRequests(w.key)) continue;  // not ready: it would not hear
+      if (!Hears(w)) continue;  // not ready: it would not hear
       int rank;
       if (!own_robot.empty()) {
         rank = w.status.role == WorkerRole::kAgent && w.status.robot == own_robot ? 0 : 2;
@@ -404,7 +426,7 @@ bool DdsEvaluator::WaitForWorkers(int count, double timeout_s) {
   for (;;) {
     m.ReadStatuses();
     int ready = 0;
-    for (auto& [id, w] : m.workers) ready += m.channel->PeerReadsRequests(w.key) ? 1 : 0;
+    for (auto& [id, w] : m.workers) ready += m.Hears(w) ? 1 : 0;
     if (ready >= count) return true;
     if (Seconds(m.channel->Now() - start) > timeout_s) return false;
     if (m.options.stop && m.options.stop()) throw EvaluationInterrupted("interrupted");

@@ -23,6 +23,11 @@ void KeepFreedHeapForReuse() {
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     mallopt(M_TOP_PAD, 16 << 20);
     mallopt(M_MMAP_THRESHOLD, 4 << 20);
+    // One arena for all threads: Cyclone's receive thread allocates every sample it delivers,
+    // and a thread arena's top is never given back (not even by malloc_trim), so a flood of
+    // small samples left a worker tens of MB larger for good. The solving thread is the only
+    // one that allocates much, so there is no contention to speak of.
+    mallopt(M_ARENA_MAX, 1);
   });
 #endif
 }

@@ -268,6 +268,24 @@ TEST_F(FleetScheduler, ALiveWorkersIdCannotBeTakenByAnotherParticipant) {
   EXPECT_EQ(disposes, 1);
 }
 
+TEST_F(FleetScheduler, AClaimWhileTheHolderIsStillBeingDiscoveredIsNotTaken) {
+  // The worker's status is there before its request reader is matched; a stranger claims the
+  // id in that window. Not hearing yet is not being gone.
+  channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1), /*incarnation=*/1);
+  channel_.Status("solver-a", WorkerRole::kSolver, "", Key(7), /*incarnation=*/99);
+  channel_.deaf.insert(Key(1));
+  channel_.on_wait = [&] {
+    if (channel_.Elapsed() > 0.5) channel_.deaf.erase(Key(1));  // discovery done
+    for (; answered_ < channel_.sent.size(); ++answered_) {
+      channel_.Answer(channel_.sent[answered_], Key(7), 7);  // only counts if sent to Key(7)
+      channel_.Answer(channel_.sent[answered_], Key(1), 1);
+    }
+  };
+  DdsEvaluator evaluator(&channel_, scenario_.system, options_);
+  EXPECT_EQ(evaluator.Evaluate({Query(true)})[0].iterations, 1) << "sent to the holder";
+  EXPECT_EQ(evaluator.stats().reassigned, 0);
+}
+
 TEST_F(FleetScheduler, OnlyAcceptedWorkersAreUsed) {
   options_.accepted_workers = {"solver-a"};
   channel_.Status("solver-x", WorkerRole::kSolver, "", Key(7));  // a stranger, first
