@@ -292,9 +292,4 @@ ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
   return all;
 }
 
-std::string ValidatePlan(const RobotSystem& system, const Plan& plan, double collision_margin) {
-  const ValidationReport rep = ValidatePlanSteps(system, plan, collision_margin);
-  return rep.ok ? "" : rep.failures.front();
-}
-
 }  // namespace mcsp

@@ -40,7 +40,5 @@ class BestFirstStancePlanner {
 // worst value of each residual over all steps and every failure, prefixed by its step.
 ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
                                    double collision_margin);
-// The first failure of ValidatePlanSteps, or an empty string.
-std::string ValidatePlan(const RobotSystem& system, const Plan& plan, double collision_margin);
 
 }  // namespace mcsp

@@ -66,10 +66,10 @@ Plan FinishRun(Plan plan, const RobotSystem& system, const SolverOptions& solver
     const double margin = solver_options.collisions == CollisionAvoidance::kEnforced
                               ? solver_options.collision_margin
                               : -1.0;
-    const std::string bad = ValidatePlan(system, plan, margin);
-    if (!bad.empty()) {
+    const ValidationReport report = ValidatePlanSteps(system, plan, margin);
+    if (!report.ok) {
       plan.status = PlanStatus::kInvalid;
-      plan.message = bad;
+      plan.message = report.failures.front();
     }
   }
   stats.tree_size = tree.size();

@@ -206,20 +206,35 @@ double ChainLength(const RobotSystem& system, int surface) {
   return len;
 }
 
-std::string ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query) {
+const char* ToString(ScreenReason reason) {
+  switch (reason) {
+    case ScreenReason::kWorthSolving:
+      return "worth solving";
+    case ScreenReason::kNoForcePath:
+      return "no force path";
+    case ScreenReason::kOutOfReach:
+      return "out of reach";
+    case ScreenReason::kNotCoplanar:
+      return "not coplanar";
+  }
+  return "?";
+}
+
+ScreenVerdict ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query) {
   if (query.type == QueryType::kType2) {
     if (!Supported(system, query.stance.Without(query.removed)))
-      return "screened: without " + system.PairName(query.removed) +
-             " a free-flying body has no force path to the environment";
+      return {ScreenReason::kNoForcePath,
+              "screened: without " + system.PairName(query.removed) +
+                  " a free-flying body has no force path to the environment"};
   } else if (query.type == QueryType::kType3) {
     const SurfacePair& p = query.added;
     const SystemConfiguration& q = query.warm_start;
     if (!Reachable(system, p, q) || !ReachableFromAnchors(system, p, query.stance, q) ||
         !CarriedObjectReachable(system, p, query.stance, q))
-      return "screened: " + system.PairName(p) + " is out of reach";
+      return {ScreenReason::kOutOfReach, "screened: " + system.PairName(p) + " is out of reach"};
     if (!PlanesAgree(system, p, query.stance, q))
-      return "screened: " + system.PairName(p) +
-             " is not coplanar with a contact the surface keeps";
+      return {ScreenReason::kNotCoplanar, "screened: " + system.PairName(p) +
+                                              " is not coplanar with a contact the surface keeps"};
   }
   return {};
 }

@@ -22,7 +22,21 @@ namespace mcsp {
 // surface can move while the root stays put.
 double ChainLength(const RobotSystem& system, int surface);
 
-// Empty if the query is worth solving, else why it is not.
-std::string ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query);
+// Why a query is not worth solving, if it is not.
+enum class ScreenReason {
+  kWorthSolving,
+  kNoForcePath,  // type 2: without the removed contact a body with mass has no support
+  kOutOfReach,   // type 3: the chains cannot bring the new contact's surfaces together
+  kNotCoplanar,  // type 3: the surface rests on a partner the new one is not coplanar with
+};
+const char* ToString(ScreenReason reason);
+
+struct ScreenVerdict {
+  ScreenReason reason = ScreenReason::kWorthSolving;
+  std::string message;  // naming the contact, for the result's message; empty when worth solving
+  bool worth_solving() const { return reason == ScreenReason::kWorthSolving; }
+};
+
+ScreenVerdict ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query);
 
 }  // namespace mcsp

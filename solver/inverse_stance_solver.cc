@@ -26,12 +26,13 @@ InverseStanceSolver::~InverseStanceSolver() = default;
 
 InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) {
   const auto start = std::chrono::steady_clock::now();
-  if (std::string why = options_.screening == Screening::kOn ? ScreenQuery(system_, query) : "";
-      !why.empty()) {
-    InverseStanceResult screened;
-    screened.status = InverseStanceStatus::kScreened;
-    screened.message = std::move(why);
-    return screened;
+  if (options_.screening == Screening::kOn) {
+    if (ScreenVerdict v = ScreenQuery(system_, query); !v.worth_solving()) {
+      InverseStanceResult screened;
+      screened.status = InverseStanceStatus::kScreened;
+      screened.message = std::move(v.message);
+      return screened;
+    }
   }
   // Active set: every torque bound; collision pairs close at the warm start. After each solve
   // every pair is checked, and pairs found too close join the constrained set for another

@@ -33,7 +33,8 @@ TEST(BestFirstStancePlanner, BipedFlatPlansAndValidates) {
   const Plan plan = PlanIt(sc);
   ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
   ASSERT_GE(plan.steps.size(), 3u);
-  EXPECT_EQ(ValidatePlan(sc.system, plan, SolverOptions().collision_margin), "");
+  EXPECT_EQ(ValidatePlanSteps(sc.system, plan, SolverOptions().collision_margin).failures,
+            std::vector<std::string>{});
   // Adjacent stances differ by exactly one contact.
   for (size_t i = 1; i < plan.steps.size(); ++i) {
     const Stance& a = plan.steps[i - 1].stance;
@@ -60,7 +61,8 @@ TEST(BestFirstStancePlanner, BipedTerrainPlansAndValidates) {
   const Scenario sc = LoadScenario("biped_terrain.pbtxt");
   const Plan plan = PlanIt(sc);
   ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
-  EXPECT_EQ(ValidatePlan(sc.system, plan, SolverOptions().collision_margin), "");
+  EXPECT_EQ(ValidatePlanSteps(sc.system, plan, SolverOptions().collision_margin).failures,
+            std::vector<std::string>{});
   // It walks: single and double support alternate, and the feet visit the patches in order.
   int last_patch = 1;
   for (size_t i = 1; i < plan.steps.size(); ++i) {
@@ -85,7 +87,8 @@ TEST(BestFirstStancePlanner, MonkeyBarsPlansAndValidates) {
   const Scenario sc = LoadScenario("monkey_bars.pbtxt");
   const Plan plan = PlanIt(sc);
   ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
-  EXPECT_EQ(ValidatePlan(sc.system, plan, SolverOptions().collision_margin), "");
+  EXPECT_EQ(ValidatePlanSteps(sc.system, plan, SolverOptions().collision_margin).failures,
+            std::vector<std::string>{});
   // Some step hangs from the bars alone: no sole in contact.
   bool hanging = false;
   for (const PlanStep& step : plan.steps) {
@@ -200,7 +203,8 @@ TEST(DiscreteStancePlanner, BipedFlatPlansAndValidates) {
   const Plan plan = planner.Run(run);
   ASSERT_EQ(plan.status, PlanStatus::kSolved) << plan.message;
   EXPECT_EQ(plan.planner, "discrete");
-  EXPECT_EQ(ValidatePlan(sc.system, plan, options.collision_margin), "");
+  EXPECT_EQ(ValidatePlanSteps(sc.system, plan, options.collision_margin).failures,
+            std::vector<std::string>{});
   std::printf("discrete biped_flat: %d steps, tree %d, %d solves, %.2f s\n", plan.stats.steps,
               plan.stats.tree_size, plan.stats.solves(), plan.stats.wall_time_s);
 }
@@ -220,7 +224,9 @@ TEST(PlanFiles, TextAndBinaryRoundTripAndStillValidate) {
         EXPECT_LT((back.steps[i].q[r] - plan.steps[i].q[r]).norm(), 1e-12);
       }
     }
-    EXPECT_EQ(ValidatePlan(sc.system, back, SolverOptions().collision_margin), "") << ext;
+    EXPECT_EQ(ValidatePlanSteps(sc.system, back, SolverOptions().collision_margin).failures,
+              std::vector<std::string>{})
+        << ext;
     std::remove(path.c_str());
   }
   const std::string json = PlanToJson(sc, plan);

@@ -27,7 +27,8 @@ void ExpectStartSolvesAndValidates(const Scenario& sc) {
   Plan one;
   one.status = PlanStatus::kSolved;
   one.steps = {start};
-  EXPECT_EQ(ValidatePlan(sc.system, one, options.collision_margin), "");
+  EXPECT_EQ(ValidatePlanSteps(sc.system, one, options.collision_margin).failures,
+            std::vector<std::string>{});
 }
 
 TEST_P(ScenarioStart, LoadsAndItsStartStanceSolves) {

@@ -36,18 +36,18 @@ TEST_F(CandidateScreen, FarPatchesAreOutOfReachTheNextOneIsNot) {
   // From one foot on p1 (the other lifted), the sole can reach p2 but not p7, 4 m away.
   q.stance = sc_.start_stance.Without(Pair("hrp2/r_sole", "hill/p1"));
   q.added = Pair("hrp2/r_sole", "hill/p2");
-  EXPECT_EQ(ScreenQuery(sc_.system, q), "");
+  EXPECT_EQ(ScreenQuery(sc_.system, q).reason, ScreenReason::kWorthSolving);
   q.added = Pair("hrp2/r_sole", "hill/p7");
-  EXPECT_NE(ScreenQuery(sc_.system, q).find("out of reach"), std::string::npos);
+  EXPECT_EQ(ScreenQuery(sc_.system, q).reason, ScreenReason::kOutOfReach);
 }
 
 TEST_F(CandidateScreen, TheLastFootCannotBeLifted) {
   InverseStanceQuery q = Base();
   q.type = QueryType::kType2;
   q.removed = Pair("hrp2/r_sole", "hill/p1");
-  EXPECT_EQ(ScreenQuery(sc_.system, q), "");
+  EXPECT_EQ(ScreenQuery(sc_.system, q).reason, ScreenReason::kWorthSolving);
   q.stance = sc_.start_stance.Without(Pair("hrp2/l_sole", "hill/p1"));
-  EXPECT_NE(ScreenQuery(sc_.system, q).find("no force path"), std::string::npos);
+  EXPECT_EQ(ScreenQuery(sc_.system, q).reason, ScreenReason::kNoForcePath);
 }
 
 }  // namespace
@@ -72,7 +72,7 @@ TEST(CandidateScreenBall, AFingertipOnThePatchOfABallTakesNoSecondPatch) {
                         ? held.pair.s2 + 1
                         : held.pair.s2 - 1;
   q.added = {held.pair.r1, held.pair.s1, held.pair.r2, other};
-  EXPECT_NE(ScreenQuery(sc.system, q).find("not coplanar"), std::string::npos)
+  EXPECT_EQ(ScreenQuery(sc.system, q).reason, ScreenReason::kNotCoplanar)
       << sc.system.PairName(q.added);
 }
 
@@ -110,11 +110,11 @@ TEST_F(CandidateScreenBox, ABoxRestingOnTheCounterCannotTakeAnotherFace) {
   // Resting on the worktop on its marked face, the box is fixed: no other face can reach it.
   const Stance& resting = sc_.start_stance;
   for (const char* face : {"box/top", "box/px"})
-    EXPECT_NE(ScreenQuery(sc_.system, Add(resting, face, "counter/worktop")).find("out of reach"),
-              std::string::npos)
+    EXPECT_EQ(ScreenQuery(sc_.system, Add(resting, face, "counter/worktop")).reason,
+              ScreenReason::kOutOfReach)
         << face;
   // A hand can still come.
-  EXPECT_EQ(ScreenQuery(sc_.system, Add(resting, "hrp2/r_hand", "box/my")), "");
+  EXPECT_TRUE(ScreenQuery(sc_.system, Add(resting, "hrp2/r_hand", "box/my")).worth_solving());
 }
 
 TEST_F(CandidateScreenBox, AHeldBoxReachesNoFartherThanTheCarriersChain) {
@@ -123,11 +123,11 @@ TEST_F(CandidateScreenBox, AHeldBoxReachesNoFartherThanTheCarriersChain) {
                           .With(Held("hrp2/r_hand", "box/my"))
                           .With(Held("hrp2/l_hand", "box/py"));
   InverseStanceQuery q = Add(held, "box/px", "counter/worktop");
-  EXPECT_EQ(ScreenQuery(sc_.system, q), "");
+  EXPECT_EQ(ScreenQuery(sc_.system, q).reason, ScreenReason::kWorthSolving);
   // The same hold 6 m further back (robot and box moved together): the worktop's centre, 6.5 m
   // from the soles, less the worktop's 1.4 m radius, is beyond the chain from sole to palm.
   for (const char* robot : {"box", "hrp2"}) q.warm_start[*sc_.system.FindRobot(robot)][0] -= 6.0;
-  EXPECT_NE(ScreenQuery(sc_.system, q).find("out of reach"), std::string::npos);
+  EXPECT_EQ(ScreenQuery(sc_.system, q).reason, ScreenReason::kOutOfReach);
 }
 
 }  // namespace
