@@ -129,18 +129,13 @@ BestFirstStancePlanner::~BestFirstStancePlanner() = default;
 Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
   Impl& im = *impl_;
   const Scenario& sc = im.sc;
-  const auto start = Clock::now();
-  const RunLimits limits = ResolveLimits(sc, options);
-  PlanStatistics stats;
-  im.tree.Clear();
-  auto finish = [&](Plan plan) {
-    return FinishRun(std::move(plan), sc.system, im.solver_options, im.tree, stats,
-                     ToString(PlannerKind::kContinuous), start);
-  };
+  PlannerRun run(sc, im.solver_options, &im.tree, options, ToString(PlannerKind::kContinuous));
+  const auto start = run.started;
+  const RunLimits& limits = run.limits;
+  PlanStatistics& stats = run.stats;
+  auto finish = [&run](Plan plan) { return run.Finish(std::move(plan)); };
   StanceTreeNode root;
-  Plan failed;
-  if (!SolveStart(sc, im.evaluator, limits.Deadline(start), &stats, &root.step, &failed))
-    return finish(failed);
+  if (!run.Start(im.evaluator, &root)) return finish(run.failure());
   im.goal.StartFrom(root.step.q);
   root.stage = im.goal.Advance(root.step.q, 0);
   root.cost = im.goal.Cost(root.step.q, root.stage);

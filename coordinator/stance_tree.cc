@@ -81,4 +81,24 @@ Plan FinishRun(Plan plan, const RobotSystem& system, const SolverOptions& solver
   return plan;
 }
 
+PlannerRun::PlannerRun(const Scenario& scenario, const SolverOptions& solver_options,
+                       StanceTree* tree, const PlannerRunOptions& options, const char* planner)
+    : started(std::chrono::steady_clock::now()),
+      limits(ResolveLimits(scenario, options)),
+      scenario_(scenario),
+      solver_options_(solver_options),
+      tree_(tree),
+      planner_(planner) {
+  tree_->Clear();
+}
+
+bool PlannerRun::Start(Evaluator* evaluator, StanceTreeNode* root) {
+  return SolveStart(scenario_, evaluator, limits.Deadline(started), &stats, &root->step, &failure_);
+}
+
+Plan PlannerRun::Finish(Plan plan) const {
+  return FinishRun(std::move(plan), scenario_.system, solver_options_, *tree_, stats, planner_,
+                   started);
+}
+
 }  // namespace mcsp

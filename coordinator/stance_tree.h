@@ -75,4 +75,29 @@ Plan FinishRun(Plan plan, const RobotSystem& system, const SolverOptions& solver
                const StanceTree& tree, PlanStatistics stats, const char* planner,
                std::chrono::steady_clock::time_point started);
 
+// One run of a planner, opened and closed the same way by both: the clock started, the limits
+// resolved, the tree cleared; the start posture solved into the root; and at the end
+// FinishRun with this run's statistics.
+class PlannerRun {
+ public:
+  PlannerRun(const Scenario& scenario, const SolverOptions& solver_options, StanceTree* tree,
+             const PlannerRunOptions& options, const char* planner);
+  // Solves the start into root->step (SolveStart); false when it has no posture in time, and
+  // then the run ends with Finish(failure()).
+  bool Start(Evaluator* evaluator, StanceTreeNode* root);
+  Plan Finish(Plan plan) const;
+
+  const std::chrono::steady_clock::time_point started;
+  const RunLimits limits;
+  PlanStatistics stats;
+  const Plan& failure() const { return failure_; }
+
+ private:
+  const Scenario& scenario_;
+  const SolverOptions& solver_options_;
+  StanceTree* tree_;
+  const char* planner_;
+  Plan failure_;
+};
+
 }  // namespace mcsp
