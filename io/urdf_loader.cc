@@ -244,6 +244,7 @@ std::string ReadTextFile(const std::string& path) {
 UrdfBodies ParseUrdf(const std::string& xml, const std::string& source,
                      const UrdfOptions& options) {
   CheckXmlText(xml, source);
+  CheckNoPercentOutsideComments(xml, source);
   urdf::ModelInterfaceSharedPtr model;
   CapturingHandler handler;
   {

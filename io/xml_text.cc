@@ -57,4 +57,27 @@ void CheckXmlText(const std::string& text, const std::string& source) {
   }
 }
 
+void CheckNoPercentOutsideComments(const std::string& text, const std::string& source) {
+  size_t line = 1, column = 1;
+  bool in_comment = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (!in_comment && text.compare(i, 4, "<!--") == 0) {
+      in_comment = true;
+    } else if (in_comment && text.compare(i, 3, "-->") == 0) {
+      in_comment = false;
+    } else if (!in_comment && text[i] == '%') {
+      throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                       ": '%' outside a comment; mcsp does not accept it in URDF text, because "
+                       "urdfdom uses some attribute values as printf formats");
+    }
+    // Columns count characters: continuation bytes of UTF-8 (checked first) do not advance.
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else if ((static_cast<unsigned char>(text[i]) & 0xc0) != 0x80) {
+      ++column;
+    }
+  }
+}
+
 }  // namespace mcsp

@@ -154,6 +154,30 @@ TEST(UrdfLoader, TextThatIsNotUtf8IsRefusedAtItsLineAndColumnBeforeTinyXml) {
       std::string::npos);
 }
 
+TEST(UrdfLoader, APercentOutsideCommentsIsRefusedBeforeUrdfdomFormatsIt) {
+  // The shape fuzz_urdf found: urdfdom logs a box size it cannot parse through a printf format
+  // made of the value, so "%n" in it wrote through a null pointer.
+  const auto error = [](const std::string& text) {
+    try {
+      ParseUrdf(text, "percent.urdf", UrdfOptions{});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string box =
+      "<robot name=\"r\">\n  <link name=\"a\"><collision><geometry>\n"
+      "    <box size=\"%n%n%s 1 1\"/></geometry></collision></link>\n</robot>";
+  EXPECT_EQ(error(box),
+            "percent.urdf:3:16: '%' outside a comment; mcsp does not accept it in "
+            "URDF text, because urdfdom uses some attribute values as printf formats");
+  EXPECT_NE(error("<robot name=\"r\xc3\xa9%\"/>").find("percent.urdf:1:16:"), std::string::npos)
+      << "columns count characters";
+  // In a comment it is harmless, and the robot parses.
+  EXPECT_EQ(error("<robot name=\"r\"><!-- 100% --><link name=\"a\"/></robot>").find("'%'"),
+            std::string::npos);
+}
+
 TEST(UrdfLoader, MissingFileNamesIt) {
   const std::string e = ErrorOf("does_not_exist.urdf");
   EXPECT_NE(e.find("does_not_exist.urdf: cannot open"), std::string::npos) << e;
