@@ -16,6 +16,7 @@
 
 #include "agents/worker_channel.h"
 #include "io/scenario_loader.h"
+#include "tests/fakes/take_all.h"
 
 namespace mcsp {
 namespace {
@@ -37,8 +38,12 @@ const PeerKey kOwner = Peer(1), kStranger = Peer(2);
 
 class FakeChannel : public WorkerChannel {
  public:
-  std::vector<Received<ScenarioMessage>> TakeScenarios() override { return Take(&scenarios); }
-  std::vector<Received<SolveRequestMessage>> TakeRequests() override { return Take(&requests); }
+  std::vector<Received<ScenarioMessage>> TakeScenarios() override {
+    return testing::TakeAll(&scenarios);
+  }
+  std::vector<Received<SolveRequestMessage>> TakeRequests() override {
+    return testing::TakeAll(&requests);
+  }
   void Write(const SolveResultMessage& r) override { results.push_back(r); }
   void UnregisterResult(const std::string& plan_id, uint64_t id) override {
     unregistered.push_back(plan_id + "/" + std::to_string(id));
@@ -72,14 +77,6 @@ class FakeChannel : public WorkerChannel {
   std::string disposed_status;
   std::vector<double> waits;
   std::function<void()> on_wait;
-
- private:
-  template <class T>
-  static std::vector<T> Take(std::deque<T>* q) {
-    std::vector<T> out(q->begin(), q->end());
-    q->clear();
-    return out;
-  }
 };
 
 class WorkerLoop : public ::testing::Test {

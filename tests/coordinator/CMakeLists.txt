@@ -11,5 +11,6 @@ add_test(NAME mcsp_validate_cli
 mcsp_add_test(query_fingerprint_test SOURCES query_fingerprint_test.cc DEPS mcsp_plan_command)
 # The fleet scheduler on an in-memory channel and clock: no DDS, no processes.
 mcsp_add_test(fleet_scheduler_test SOURCES fleet_scheduler_test.cc DEPS mcsp_plan_command mcsp::io)
+target_include_directories(fleet_scheduler_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 mcsp_add_test(planning_goal_test SOURCES planning_goal_test.cc DEPS mcsp::planner mcsp::io)

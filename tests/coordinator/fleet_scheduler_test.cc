@@ -15,6 +15,7 @@
 #include "coordinator/dds_evaluator.h"
 #include "coordinator/fleet_channel.h"
 #include "io/scenario_loader.h"
+#include "tests/fakes/take_all.h"
 
 namespace mcsp {
 namespace {
@@ -40,8 +41,12 @@ class FakeChannel : public FleetChannel {
   void Withdraw(const std::string& plan_id, uint64_t id) override {
     withdrawn.push_back(plan_id + "/" + std::to_string(id));
   }
-  std::vector<Received<SolveResultMessage>> TakeResults() override { return Take(&results); }
-  std::vector<Received<WorkerStatusMessage>> TakeStatuses() override { return Take(&statuses); }
+  std::vector<Received<SolveResultMessage>> TakeResults() override {
+    return testing::TakeAll(&results);
+  }
+  std::vector<Received<WorkerStatusMessage>> TakeStatuses() override {
+    return testing::TakeAll(&statuses);
+  }
   bool PeerReadsRequests(const PeerKey& peer) override { return deaf.count(peer) == 0; }
   void Wait(double timeout_s) override {
     now += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
@@ -88,14 +93,6 @@ class FakeChannel : public FleetChannel {
   std::deque<Received<WorkerStatusMessage>> statuses;
   std::set<PeerKey> deaf;  // participants whose request reader is not matched yet
   std::function<void()> on_wait;
-
- private:
-  template <class T>
-  static std::vector<T> Take(std::deque<T>* q) {
-    std::vector<T> out(q->begin(), q->end());
-    q->clear();
-    return out;
-  }
 };
 
 class FleetScheduler : public ::testing::Test {
