@@ -15,6 +15,8 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format python3
   # middleware
   cyclonedds-dev cyclonedds-tools libddsc0debian
+  # DDS Security's certificates and signed documents (deploy/security/make-security.sh)
+  openssl
   # math, optimisation, models, collision, files
   libeigen3-dev coinor-libipopt-dev liburdfdom-dev liburdfdom-tools libfcl-dev
   # collision meshes of URDFs (STL, COLLADA, OBJ) and their convex hulls
