@@ -68,13 +68,4 @@ size_t WorkAdmission::QueuedFor(const transport::PeerKey& publisher) const {
   return it == queued_peer_.end() ? 0 : it->second;
 }
 
-bool WorkAdmission::FirstTime(const std::string& cause) {
-  if (logged_.count(cause) > 0) return false;
-  // Bounded like everything a peer can grow: past the bound the oldest causes may be logged
-  // again, which costs a line, not memory.
-  if (logged_.size() >= limits_.max_log_causes) logged_.clear();
-  logged_.insert(cause);
-  return true;
-}
-
 }  // namespace mcsp

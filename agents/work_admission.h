@@ -19,6 +19,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/once_per_cause.h"
 #include "transport/messages.h"
 
 namespace mcsp {
@@ -52,7 +53,8 @@ const char* ToString(Admission a);
 
 class WorkAdmission {
  public:
-  explicit WorkAdmission(AdmissionLimits limits = {}) : limits_(limits) {}
+  explicit WorkAdmission(AdmissionLimits limits = {})
+      : limits_(limits), logged_(limits.max_log_causes) {}
 
   // Whether the scenario of `plan` may be taken on (loaded or refused): its publisher holds
   // fewer plans than its limit. kAccepted counts the plan against it until EndPlan.
@@ -67,7 +69,7 @@ class WorkAdmission {
   size_t QueuedFor(const transport::PeerKey& publisher) const;
 
   // True the first time a cause is seen: the caller logs it then and stays quiet after.
-  bool FirstTime(const std::string& cause);
+  bool FirstTime(const std::string& cause) { return logged_.First(cause); }
 
  private:
   AdmissionLimits limits_;
@@ -76,7 +78,7 @@ class WorkAdmission {
   std::map<PlanKey, size_t> queued_plan_;             // plan -> requests queued
   std::map<transport::PeerKey, size_t> queued_peer_;  // publisher -> requests queued
   size_t queued_ = 0;
-  std::set<std::string> logged_;
+  OncePerCause logged_;
 };
 
 }  // namespace mcsp

@@ -37,6 +37,21 @@ uint64_t NewIncarnation() {
   return (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ t ^ static_cast<uint64_t>(getpid());
 }
 
+std::string WorkerIdOf(const WorkerOptions& options) {
+  return options.worker_id.empty() ? DefaultWorkerId(options) : options.worker_id;
+}
+
+// A log line with the worker's role and id in front, where options.log says (stderr if empty).
+void EmitLogLine(const WorkerOptions& options, const std::string& id, const std::string& s) {
+  const std::string line =
+      "[" + std::string(transport::ToString(options.role)) + " " + id + "] " + s;
+  if (options.log) {
+    options.log(line);
+  } else {
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+}
+
 // One plan's problem as this worker sees it.
 struct PlanContext {
   std::unique_ptr<LoadedScenario> loaded;
@@ -46,10 +61,7 @@ struct PlanContext {
 class Worker {
  public:
   Worker(const WorkerOptions& options, WorkerChannel* channel, const std::atomic<bool>* stop)
-      : options_(options),
-        channel_(channel),
-        stop_(stop),
-        id_(options.worker_id.empty() ? DefaultWorkerId(options) : options.worker_id) {
+      : options_(options), channel_(channel), stop_(stop), id_(WorkerIdOf(options)) {
     status_.worker_id = id_;
     status_.role = options.role;
     status_.robot = options.robot;
@@ -87,15 +99,7 @@ class Worker {
     std::chrono::steady_clock::time_point arrived;
   };
 
-  void Log(const std::string& s) const {
-    const std::string line =
-        "[" + std::string(transport::ToString(options_.role)) + " " + id_ + "] " + s;
-    if (options_.log) {
-      options_.log(line);
-    } else {
-      std::fprintf(stderr, "%s\n", line.c_str());
-    }
-  }
+  void Log(const std::string& s) const { EmitLogLine(options_, id_, s); }
   // Logs a refusal the first time its cause is seen.
   void LogOnce(const std::string& cause, const std::string& s) {
     if (admission_.FirstTime(cause)) Log(s + " (logged once)");
@@ -133,19 +137,20 @@ class Worker {
 
   bool HasWorkNow() const {
     for (const Queued& q : queue_)
-      if (plans_.count(q.plan) > 0 || rejected_plans_.count(q.plan) > 0) return true;
+      if (Known(q.plan)) return true;
     return false;
   }
 
   void EndPlan(const PlanKey& plan) {
-    rejected_plans_.erase(plan);
+    const bool refused = rejected_plans_.erase(plan) > 0;
     const bool loaded = plans_.erase(plan) > 0;
     admission_.EndPlan(plan);
     DropQueued([&](const Queued& q) { return q.plan == plan; });
     if (loaded) Log("plan " + plan.plan_id + " ended");
     // A plan's robot system and solver can be large: give their memory back now rather than
     // hold it for a plan that may never come (the solving heap keeps freed memory otherwise).
-    ReturnFreedHeap();
+    // Only when something ended: a stranger's disposes of nothing must not cost a trim each.
+    if (loaded || refused) ReturnFreedHeap();
   }
 
   // A sample with data is its writer's, whatever the instance's state says (a stranger's
@@ -171,7 +176,7 @@ class Worker {
       }
       // Written, then all its writers gone before we took it: nobody will ask for it.
       if (r.state == InstanceState::kNoWriters) continue;
-      if (plans_.count(plan) > 0 || rejected_plans_.count(plan) > 0) continue;
+      if (Known(plan)) continue;
       const Admission a = admission_.AdmitPlan(plan);
       if (a != Admission::kAccepted) {
         LogOnce("scenario " + transport::PeerName(plan.owner),
@@ -247,8 +252,7 @@ class Worker {
           // plan of that sender's (a stranger's dispose must not withdraw our answer to
           // someone else).
           DropQueued(same);
-          if (plans_.count(plan) > 0 || rejected_plans_.count(plan) > 0)
-            channel_->UnregisterResult(m.plan_id, request_id);
+          if (Known(plan)) channel_->UnregisterResult(m.plan_id, request_id);
         }
         continue;
       }
@@ -271,9 +275,7 @@ class Worker {
     // a request for a plan nobody publishes is dropped.
     const auto now = channel_->Now();
     DropQueued([&](const Queued& q) {
-      if (plans_.count(q.plan) > 0 || rejected_plans_.count(q.plan) > 0 ||
-          now - q.arrived <= kScenarioWait)
-        return false;
+      if (Known(q.plan) || now - q.arrived <= kScenarioWait) return false;
       LogOnce("no scenario " + transport::PeerName(q.plan.owner),
               "dropped request " + std::to_string(q.m.request_id) + ": no scenario for plan " +
                   Name(q.plan));
@@ -389,17 +391,9 @@ int RunWorkerLoop(const WorkerOptions& options, WorkerChannel* channel,
 
 int RunWorker(const WorkerOptions& options, const std::atomic<bool>* stop) {
   try {
-    const std::string who =
-        std::string(transport::ToString(options.role)) + " " +
-        (options.worker_id.empty() ? DefaultWorkerId(options) : options.worker_id);
-    DdsWorkerChannel channel(options.domain, [&options, who](const std::string& s) {
-      const std::string line = "[" + who + "] " + s;
-      if (options.log) {
-        options.log(line);
-      } else {
-        std::fprintf(stderr, "%s\n", line.c_str());
-      }
-    });
+    const std::string id = WorkerIdOf(options);
+    DdsWorkerChannel channel(options.domain,
+                             [&options, id](const std::string& s) { EmitLogLine(options, id, s); });
     return RunWorkerLoop(options, &channel, stop);
   } catch (const transport::TransportError& e) {
     std::fprintf(stderr, "[%s] DDS error: %s\n", transport::ToString(options.role), e.what());

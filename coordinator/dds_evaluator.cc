@@ -9,6 +9,7 @@
 #include <set>
 
 #include "coordinator/query_fingerprint.h"
+#include "core/once_per_cause.h"
 #include "transport/message_checks.h"
 
 namespace mcsp {
@@ -66,7 +67,7 @@ struct DdsEvaluator::Impl {
   DdsEvaluatorOptions options;
   DdsEvaluatorStats stats;
   std::map<std::string, WorkerEntry> workers;
-  std::set<std::string> logged;  // causes of refusals already logged
+  OncePerCause logged;  // causes of refusals already logged
   uint64_t next_request_id = 1;
 
   std::map<uint64_t, Request> requests;  // by id: outstanding, and answered ones kept as cache
@@ -103,13 +104,9 @@ struct DdsEvaluator::Impl {
     w.requests.clear();
   }
 
-  // Logs s the first time its cause is seen. The memory of causes is bounded like everything
-  // a peer can grow: past the bound a cause may be logged again, which costs a line.
+  // Logs s the first time its cause is seen.
   void LogOnce(const std::string& cause, const std::string& s) {
-    if (logged.count(cause) > 0) return;
-    if (logged.size() >= 1024) logged.clear();
-    logged.insert(cause);
-    Log(s + " (logged once)");
+    if (logged.First(cause)) Log(s + " (logged once)");
   }
 
   // A worker id belongs to the participant that announced it first, for as long as that
@@ -154,19 +151,17 @@ struct DdsEvaluator::Impl {
         ++it;
         continue;
       }
-      if (w.claim) {
-        Log("worker " + it->first + " restarted (new incarnation " +
-            std::to_string(w.claim->status.incarnation) + ", new participant)");
-        Requeue(w, "worker restarted");
-        w.status = w.claim->status;
-        w.key = w.claim->key;
-        w.claim.reset();
-        ++it;
-      } else if (w.ending) {
-        Leave(it++, false);  // its dispose came with its last status, and now it is gone
-      } else {
-        ++it;
+      if (!w.claim) {
+        Leave(it++, false);  // ending: its dispose came with its last status, and it is gone
+        continue;
       }
+      Log("worker " + it->first + " restarted (new incarnation " +
+          std::to_string(w.claim->status.incarnation) + ", new participant)");
+      Requeue(w, "worker restarted");
+      w.status = w.claim->status;
+      w.key = w.claim->key;
+      w.claim.reset();
+      ++it;
     }
   }
 

@@ -207,7 +207,7 @@ FleetEndpoints FleetEndpoints::Everything() {
 
 struct FleetParticipant::Impl {
   DomainParticipant dp;
-  dds_entity_t participant = 0, waitset = 0;
+  dds_entity_t waitset = 0;
   Endpoint<mcsp_wire_Scenario, ScenarioMessage> scenario;
   Endpoint<mcsp_wire_SolveRequest, SolveRequestMessage> request;
   Endpoint<mcsp_wire_SolveResult, SolveResultMessage> result;
@@ -224,11 +224,10 @@ FleetParticipant::FleetParticipant(const DomainOptions& domain, const FleetEndpo
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.dp = CreateDomainParticipant(domain);
-  m.participant = m.dp.participant;
   try {
-    m.waitset = dds_create_waitset(m.participant);
+    m.waitset = dds_create_waitset(m.dp.participant);
     Check(m.waitset, "dds_create_waitset");
-    const dds_entity_t pp = m.participant, ws = m.waitset;
+    const dds_entity_t pp = m.dp.participant, ws = m.waitset;
     m.scenario.Create(pp, ws, &mcsp_wire_Scenario_desc, "mcsp/scenario", {true, false},
                       e.read_scenario, e.write_scenario);
     m.request.Create(pp, ws, &mcsp_wire_SolveRequest_desc, "mcsp/solve_request", {false, true},
@@ -255,7 +254,7 @@ FleetParticipant::~FleetParticipant() {
 
 PeerKey FleetParticipant::key() const {
   dds_guid_t g;
-  Check(dds_get_guid(impl_->participant, &g), "dds_get_guid");
+  Check(dds_get_guid(impl_->dp.participant, &g), "dds_get_guid");
   return KeyOf(g);
 }
 
