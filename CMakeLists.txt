@@ -41,6 +41,7 @@ find_package(urdfdom REQUIRED)
 find_package(Protobuf REQUIRED)  # CMake's FindProtobuf: CONFIG mode fails on Debian 12
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(LAPACK REQUIRED)  # dsytrf/dsytrs for the KKT factorization (solver/internal/kkt_ldlt)
 find_package(fcl 0.7 REQUIRED)
 find_package(CycloneDDS 0.10 REQUIRED)
 find_package(assimp 5 REQUIRED)  # collision meshes (STL, COLLADA, OBJ)

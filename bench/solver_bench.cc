@@ -1,6 +1,7 @@
 // mcsp-bench-solver: time per inverse stance solve (the unit of work of the planner) for the
 // three query types on the paper's systems, and on the humanoid with its primitives made convex
-// hulls (humanoid_hulls: what mesh geometry costs). Ipopt iterations are reported as a counter.
+// hulls (humanoid_hulls: what mesh geometry costs), with the default solver set-up and the two
+// it is compared with (/mumps, /differences; kSetups). Ipopt iterations are a counter.
 // Run: build/bin/mcsp-bench-solver [--benchmark_filter=humanoid]
 #include <benchmark/benchmark.h>
 
@@ -154,8 +155,25 @@ const Scenario& WithHulls(const Scenario& sc) {
   return cache.emplace(&sc, std::move(copy)).first->second;
 }
 
-void RunSolves(benchmark::State& state, const RobotSystem& system, const InverseStanceQuery& q) {
-  InverseStanceSolver solver(system);
+// The solver set-ups compared: the default (own KKT factorization, L-BFGS), MUMPS for the KKT
+// systems (what the default replaced), and Newton steps on differences of the gradient.
+struct Setup {
+  const char* suffix;
+  KktSolver kkt;
+  HessianSource hessian;
+};
+constexpr Setup kSetups[] = {
+    {"", KktSolver::kAuto, HessianSource::kLimitedMemory},
+    {"/mumps", KktSolver::kMumps, HessianSource::kLimitedMemory},
+    {"/differences", KktSolver::kAuto, HessianSource::kDifferences},
+};
+
+void RunSolves(benchmark::State& state, const RobotSystem& system, const InverseStanceQuery& q,
+               const Setup& setup) {
+  SolverOptions options;
+  options.kkt_solver = setup.kkt;
+  options.hessian = setup.hessian;
+  InverseStanceSolver solver(system, options);
   int iterations = 0, solved = 0, runs = 0;
   for (auto _ : state) {
     const InverseStanceResult r = solver.Solve(q);
@@ -167,43 +185,45 @@ void RunSolves(benchmark::State& state, const RobotSystem& system, const Inverse
   state.counters["solved"] = static_cast<double>(solved) / std::max(1, runs);
 }
 
-void BM_SolveHumanoid(benchmark::State& state, QueryType type) {
-  RunSolves(state, Biped().system, HumanoidQuery(type));
+// BM_Solve/<system>/<query type>[/<set-up>], e.g. BM_Solve/humanoid/type3/mumps.
+void RegisterSolveBenchmarks() {
+  const std::pair<const char*, QueryType> types[] = {
+      {"type1", QueryType::kType1}, {"type2", QueryType::kType2}, {"type3", QueryType::kType3}};
+  for (const Setup& setup : kSetups) {
+    for (const auto& [type_name, type] : types) {
+      const std::string tail = std::string("/") + type_name + setup.suffix;
+      const QueryType t = type;
+      benchmark::RegisterBenchmark(("BM_Solve/humanoid" + tail).c_str(),
+                                   [t, &setup](benchmark::State& state) {
+                                     RunSolves(state, Biped().system, HumanoidQuery(t), setup);
+                                   })
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("BM_Solve/humanoid_hulls" + tail).c_str(),
+                                   [t, &setup](benchmark::State& state) {
+                                     RunSolves(state, WithHulls(Biped()).system, HumanoidQuery(t),
+                                               setup);
+                                   })
+          ->Unit(benchmark::kMillisecond);
+      for (const auto& [system, file] :
+           {std::pair{"table", "table_carry.pbtxt"}, std::pair{"ball", "dexterous_ball.pbtxt"}}) {
+        const char* scenario = file;
+        benchmark::RegisterBenchmark((std::string("BM_Solve/") + system + tail).c_str(),
+                                     [t, &setup, scenario](benchmark::State& state) {
+                                       const Scenario& sc = Load(scenario);
+                                       RunSolves(state, sc.system, CoupledQuery(sc, t), setup);
+                                     })
+            ->Unit(benchmark::kMillisecond);
+      }
+    }
+  }
 }
-
-void BM_SolveHumanoidHulls(benchmark::State& state, QueryType type) {
-  RunSolves(state, WithHulls(Biped()).system, HumanoidQuery(type));
-}
-
-void BM_SolveCoupled(benchmark::State& state, const char* scenario, QueryType type) {
-  const Scenario& sc = Load(scenario);
-  RunSolves(state, sc.system, CoupledQuery(sc, type));
-}
-
-// Named BM_Solve/<system>/<query type>, e.g. BM_Solve/humanoid/type3.
-#define MCSP_SOLVE_BENCHMARK(fn, system, type, ...)   \
-  BENCHMARK_CAPTURE(fn, system##_##type, __VA_ARGS__) \
-      ->Name("BM_Solve/" #system "/" #type)           \
-      ->Unit(benchmark::kMillisecond)
-
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type1, QueryType::kType1);
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type2, QueryType::kType2);
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoid, humanoid, type3, QueryType::kType3);
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoidHulls, humanoid_hulls, type1, QueryType::kType1);
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoidHulls, humanoid_hulls, type2, QueryType::kType2);
-MCSP_SOLVE_BENCHMARK(BM_SolveHumanoidHulls, humanoid_hulls, type3, QueryType::kType3);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type1, "table_carry.pbtxt", QueryType::kType1);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type2, "table_carry.pbtxt", QueryType::kType2);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, table, type3, "table_carry.pbtxt", QueryType::kType3);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball, type1, "dexterous_ball.pbtxt", QueryType::kType1);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball, type2, "dexterous_ball.pbtxt", QueryType::kType2);
-MCSP_SOLVE_BENCHMARK(BM_SolveCoupled, ball, type3, "dexterous_ball.pbtxt", QueryType::kType3);
 
 }  // namespace
 }  // namespace mcsp
 
 int main(int argc, char** argv) {
   mcsp::KeepFreedHeapForReuse();  // as the solving processes do
+  mcsp::RegisterSolveBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

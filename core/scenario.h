@@ -62,6 +62,11 @@ struct CostWeights {
 // is the scenario's choice.
 enum class LbfgsSystem { kLowRankUpdate, kExtended };
 
+// Where a posture solve's second derivatives come from: Ipopt's L-BFGS approximation, or forward
+// differences of the analytic gradient (InverseStanceProblem::HessianValues), a Newton step at
+// about one gradient evaluation per variable.
+enum class HessianSource { kLimitedMemory, kDifferences };
+
 // The longest time limit accepted anywhere (ten days): beyond any planning run, and far inside
 // what a steady_clock deadline can hold (1e308 s overflowed it and ended a search at once).
 inline constexpr double kMaxTimeLimitS = 864000.0;
@@ -78,6 +83,7 @@ struct PlannerOptions {
   int posture_stall_iterations = 0;  // see SolverOptions::stall_iterations; 0: off
   int posture_max_iterations = 300;  // SolverOptions::max_iterations
   LbfgsSystem posture_lbfgs_system = LbfgsSystem::kLowRankUpdate;  // SolverOptions::lbfgs_system
+  HessianSource posture_hessian = HessianSource::kLimitedMemory;   // SolverOptions::hessian
   // Fraction of each unilateral contact polygon's half width its centre of pressure keeps
   // inside the polygon (SolverOptions::support_margin); 0: anywhere in it.
   double support_margin = 0.15;

@@ -699,6 +699,9 @@ class Builder {
     o.posture_lbfgs_system = p.posture_lbfgs_system() == proto::LBFGS_EXTENDED
                                  ? LbfgsSystem::kExtended
                                  : LbfgsSystem::kLowRankUpdate;
+    o.posture_hessian = p.posture_hessian() == proto::HESSIAN_DIFFERENCES
+                            ? HessianSource::kDifferences
+                            : HessianSource::kLimitedMemory;
     if (!(p.support_margin() >= 0.0 && p.support_margin() <= 0.5))
       throw site.Error("support_margin", -1,
                        "must lie in [0, 0.5], got " + Num(p.support_margin()));

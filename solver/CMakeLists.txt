@@ -10,6 +10,8 @@ add_library(mcsp_solver STATIC
   heap_reuse.cc
   support_margin_constraint.cc
   internal/ipopt_adapter.cc
+  internal/kkt_ldlt.cc
+  internal/ma27_interface.cc
   inverse_stance_problem.cc
   inverse_stance_solver.cc
   nlp_point.cc
@@ -20,5 +22,5 @@ add_library(mcsp_solver STATIC
 )
 add_library(mcsp::solver ALIAS mcsp_solver)
 mcsp_layer(mcsp_solver solver)
-target_link_libraries(mcsp_solver PUBLIC mcsp::core PRIVATE fcl PkgConfig::IPOPT)
+target_link_libraries(mcsp_solver PUBLIC mcsp::core PRIVATE fcl PkgConfig::IPOPT LAPACK::LAPACK)
 target_compile_options(mcsp_solver PRIVATE ${MCSP_WARNINGS})

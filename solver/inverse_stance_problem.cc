@@ -333,6 +333,60 @@ Eigen::MatrixXd InverseStanceProblem::DenseJacobian(const Eigen::Ref<const Eigen
   return J;
 }
 
+void InverseStanceProblem::HessianStructure(std::vector<int>* rows, std::vector<int>* cols) const {
+  rows->clear();
+  cols->clear();
+  const int n = layout_.num_variables;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      rows->push_back(i);
+      cols->push_back(j);
+    }
+  }
+}
+
+Eigen::VectorXd InverseStanceProblem::LagrangianGradient(
+    const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
+    const Eigen::Ref<const Eigen::VectorXd>& lambda) {
+  Refresh(x);
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(layout_.num_variables);
+  cost_->Gradient(*point_, grad);
+  grad *= sigma;
+  Eigen::MatrixXd block;
+  for (size_t t = 0; t < terms_.size(); ++t) {
+    const ConstraintTerm& term = *terms_[t];
+    if (dynamic_cast<const CollisionConstraint*>(&term) != nullptr) continue;
+    const std::vector<int>& cols = term.columns();
+    block.setZero(term.rows(), static_cast<int>(cols.size()));
+    term.Jacobian(*point_, block);
+    const Eigen::VectorXd contribution =
+        block.transpose() * lambda.segment(row_offset_[t], term.rows());
+    for (size_t c = 0; c < cols.size(); ++c) grad[cols[c]] += contribution[static_cast<int>(c)];
+  }
+  return grad;
+}
+
+void InverseStanceProblem::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
+                                         const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                         double* values) {
+  const int n = layout_.num_variables;
+  const Eigen::VectorXd base = LagrangianGradient(x, sigma, lambda);
+  Eigen::MatrixXd H(n, n);
+  Eigen::VectorXd xh = x;
+  for (int j = 0; j < n; ++j) {
+    // The step that balances truncation against rounding for a forward difference.
+    const double h = 1e-7 * std::max(1.0, std::abs(x[j]));
+    xh[j] = x[j] + h;
+    H.col(j) = (LagrangianGradient(xh, sigma, lambda) - base) / h;
+    xh[j] = x[j];
+  }
+  Refresh(x);
+  size_t k = 0;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) values[k++] = 0.5 * (H(i, j) + H(j, i));
+  }
+}
+
 SystemConfiguration InverseStanceProblem::ConfigurationAt(
     const Eigen::Ref<const Eigen::VectorXd>& x) {
   Refresh(x);

@@ -59,6 +59,18 @@ class InverseStanceProblem {
   // The dense Jacobian (tests).
   Eigen::MatrixXd DenseJacobian(const Eigen::Ref<const Eigen::VectorXd>& x);
 
+  // The Hessian of the Lagrangian, sigma * cost + lambda . g, as Ipopt takes it: the lower
+  // triangle of a dense n x n matrix, (row, col) with row >= col, column by column. Second
+  // derivatives are forward differences of the analytic gradient of the Lagrangian, one
+  // variable at a time; the collision rows are left out (a distance's second derivative jumps
+  // where the closest features change: Ipopt treats them as locally linear).
+  void HessianStructure(std::vector<int>* rows, std::vector<int>* cols) const;
+  void HessianValues(const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
+                     const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values);
+  // sigma * grad cost + J' lambda over every term the Hessian includes (tests).
+  Eigen::VectorXd LagrangianGradient(const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
+                                     const Eigen::Ref<const Eigen::VectorXd>& lambda);
+
   // Unpacks a solution.
   SystemConfiguration ConfigurationAt(const Eigen::Ref<const Eigen::VectorXd>& x);
   std::vector<ContactForce> ForcesAt(const Eigen::Ref<const Eigen::VectorXd>& x) const;

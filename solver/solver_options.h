@@ -22,6 +22,13 @@ enum class CollisionAvoidance { kEnforced, kIgnored };
 // the NLP itself is under test.
 enum class Screening { kOn, kOff };
 
+// The linear solver of Ipopt's KKT systems.
+enum class KktSolver {
+  // internal/kkt_ldlt.h (through Ipopt's MA27 interface) up to kDenseKktLimit rows, MUMPS above.
+  kAuto,
+  kMumps,
+};
+
 struct SolverOptions {
   Screening screening = Screening::kOn;
   FrictionCone friction_cone = FrictionCone::kInscribedPyramid4;
@@ -47,7 +54,7 @@ struct SolverOptions {
   double acceptable_tolerance = 1e-2;             // see internal/ipopt_adapter.cc
   double acceptable_constraint_tolerance = 1e-6;  // m, rad and N: well inside the validator's
   double constraint_tolerance = 1e-7;
-  double max_cpu_time_s = 10.0;
+  double max_solve_time_s = 10.0;  // s of wall time per Ipopt run (internal/ipopt_adapter.cc)
   // An L-BFGS run can sit feasible for hundreds of iterations while its cost creeps down by
   // fractions of a percent: once a feasible point is known and the lowest feasible cost has not
   // dropped by stall_improvement (relative) within stall_iterations iterations, stop there and
@@ -57,6 +64,8 @@ struct SolverOptions {
   int stall_iterations = 0;
   double stall_improvement = 1e-3;
   LbfgsSystem lbfgs_system = LbfgsSystem::kLowRankUpdate;  // see core/scenario.h
+  KktSolver kkt_solver = KktSolver::kAuto;
+  HessianSource hessian = HessianSource::kLimitedMemory;  // see core/scenario.h
 };
 
 // The solver options a scenario's plan runs with: the defaults and what its planner options set.
@@ -65,6 +74,7 @@ inline SolverOptions SolverOptionsFor(const PlannerOptions& planner) {
   o.stall_iterations = planner.posture_stall_iterations;
   o.max_iterations = planner.posture_max_iterations;
   o.lbfgs_system = planner.posture_lbfgs_system;
+  o.hessian = planner.posture_hessian;
   o.support_margin = planner.support_margin;
   o.friction_margin = planner.friction_margin;
   return o;

@@ -4,13 +4,16 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpUtils.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "solver/internal/ma27_interface.h"
 
 namespace mcsp::internal {
 namespace {
@@ -18,13 +21,20 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+// Up to this many KKT rows internal/kkt_ldlt.h, past it MUMPS. Measured (AMD EPYC, 2 cores): the
+// humanoid's 231 rows and the ball's 333 solved 2.5x and 3.5x faster per solve in their plans;
+// the table's 661 rows took 0.96 s per solve against MUMPS's 0.52 s in table_carry's plan (the
+// sparse phase's scatter updates grow with the square of the rows it condenses).
+constexpr int kDenseKktLimit = 500;
+
 class StanceTnlp : public Ipopt::TNLP {
  public:
   StanceTnlp(InverseStanceProblem* p, const SolverOptions& options)
       : p_(p),
         tolerance_(options.acceptable_constraint_tolerance),
         stall_iterations_(options.stall_iterations),
-        stall_improvement_(options.stall_improvement) {}
+        stall_improvement_(options.stall_improvement),
+        exact_hessian_(options.hessian == HessianSource::kDifferences) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -32,7 +42,12 @@ class StanceTnlp : public Ipopt::TNLP {
     m = p_->num_constraints();
     p_->JacobianStructure(&rows_, &cols_);
     nnz_jac_g = static_cast<Index>(rows_.size());
-    nnz_h_lag = 0;  // limited-memory Hessian
+    if (exact_hessian_) {
+      p_->HessianStructure(&h_rows_, &h_cols_);
+      nnz_h_lag = static_cast<Index>(h_rows_.size());
+    } else {
+      nnz_h_lag = 0;  // limited-memory Hessian
+    }
     index_style = C_STYLE;
     return true;
   }
@@ -92,6 +107,21 @@ class StanceTnlp : public Ipopt::TNLP {
     return Eigen::Map<Eigen::VectorXd>(values, nele).allFinite();
   }
 
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index nele, Index* iRow, Index* jCol, Number* values) override {
+    if (!exact_hessian_) return false;
+    if (values == nullptr) {
+      for (Index k = 0; k < nele; ++k) {
+        iRow[k] = h_rows_[static_cast<size_t>(k)];
+        jCol[k] = h_cols_[static_cast<size_t>(k)];
+      }
+      return true;
+    }
+    p_->HessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
+                      Eigen::Map<const Eigen::VectorXd>(lambda, m), values);
+    return Eigen::Map<Eigen::VectorXd>(values, nele).allFinite();
+  }
+
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number obj,
                          const Ipopt::IpoptData* data, Ipopt::IpoptCalculatedQuantities*) override {
@@ -147,7 +177,8 @@ class StanceTnlp : public Ipopt::TNLP {
   Index iteration_ = 0;
   Index improved_at_ = 0;
   double reference_cost_ = std::numeric_limits<double>::infinity();
-  std::vector<int> rows_, cols_;
+  bool exact_hessian_;
+  std::vector<int> rows_, cols_, h_rows_, h_cols_;
   Eigen::VectorXd x_lo_, x_hi_, g_lo_, g_hi_;
 };
 
@@ -184,6 +215,7 @@ int PrintLevelFromEnvironment() {
 struct IpoptRunner::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   SolverOptions options;
+  bool linear_solver_from_file = false;  // MCSP_IPOPT_OPTIONS_FILE named one: it wins
 };
 
 IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -192,13 +224,19 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   Ipopt::IpoptApplication& app = *impl_->app;
   app.Options()->SetIntegerValue("print_level", PrintLevelFromEnvironment());
   app.Options()->SetStringValue("sb", "yes");
-  // First derivatives are analytic; second derivatives are approximated (L-BFGS).
-  app.Options()->SetStringValue("hessian_approximation", "limited-memory");
+  // First derivatives are analytic; second derivatives are differences of them, or L-BFGS.
+  app.Options()->SetStringValue(
+      "hessian_approximation",
+      impl_->options.hessian == HessianSource::kDifferences ? "exact" : "limited-memory");
   app.Options()->SetIntegerValue("limited_memory_max_history", 10);
   app.Options()->SetStringValue(
       "limited_memory_aug_solver",
       options.lbfgs_system == LbfgsSystem::kExtended ? "extended" : "sherman-morrison");
-  app.Options()->SetStringValue("linear_solver", "mumps");
+  // The linear solver is chosen per problem (Run); these apply when it is ours (ma27). Its
+  // analysis asks for exactly the workspace it needs, and there is no HSL scaling (MC19) to load.
+  app.Options()->SetNumericValue("ma27_la_init_factor", 1.0);
+  app.Options()->SetNumericValue("ma27_liw_init_factor", 1.0);
+  app.Options()->SetStringValue("linear_system_scaling", "none");
   app.Options()->SetStringValue("mu_strategy", "adaptive");
   app.Options()->SetNumericValue("tol", options.tolerance);
   app.Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
@@ -212,7 +250,7 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   app.Options()->SetNumericValue("acceptable_obj_change_tol", 1e-4);
   app.Options()->SetIntegerValue("acceptable_iter", 2);
   app.Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app.Options()->SetNumericValue("max_cpu_time", options.max_cpu_time_s);
+  app.Options()->SetNumericValue("max_cpu_time", options.max_solve_time_s);
   // The warm start is usually close to the answer: do not push it far from the bounds.
   app.Options()->SetNumericValue("bound_push", 1e-6);
   app.Options()->SetNumericValue("bound_frac", 1e-6);
@@ -225,11 +263,21 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   const Ipopt::ApplicationReturnStatus init =
       tuning ? app.Initialize(std::string(tuning)) : app.Initialize(no_options_file);
   MCSP_THROW_UNLESS(init == Ipopt::Solve_Succeeded, "Ipopt failed to initialise");
+  std::string named;
+  impl_->linear_solver_from_file =
+      tuning != nullptr && app.Options()->GetStringValue("linear_solver", named, "");
 }
 
 IpoptRunner::~IpoptRunner() = default;
 
 IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
+  // Ipopt's KKT matrix has a row per variable, per constraint and per inequality's slack.
+  const int kkt_rows = problem->num_variables() + 2 * problem->num_constraints();
+  const bool own = impl_->options.kkt_solver == KktSolver::kAuto && kkt_rows <= kDenseKktLimit;
+  if (own) RegisterOwnMa27();
+  if (!impl_->linear_solver_from_file) {
+    impl_->app->Options()->SetStringValue("linear_solver", own ? "ma27" : "mumps");
+  }
   Ipopt::SmartPtr<StanceTnlp> tnlp = new StanceTnlp(problem, impl_->options);
   const Ipopt::ApplicationReturnStatus s = impl_->app->OptimizeTNLP(tnlp);
   IpoptOutcome out;
@@ -254,3 +302,22 @@ IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
 }
 
 }  // namespace mcsp::internal
+
+// Ipopt's clock, replaced. Ipopt 3.11 times every task it runs (TimedTask: CpuTime() and
+// SysTime() at each start and end): about 4,500 calls in one humanoid posture solve, each a
+// getrusage system call of 1.25 us on our 2-core machines (a thread CPU-time clock costs the
+// same), a quarter of the solve once the KKT solver stopped dominating. libipopt calls both
+// through its PLT, so these definitions, in the file every program using IpoptRunner links,
+// take the place of Ipopt's own: CpuTime reads the monotonic clock (vDSO, 0.03 us) and SysTime
+// reports no system time. Ipopt reads them for its timing statistics and for max_cpu_time,
+// which therefore bounds the wall time of one run (SolverOptions::max_solve_time_s). Test:
+// IpoptClock.IsTheMonotonicClock.
+namespace Ipopt {
+
+Number CpuTime() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+Number SysTime() { return 0.0; }
+
+}  // namespace Ipopt

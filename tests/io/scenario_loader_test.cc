@@ -343,6 +343,17 @@ TEST(ScenarioLoader, LbfgsSystemIsReadAndAnUnknownOneNamesItsLine) {
   ExpectLocated(ErrorOf(text), LineOf(text, "posture_lbfgs_system"), "DENSE");
 }
 
+TEST(ScenarioLoader, PostureHessianIsTheScenariosChoice) {
+  EXPECT_EQ(SolverOptionsFor(LoadText(SmallText()).scenario.options).hessian,
+            HessianSource::kLimitedMemory);
+  const Scenario sc =
+      LoadText(Edit("epsilon: 0.02", "posture_hessian: HESSIAN_DIFFERENCES epsilon: 0.02"))
+          .scenario;
+  EXPECT_EQ(SolverOptionsFor(sc.options).hessian, HessianSource::kDifferences);
+  const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  posture_hessian: EXACT");
+  ExpectLocated(ErrorOf(text), LineOf(text, "posture_hessian"), "EXACT");
+}
+
 TEST(ScenarioLoader, GuideStageErrorsNameTheStage) {
   const std::string empty = Edit("goal {", "goal {\n  guide { }");
   EXPECT_NE(ErrorOf(empty).find("goal.guide[0]"), std::string::npos) << ErrorOf(empty);
@@ -380,6 +391,8 @@ TEST(Defaults, ProtoCoreAndSolverAgree) {
       {"posture_lbfgs_system",
        {static_cast<double>(loaded.posture_lbfgs_system),
         static_cast<double>(core.posture_lbfgs_system)}},
+      {"posture_hessian",
+       {static_cast<double>(loaded.posture_hessian), static_cast<double>(core.posture_hessian)}},
       {"support_margin", {loaded.support_margin, core.support_margin}},
       {"friction_margin", {loaded.friction_margin, core.friction_margin}},
   };
@@ -407,7 +420,7 @@ TEST(Defaults, ProtoCoreAndSolverAgree) {
           proto = f->default_value_int32();
           break;
         case google::protobuf::FieldDescriptor::CPPTYPE_ENUM:
-          // The enum's values are listed in the same order as LbfgsSystem's.
+          // The enums' values are listed in the same order as LbfgsSystem's and HessianSource's.
           proto = f->default_value_enum()->index();
           break;
         default:
@@ -431,6 +444,7 @@ TEST(Defaults, ProtoCoreAndSolverAgree) {
   EXPECT_EQ(planned.max_iterations, solver.max_iterations);
   EXPECT_EQ(planned.stall_iterations, solver.stall_iterations);
   EXPECT_EQ(planned.lbfgs_system, solver.lbfgs_system);
+  EXPECT_EQ(planned.hessian, solver.hessian);
   EXPECT_EQ(planned.friction_margin, solver.friction_margin);
   EXPECT_EQ(solver.support_margin, 0.0);
   EXPECT_EQ(planned.support_margin, 0.15);

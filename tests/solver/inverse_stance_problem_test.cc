@@ -129,6 +129,91 @@ TEST(InverseStanceProblem, Type3DerivativesMatchFiniteDifferencesQuadraticCone) 
   CheckDerivatives(&p, RandomPoint(p, &rng));
 }
 
+// The Hessian of the Lagrangian sigma f + lambda . g (InverseStanceProblem::HessianValues:
+// differences of the analytic gradient) against second differences of the Lagrangian's value
+// alone, and its gradient against first differences: at a point off the constraint manifold,
+// with multipliers on every row, on a type 3 query (every kind of variable) with the quadratic
+// cone, and on the coupled table (grasp wrenches).
+// column_stride: every how many columns of the Hessian are checked (each costs 4 n evaluations).
+void CheckLagrangianHessian(InverseStanceProblem* p, const Eigen::VectorXd& x, std::mt19937* rng,
+                            int column_stride) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = p->num_variables(), m = p->num_constraints();
+  Eigen::VectorXd lambda(m);
+  for (int i = 0; i < m; ++i) lambda[i] = u(*rng);
+  const double sigma = 0.7;
+  Eigen::VectorXd g(m);
+  auto lagrangian = [&](const Eigen::VectorXd& at) {
+    p->Constraints(at, g);
+    return sigma * p->Cost(at) + lambda.dot(g);
+  };
+  const Eigen::VectorXd grad = p->LagrangianGradient(x, sigma, lambda);
+  std::vector<int> rows, cols;
+  p->HessianStructure(&rows, &cols);
+  ASSERT_EQ(rows.size(), static_cast<size_t>(n * (n + 1) / 2));
+  std::vector<double> values(rows.size());
+  p->HessianValues(x, sigma, lambda, values.data());
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_GE(rows[k], cols[k]) << "lower triangle";
+    H(rows[k], cols[k]) = H(cols[k], rows[k]) = values[k];
+  }
+  const double h = 1e-6, h2 = 1e-4;
+  const double value = lagrangian(x);
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    const double gi = (lagrangian(xp) - lagrangian(xm)) / (2 * h);
+    // Rounding of the difference grows with the Lagrangian's size: eps |L| / h.
+    EXPECT_NEAR(grad[i], gi, 1e-6 * std::max(1.0, std::abs(gi)) + 1e-9 * std::abs(value))
+        << "variable " << i;
+  }
+  Eigen::MatrixXd Hfd = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; j += column_stride) {
+    for (int i = 0; i < n; ++i) {
+      Eigen::VectorXd a = x, b = x, c = x, d = x;
+      a[i] += h2, a[j] += h2;
+      b[i] += h2, b[j] -= h2;
+      c[i] -= h2, c[j] += h2;
+      d[i] -= h2, d[j] -= h2;
+      Hfd(i, j) = (lagrangian(a) - lagrangian(b) - lagrangian(c) + lagrangian(d)) / (4 * h2 * h2);
+    }
+  }
+  for (int j = 0; j < n; j += column_stride) {
+    const double err = (H.col(j) - Hfd.col(j)).norm() / std::max(1.0, Hfd.col(j).norm());
+    EXPECT_LT(err, 1e-3) << "column " << j;
+  }
+}
+
+// Like RandomPoint, but with forces of the size the solver sees (scaled to O(1)): differences of
+// the Lagrangian's value lose to rounding what RandomPoint's forces of 50 square into it.
+Eigen::VectorXd PointWithUnitForces(const InverseStanceProblem& p, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd x = RandomPoint(p, rng);
+  for (const ForceBlock& b : p.layout().forces) {
+    for (int i = 0; i < b.size; ++i) x[b.offset + i] = u(*rng);
+  }
+  return x;
+}
+
+TEST(InverseStanceProblem, HessianOfTheLagrangianMatchesSecondDifferences) {
+  const Scenario sc = LoadBiped();
+  SolverOptions o;
+  o.friction_cone = FrictionCone::kQuadratic;
+  InverseStanceProblem p(sc.system, Type3Query(sc), o, nullptr, {});
+  std::mt19937 rng(7);
+  CheckLagrangianHessian(&p, PointWithUnitForces(p, &rng), &rng, 1);
+}
+
+TEST(InverseStanceProblem, HessianOfACoupledProblemMatchesSecondDifferences) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/table_carry.pbtxt").scenario;
+  InverseStanceProblem p(sc.system, StartQuery(sc), SolverOptions(), nullptr, {});
+  std::mt19937 rng(8);
+  CheckLagrangianHessian(&p, PointWithUnitForces(p, &rng), &rng, 9);
+}
+
 // The surface term of a type 3 query pulls the new contact's surface towards q_goal, brought
 // within surface_pull_limit of where the warm start holds it: at the warm start the term is
 // w d^2 without the limit and w L^2 with it (d > L); its derivatives stay exact.

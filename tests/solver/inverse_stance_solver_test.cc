@@ -322,6 +322,33 @@ TEST(HumanoidSlope, FrictionMarginShrinksTheCone) {
 }  // namespace mcsp
 
 namespace mcsp {
+// Ipopt's KKT systems solved by internal/kkt_ldlt.h (through the MA27 interface) or by MUMPS:
+// the same posture to the solver's tolerances, not the same bits (different pivoting).
+TEST(HumanoidStep, BothKktSolversReachTheSamePosture) {
+  const Scenario sc = LoadData("biped_step.pbtxt");
+  SolverOptions mumps;
+  mumps.kkt_solver = KktSolver::kMumps;
+  InverseStanceSolver a(sc.system, mumps);
+  const InverseStanceResult ra = a.Solve(StepQuery(sc, &a));
+  InverseStanceSolver b(sc.system);
+  const InverseStanceResult rb = b.Solve(StepQuery(sc, &b));
+  ASSERT_TRUE(ra.solved()) << ToString(ra.status);
+  ASSERT_TRUE(rb.solved()) << ToString(rb.status);
+  EXPECT_NEAR(ra.cost, rb.cost, 0.01 * ra.cost);
+  double largest = 0.0;
+  bool identical = true;
+  for (size_t r = 0; r < ra.q.size(); ++r) {
+    if (ra.q[r].size() == 0) continue;
+    largest = std::max(largest, (ra.q[r] - rb.q[r]).cwiseAbs().maxCoeff());
+    identical = identical && ra.q[r] == rb.q[r];
+  }
+  EXPECT_LT(largest, 1e-2) << "rad or m";
+  EXPECT_FALSE(identical) << "both runs used the same linear solver";
+  std::printf("MUMPS: %d iterations, %.2f ms, cost %.6g; own LDL^T: %d, %.2f ms, %.6g; |dq| %.2g\n",
+              ra.iterations, 1e3 * ra.solve_time_s, ra.cost, rb.iterations, 1e3 * rb.solve_time_s,
+              rb.cost, largest);
+}
+
 namespace {
 
 // A solve is a pure function of its query: twice in one solver, and in a fresh solver, the
