@@ -50,8 +50,7 @@ bool StructureInRange(const KktStructure& s) {
 // Symmetric adjacency as bit rows, for the analysis only.
 class BitGraph {
  public:
-  explicit BitGraph(int n)
-      : n_(n), words_((n + 63) / 64), bits_(static_cast<size_t>(n) * words_, 0) {}
+  explicit BitGraph(int n) : words_((n + 63) / 64), bits_(static_cast<size_t>(n) * words_, 0) {}
   void Set(int i, int j) { bits_[Index(i, j)] |= Bit(j); }
   void Clear(int i, int j) { bits_[Index(i, j)] &= ~Bit(j); }
   bool Test(int i, int j) const { return (bits_[Index(i, j)] & Bit(j)) != 0; }
@@ -78,7 +77,6 @@ class BitGraph {
     return static_cast<size_t>(i) * words_ + static_cast<size_t>(j) / 64;
   }
   static uint64_t Bit(int j) { return uint64_t{1} << (j % 64); }
-  int n_;
   int words_;
   std::vector<uint64_t> bits_;
 };
@@ -190,11 +188,13 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
   const int64_t list_room = liw - ListsAt(n);
 
   // The remaining rows with a nonzero in column c (c and `skip` excepted), and their largest.
+  // Rows already eliminated are zero in every remaining column (each pivot clears its row), so
+  // the scan needs no test of them.
   auto gather = [&](int c, int skip, int* into, int count, double* largest_entry) {
     double m = 0.0;
     for (int j = 0; j < n; ++j) {
-      if (eliminated[j] || j == c || j == skip) continue;
       const double v = at(j, c);
+      if (v == 0.0 || j == c || j == skip) continue;
       if (v == 0.0) continue;
       m = std::max(m, std::abs(v));
       if (into != nullptr) into[count] = j;
@@ -239,8 +239,7 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
       // The union of both columns' rows.
       len = 0;
       for (int j = 0; j < n; ++j) {
-        if (eliminated[j] || j == k || j == l) continue;
-        if (at(j, k) != 0.0 || at(j, l) != 0.0) list[len++] = j;
+        if ((at(j, k) != 0.0 || at(j, l) != 0.0) && j != k && j != l) list[len++] = j;
       }
     }
     if (list_length + len > list_room) short_of_ints = true;
@@ -251,7 +250,10 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
         const double lck = at(c, k) / d;
         for (int x = 0; x < len; ++x) at(list[x], c) -= at(list[x], k) * lck;
       }
-      for (int x = 0; x < len; ++x) at(list[x], k) /= d;
+      for (int x = 0; x < len; ++x) {
+        at(list[x], k) /= d;
+        at(k, list[x]) = 0.0;
+      }
       if (d < 0.0) ++negative;
       eliminated[k] = 1;
       --remaining;
@@ -274,6 +276,7 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
         const double ljl = (at(j, l) * p - at(j, k) * q) / det;
         at(j, k) = ljk;
         at(j, l) = ljl;
+        at(k, j) = at(l, j) = 0.0;
       }
       negative += det < 0.0 ? 1 : (p + r < 0.0 ? 2 : 0);
       eliminated[k] = eliminated[l] = 1;
