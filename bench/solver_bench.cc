@@ -175,14 +175,23 @@ void RunSolves(benchmark::State& state, const RobotSystem& system, const Inverse
   options.hessian = setup.hessian;
   InverseStanceSolver solver(system, options);
   int iterations = 0, solved = 0, runs = 0;
+  SolveProfile total;
   for (auto _ : state) {
     const InverseStanceResult r = solver.Solve(q);
     iterations += r.iterations;
     solved += r.solved() ? 1 : 0;
     ++runs;
+    total.ipopt_s += solver.last_profile().ipopt_s;
+    total.linear_algebra_s += solver.last_profile().linear_algebra_s;
+    total.evaluation_s += solver.last_profile().evaluation_s;
   }
   state.counters["ipopt_iterations"] = static_cast<double>(iterations) / std::max(1, runs);
   state.counters["solved"] = static_cast<double>(solved) / std::max(1, runs);
+  // Shares of Ipopt's time: its KKT linear algebra, and the problem's evaluations.
+  if (total.ipopt_s > 0.0) {
+    state.counters["kkt_share"] = total.linear_algebra_s / total.ipopt_s;
+    state.counters["eval_share"] = total.evaluation_s / total.ipopt_s;
+  }
 }
 
 // BM_Solve/<system>/<query type>[/<set-up>], e.g. BM_Solve/humanoid/type3/mumps.

@@ -56,10 +56,14 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
   InverseStanceQuery round_query = query;
   InverseStanceResult result;
   int iterations = 0;
+  profile_ = SolveProfile();
   for (int round = 0;; ++round) {
     InverseStanceProblem problem(system_, round_query, options_, collision_model_.get(), active);
     const internal::IpoptOutcome out = runner_->Run(&problem);
     iterations += out.iterations;
+    profile_.ipopt_s += out.algorithm_s;
+    profile_.linear_algebra_s += out.linear_algebra_s;
+    profile_.evaluation_s += out.evaluation_s;
     result = InverseStanceResult();
     result.status = out.mapped;
     result.ipopt_status = out.status;

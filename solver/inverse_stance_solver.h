@@ -21,6 +21,13 @@ class IpoptRunner;
 class CollisionModel;
 class FclCollisionChecker;
 
+// Where the last Solve's time went, summed over its collision rounds (mcsp-bench-solver).
+struct SolveProfile {
+  double ipopt_s = 0.0;           // Ipopt's algorithm, wall time
+  double linear_algebra_s = 0.0;  // of which its KKT factorizations and solves
+  double evaluation_s = 0.0;      // of which the problem's values and derivatives
+};
+
 class InverseStanceSolver {
  public:
   InverseStanceSolver(const RobotSystem& system, const SolverOptions& options = SolverOptions());
@@ -30,11 +37,13 @@ class InverseStanceSolver {
 
   const SolverOptions& options() const { return options_; }
   const ValidationTolerances& tolerances() const { return tolerances_; }
+  const SolveProfile& last_profile() const { return profile_; }
 
  private:
   const RobotSystem& system_;
   SolverOptions options_;
   ValidationTolerances tolerances_;
+  SolveProfile profile_;
   std::unique_ptr<internal::IpoptRunner> runner_;
   std::unique_ptr<CollisionModel> collision_model_;  // null when collisions are ignored
   std::unique_ptr<FclCollisionChecker> checker_;

@@ -4,6 +4,7 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpTimingStatistics.hpp>
 #include <IpUtils.hpp>
 #include <algorithm>
 #include <chrono>
@@ -26,6 +27,22 @@ using Ipopt::Number;
 // the table's 661 rows took 0.96 s per solve against MUMPS's 0.52 s in table_carry's plan (the
 // sparse phase's scatter updates grow with the square of the rows it condenses).
 constexpr int kDenseKktLimit = 500;
+
+// Adds the time from construction to destruction to *total.
+class EvaluationTimer {
+ public:
+  explicit EvaluationTimer(double* total)
+      : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~EvaluationTimer() {
+    *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  EvaluationTimer(const EvaluationTimer&) = delete;
+  EvaluationTimer& operator=(const EvaluationTimer&) = delete;
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 class StanceTnlp : public Ipopt::TNLP {
  public:
@@ -75,17 +92,20 @@ class StanceTnlp : public Ipopt::TNLP {
   }
 
   bool eval_f(Index n, const Number* x, bool, Number& obj) override {
+    const EvaluationTimer timer(&evaluation_s_);
     obj = p_->Cost(Eigen::Map<const Eigen::VectorXd>(x, n));
     return std::isfinite(obj);
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    const EvaluationTimer timer(&evaluation_s_);
     Eigen::Map<Eigen::VectorXd> g(grad, n);
     p_->CostGradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
     return g.allFinite();
   }
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    const EvaluationTimer timer(&evaluation_s_);
     Eigen::Map<Eigen::VectorXd> gm(g, m);
     const Eigen::Map<const Eigen::VectorXd> xm(x, n);
     p_->Constraints(xm, gm);
@@ -103,6 +123,7 @@ class StanceTnlp : public Ipopt::TNLP {
       }
       return true;
     }
+    const EvaluationTimer timer(&evaluation_s_);
     p_->JacobianValues(Eigen::Map<const Eigen::VectorXd>(x, n), values);
     return Eigen::Map<Eigen::VectorXd>(values, nele).allFinite();
   }
@@ -117,6 +138,7 @@ class StanceTnlp : public Ipopt::TNLP {
       }
       return true;
     }
+    const EvaluationTimer timer(&evaluation_s_);
     p_->HessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
                       Eigen::Map<const Eigen::VectorXd>(lambda, m), values);
     return Eigen::Map<Eigen::VectorXd>(values, nele).allFinite();
@@ -128,6 +150,14 @@ class StanceTnlp : public Ipopt::TNLP {
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
     cost_ = obj;
     iterations_ = data ? data->iter_count() : 0;
+    if (data != nullptr) {
+      // IpoptData offers its timers only through a non-const accessor; they are only read.
+      Ipopt::TimingStatistics& t = const_cast<Ipopt::IpoptData*>(data)->TimingStats();
+      algorithm_s_ = t.OverallAlgorithm().TotalWallclockTime();
+      linear_algebra_s_ = t.LinearSystemSymbolicFactorization().TotalWallclockTime() +
+                          t.LinearSystemFactorization().TotalWallclockTime() +
+                          t.LinearSystemBackSolve().TotalWallclockTime();
+    }
   }
 
   // Ends the run (User_Requested_Stop) once the lowest feasible cost has stalled.
@@ -141,6 +171,9 @@ class StanceTnlp : public Ipopt::TNLP {
   }
 
   bool stalled_ = false;
+  double algorithm_s_ = 0.0;
+  double linear_algebra_s_ = 0.0;
+  double evaluation_s_ = 0.0;
 
   Eigen::VectorXd x_;
   double cost_ = 0.0;
@@ -295,6 +328,9 @@ IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
     out.mapped = InverseStanceStatus::kSolved;
   }
   out.iterations = tnlp->iterations_;
+  out.algorithm_s = tnlp->algorithm_s_;
+  out.linear_algebra_s = tnlp->linear_algebra_s_;
+  out.evaluation_s = tnlp->evaluation_s_;
   if (Ipopt::IsValid(impl_->app->Statistics())) {
     out.iterations = impl_->app->Statistics()->IterationCount();
   }

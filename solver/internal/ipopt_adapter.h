@@ -16,6 +16,12 @@ struct IpoptOutcome {
   Eigen::VectorXd x;
   double cost = 0.0;
   int iterations = 0;
+  // Wall time of the run by Ipopt's own timers (its clock is the monotonic one, see the .cc):
+  // the whole algorithm and its linear algebra (symbolic and numeric factorizations, solves);
+  // and the time spent in the problem's callbacks (cost, constraints, derivatives).
+  double algorithm_s = 0.0;
+  double linear_algebra_s = 0.0;
+  double evaluation_s = 0.0;
 };
 
 class IpoptRunner {
