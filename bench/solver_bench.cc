@@ -161,11 +161,13 @@ struct Setup {
   const char* suffix;
   KktSolver kkt;
   HessianSource hessian;
+  LbfgsSystem lbfgs = LbfgsSystem::kLowRankUpdate;
 };
 constexpr Setup kSetups[] = {
     {"", KktSolver::kAuto, HessianSource::kLimitedMemory},
     {"/mumps", KktSolver::kMumps, HessianSource::kLimitedMemory},
     {"/differences", KktSolver::kAuto, HessianSource::kDifferences},
+    {"/extended", KktSolver::kAuto, HessianSource::kLimitedMemory, LbfgsSystem::kExtended},
 };
 
 void RunSolves(benchmark::State& state, const RobotSystem& system, const InverseStanceQuery& q,
@@ -173,6 +175,7 @@ void RunSolves(benchmark::State& state, const RobotSystem& system, const Inverse
   SolverOptions options;
   options.kkt_solver = setup.kkt;
   options.hessian = setup.hessian;
+  options.lbfgs_system = setup.lbfgs;
   InverseStanceSolver solver(system, options);
   int iterations = 0, solved = 0, runs = 0;
   SolveProfile total;
