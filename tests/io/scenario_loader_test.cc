@@ -332,26 +332,31 @@ TEST(ScenarioLoader, NonPositiveMaxIterationsRejected) {
             SolverOptions().max_iterations);
 }
 
-TEST(ScenarioLoader, LbfgsSystemIsReadAndAnUnknownOneNamesItsLine) {
-  EXPECT_EQ(SolverOptionsFor(LoadText(SmallText()).scenario.options).lbfgs_system,
-            LbfgsSystem::kLowRankUpdate);
-  const Scenario sc =
-      LoadText(Edit("epsilon: 0.02", "posture_lbfgs_system: LBFGS_EXTENDED epsilon: 0.02"))
-          .scenario;
-  EXPECT_EQ(SolverOptionsFor(sc.options).lbfgs_system, LbfgsSystem::kExtended);
-  const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  posture_lbfgs_system: DENSE");
-  ExpectLocated(ErrorOf(text), LineOf(text, "posture_lbfgs_system"), "DENSE");
+// A planner enum option: its default, the other value as read, and an unknown value refused on
+// its line.
+template <class T>
+void ExpectEnumOption(const std::string& field, const std::string& other,
+                      T (*read)(const Scenario&), T default_value, T other_value) {
+  SCOPED_TRACE(field);
+  EXPECT_EQ(read(LoadText(SmallText()).scenario), default_value);
+  EXPECT_EQ(read(LoadText(Edit("epsilon: 0.02", field + ": " + other + " epsilon: 0.02")).scenario),
+            other_value);
+  const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  " + field + ": NO_SUCH_VALUE");
+  ExpectLocated(ErrorOf(text), LineOf(text, field), "NO_SUCH_VALUE");
 }
 
-TEST(ScenarioLoader, PostureHessianIsTheScenariosChoice) {
-  EXPECT_EQ(SolverOptionsFor(LoadText(SmallText()).scenario.options).hessian,
-            HessianSource::kLimitedMemory);
-  const Scenario sc =
-      LoadText(Edit("epsilon: 0.02", "posture_hessian: HESSIAN_DIFFERENCES epsilon: 0.02"))
-          .scenario;
-  EXPECT_EQ(SolverOptionsFor(sc.options).hessian, HessianSource::kDifferences);
-  const std::string text = Edit("epsilon: 0.02", "epsilon: 0.02\n  posture_hessian: EXACT");
-  ExpectLocated(ErrorOf(text), LineOf(text, "posture_hessian"), "EXACT");
+TEST(ScenarioLoader, LbfgsSystemIsReadAndAnUnknownOneNamesItsLine) {
+  ExpectEnumOption<LbfgsSystem>(
+      "posture_lbfgs_system", "LBFGS_EXTENDED",
+      [](const Scenario& sc) { return SolverOptionsFor(sc.options).lbfgs_system; },
+      LbfgsSystem::kLowRankUpdate, LbfgsSystem::kExtended);
+}
+
+TEST(ScenarioLoader, PostureHessianIsReadAndAnUnknownOneNamesItsLine) {
+  ExpectEnumOption<HessianSource>(
+      "posture_hessian", "HESSIAN_DIFFERENCES",
+      [](const Scenario& sc) { return SolverOptionsFor(sc.options).hessian; },
+      HessianSource::kLimitedMemory, HessianSource::kDifferences);
 }
 
 TEST(ScenarioLoader, GuideStageErrorsNameTheStage) {

@@ -237,6 +237,25 @@ TEST(HumanoidStep, AStalledCostEndsTheRunAtItsBestFeasiblePoint) {
               r.iterations, r.cost, full.iterations, full.cost);
 }
 
+// The largest joint or base coordinate difference between two solved postures (rad or m), and
+// whether they are the same bits (which would mean two set-ups never differed).
+struct PostureDifference {
+  double largest = 0.0;
+  bool identical = true;
+};
+
+PostureDifference Compare(const InverseStanceResult& a, const InverseStanceResult& b) {
+  PostureDifference d;
+  EXPECT_EQ(a.q.size(), b.q.size());
+  for (size_t r = 0; r < a.q.size() && r < b.q.size(); ++r) {
+    EXPECT_EQ(a.q[r].size(), b.q[r].size());
+    if (a.q[r].size() == 0 || a.q[r].size() != b.q[r].size()) continue;  // an environment
+    d.largest = std::max(d.largest, (a.q[r] - b.q[r]).cwiseAbs().maxCoeff());
+    d.identical = d.identical && a.q[r] == b.q[r];
+  }
+  return d;
+}
+
 // The two ways of putting the L-BFGS Hessian into Ipopt's linear system take the same steps up
 // to rounding: the same posture, to the solver's tolerances.
 TEST(HumanoidStep, BothLbfgsSystemsReachTheSamePosture) {
@@ -252,20 +271,12 @@ TEST(HumanoidStep, BothLbfgsSystemsReachTheSamePosture) {
   ASSERT_TRUE(ra.solved()) << ToString(ra.status);
   ASSERT_TRUE(rb.solved()) << ToString(rb.status);
   EXPECT_NEAR(ra.cost, rb.cost, 0.01 * rb.cost);
-  ASSERT_EQ(ra.q.size(), rb.q.size());
-  double largest = 0.0;
-  bool identical = true;
-  for (size_t r = 0; r < ra.q.size(); ++r) {
-    ASSERT_EQ(ra.q[r].size(), rb.q[r].size());
-    if (ra.q[r].size() == 0) continue;  // an environment
-    largest = std::max(largest, (ra.q[r] - rb.q[r]).cwiseAbs().maxCoeff());
-    identical = identical && ra.q[r] == rb.q[r];
-  }
-  EXPECT_LT(largest, 1e-2) << "rad or m";
+  const PostureDifference d = Compare(ra, rb);
+  EXPECT_LT(d.largest, 1e-2) << "rad or m";
   // Bit-identical postures would mean the option never reached Ipopt.
-  EXPECT_FALSE(identical);
+  EXPECT_FALSE(d.identical);
   std::printf("extended: %d iterations, cost %.6g; low-rank update: %d, %.6g; largest |dq| %.2g\n",
-              ra.iterations, ra.cost, rb.iterations, rb.cost, largest);
+              ra.iterations, ra.cost, rb.iterations, rb.cost, d.largest);
 }
 
 TEST(HumanoidStep, StepOutOfReachIsNotSolved) {
@@ -335,15 +346,10 @@ TEST(HumanoidStep, BothKktSolversReachTheSamePosture) {
   ASSERT_TRUE(ra.solved()) << ToString(ra.status);
   ASSERT_TRUE(rb.solved()) << ToString(rb.status);
   EXPECT_NEAR(ra.cost, rb.cost, 0.01 * ra.cost);
-  double largest = 0.0;
-  bool identical = true;
-  for (size_t r = 0; r < ra.q.size(); ++r) {
-    if (ra.q[r].size() == 0) continue;
-    largest = std::max(largest, (ra.q[r] - rb.q[r]).cwiseAbs().maxCoeff());
-    identical = identical && ra.q[r] == rb.q[r];
-  }
+  const PostureDifference d = Compare(ra, rb);
+  const double largest = d.largest;
   EXPECT_LT(largest, 1e-2) << "rad or m";
-  EXPECT_FALSE(identical) << "both runs used the same linear solver";
+  EXPECT_FALSE(d.identical) << "both runs used the same linear solver";
   std::printf("MUMPS: %d iterations, %.2f ms, cost %.6g; own LDL^T: %d, %.2f ms, %.6g; |dq| %.2g\n",
               ra.iterations, 1e3 * ra.solve_time_s, ra.cost, rb.iterations, 1e3 * rb.solve_time_s,
               rb.cost, largest);
