@@ -24,7 +24,8 @@ enum class Screening { kOn, kOff };
 
 // The linear solver of Ipopt's KKT systems.
 enum class KktSolver {
-  // internal/kkt_ldlt.h (through Ipopt's MA27 interface) up to kDenseKktLimit rows, MUMPS above.
+  // internal/kkt_ldlt.h (through Ipopt's MA27 interface) up to 500 KKT rows (kOwnKktRowLimit in
+  // internal/ipopt_adapter.cc), MUMPS above.
   kAuto,
   kMumps,
 };

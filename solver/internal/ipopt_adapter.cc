@@ -26,7 +26,7 @@ using Ipopt::Number;
 // humanoid's 231 rows and the ball's 333 solved 2.5x and 3.5x faster per solve in their plans;
 // the table's 661 rows took 0.96 s per solve against MUMPS's 0.52 s in table_carry's plan (the
 // sparse phase's scatter updates grow with the square of the rows it condenses).
-constexpr int kDenseKktLimit = 500;
+constexpr int kOwnKktRowLimit = 500;
 
 // Adds the time from construction to destruction to *total.
 class EvaluationTimer {
@@ -306,7 +306,7 @@ IpoptRunner::~IpoptRunner() = default;
 IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
   // Ipopt's KKT matrix has a row per variable, per constraint and per inequality's slack.
   const int kkt_rows = problem->num_variables() + 2 * problem->num_constraints();
-  const bool own = impl_->options.kkt_solver == KktSolver::kAuto && kkt_rows <= kDenseKktLimit;
+  const bool own = impl_->options.kkt_solver == KktSolver::kAuto && kkt_rows <= kOwnKktRowLimit;
   if (own) RegisterOwnMa27();
   if (!impl_->linear_solver_from_file) {
     impl_->app->Options()->SetStringValue("linear_solver", own ? "ma27" : "mumps");
