@@ -312,6 +312,29 @@ TEST(HumanoidSlope, TooLittleFrictionOnThirtyDegreesIsInfeasible) {
   EXPECT_TRUE(ok.solved()) << ToString(ok.status) << " " << ok.message;
 }
 
+// Both KKT solvers (internal/kkt_ldlt.h, MUMPS) agree on queries with no answer: too little
+// friction on the slope, and the step out of reach asked of the NLP itself.
+TEST(HumanoidSlope, BothKktSolversFailWhereThereIsNoPosture) {
+  const Scenario slippery = LoadData("biped_slope.pbtxt");
+  const Scenario far =
+      LoadData("biped_step.pbtxt", "position { x: 0.4 z: 0.05 }", "position { x: 3.4 z: 0.05 }");
+  for (const KktSolver kkt : {KktSolver::kAuto, KktSolver::kMumps}) {
+    SCOPED_TRACE(kkt == KktSolver::kAuto ? "own factorization" : "MUMPS");
+    SolverOptions o;
+    o.kkt_solver = kkt;
+    o.screening = Screening::kOff;
+    InverseStanceSolver slope_solver(slippery.system, o);
+    const InverseStanceResult slope = slope_solver.Solve(StartQuery(slippery, QueryType::kType1));
+    EXPECT_FALSE(slope.solved()) << ToString(slope.status);
+    InverseStanceSolver step_solver(far.system, o);
+    const InverseStanceResult step = step_solver.Solve(StepQuery(far, &step_solver));
+    EXPECT_FALSE(step.solved()) << ToString(step.status);
+    std::printf("%s: slope %s after %d iterations, step %s after %d\n",
+                kkt == KktSolver::kAuto ? "own" : "MUMPS", ToString(slope.status), slope.iterations,
+                ToString(step.status), step.iterations);
+  }
+}
+
 // The friction margin keeps vertex forces inside the cone of (1 - margin) mu: on 30 degrees
 // with mu 0.9 the inscribed pyramid (0.9 / sqrt 2 = 0.64 >= tan 30 = 0.58) holds the robot,
 // with a margin of 0.2 (0.72 / sqrt 2 = 0.51) it does not.
