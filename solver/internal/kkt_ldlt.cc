@@ -15,9 +15,10 @@ void dsytrs_(const char* uplo, const int* n, const int* nrhs, const double* a, c
 namespace mcsp::internal {
 namespace {
 
-// Dense work grows as n^3: past this a sparse solver (MUMPS) is the right tool, and the caller
-// (internal/ipopt_adapter.cc) picks it.
-constexpr int kMaxDimension = 4000;
+// Dense work, and the analysis's clique updates, grow as n^3: past this a sparse solver (MUMPS)
+// is the right tool, and the caller (internal/ipopt_adapter.cc, 500 rows) picks it long before.
+// The bound keeps a call with a larger matrix from running for minutes or allocating gigabytes.
+constexpr int kMaxDimension = 1500;
 constexpr int64_t kMaxEntries = int64_t{1} << 28;
 constexpr int kLapackBlock = 64;  // dsytrf's work per row
 

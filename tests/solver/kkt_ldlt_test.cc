@@ -262,6 +262,10 @@ TEST(KktLdlt, RefusesWhatItDidNotWrite) {
   std::vector<int> order(3, 0);
   EXPECT_FALSE(AnalyseKkt(KktStructure{0, 1, irn.data(), icn.data()}, order.data()).ok);
   EXPECT_FALSE(AnalyseKkt(KktStructure{1, -1, irn.data(), icn.data()}, order.data()).ok);
+  // Larger than a dense part should ever be (the caller uses MUMPS long before).
+  std::vector<int> big_order(3 * 1501);
+  EXPECT_FALSE(AnalyseKkt(KktStructure{1501, 0, nullptr, nullptr}, big_order.data()).ok);
+  EXPECT_TRUE(AnalyseKkt(KktStructure{1500, 0, nullptr, nullptr}, big_order.data()).ok);
   std::vector<double> a(16, 1.0), rhs(1, 1.0), work(1);
   std::vector<int> iw(64, 0), scratch(2);
   EXPECT_FALSE(SolveKkt(1, a.data(), 16, iw.data(), 64, rhs.data(), work.data()));
