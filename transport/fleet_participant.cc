@@ -201,7 +201,7 @@ FleetEndpoints FleetEndpoints::Everything() {
   FleetEndpoints e;
   e.write_scenario = e.read_scenario = e.write_requests = e.read_requests = true;
   e.write_results = e.read_results = e.write_status = e.read_status = true;
-  e.write_progress = e.read_progress = e.write_plan = e.read_plan = true;
+  e.write_progress = e.read_progress = e.write_plan = true;
   return e;
 }
 
@@ -238,7 +238,7 @@ FleetParticipant::FleetParticipant(const DomainOptions& domain, const FleetEndpo
                     e.read_status, e.write_status);
     m.progress.Create(pp, ws, &mcsp_wire_PlanProgress_desc, "mcsp/plan_progress", {false, false},
                       e.read_progress, e.write_progress);
-    m.plan.Create(pp, ws, &mcsp_wire_Plan_desc, "mcsp/plan", {true, false}, e.read_plan,
+    m.plan.Create(pp, ws, &mcsp_wire_Plan_desc, "mcsp/plan", {true, false}, /*read=*/false,
                   e.write_plan);
   } catch (...) {
     DeleteDomainParticipant(m.dp);
@@ -307,9 +307,6 @@ std::vector<Received<WorkerStatusMessage>> FleetParticipant::TakeStatuses() {
 }
 std::vector<Received<PlanProgressMessage>> FleetParticipant::TakeProgress() {
   return impl_->progress.Take(impl_->reject, "mcsp/plan_progress");
-}
-std::vector<Received<PlanMessage>> FleetParticipant::TakePlans() {
-  return impl_->plan.Take(impl_->reject, "mcsp/plan");
 }
 
 bool FleetParticipant::Wait(double timeout_s) {

@@ -46,7 +46,8 @@ struct FleetEndpoints {
   bool write_results = false, read_results = false;
   bool write_status = false, read_status = false;
   bool write_progress = false, read_progress = false;
-  bool write_plan = false, read_plan = false;
+  // Plans are written for recorders and viewers; no FleetParticipant reads them.
+  bool write_plan = false;
 
   static FleetEndpoints Coordinator();
   static FleetEndpoints Worker();
@@ -82,7 +83,6 @@ class FleetParticipant {
   std::vector<Received<SolveResultMessage>> TakeResults();
   std::vector<Received<WorkerStatusMessage>> TakeStatuses();
   std::vector<Received<PlanProgressMessage>> TakeProgress();
-  std::vector<Received<PlanMessage>> TakePlans();
 
   // Blocks until a reader has data or timeout_s passes. True if woken by data.
   bool Wait(double timeout_s);
