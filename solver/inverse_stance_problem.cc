@@ -202,12 +202,14 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
     }
   }
   if (collisions != nullptr && !active.collision_pairs.empty()) {
+    collision_term_ = static_cast<int>(terms_.size());
     terms_.push_back(std::make_unique<CollisionConstraint>(
         system, layout_, *collisions, active.collision_pairs, options.collision_margin));
   }
   for (const auto& t : terms_) {
     row_offset_.push_back(num_rows_);
     num_rows_ += t->rows();
+    blocks_.emplace_back(t->rows(), static_cast<int>(t->columns().size()));
   }
   cost_ = std::make_unique<PostureCost>(
       system, layout_, query.goal, query.warm_start, query.weights,
@@ -314,9 +316,10 @@ void InverseStanceProblem::JacobianValues(const Eigen::Ref<const Eigen::VectorXd
                                           double* values) {
   Refresh(x);
   size_t k = 0;
-  for (const auto& t : terms_) {
-    Eigen::MatrixXd block = Eigen::MatrixXd::Zero(t->rows(), static_cast<int>(t->columns().size()));
-    t->Jacobian(*point_, block);
+  for (size_t t = 0; t < terms_.size(); ++t) {
+    Eigen::MatrixXd& block = blocks_[t];
+    block.setZero();
+    terms_[t]->Jacobian(*point_, block);
     for (int i = 0; i < block.rows(); ++i) {
       for (int j = 0; j < block.cols(); ++j) values[k++] = block(i, j);
     }
@@ -348,42 +351,53 @@ void InverseStanceProblem::HessianStructure(std::vector<int>* rows, std::vector<
 Eigen::VectorXd InverseStanceProblem::LagrangianGradient(
     const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
     const Eigen::Ref<const Eigen::VectorXd>& lambda) {
+  Eigen::VectorXd grad(layout_.num_variables);
+  LagrangianGradientInto(x, sigma, lambda, grad);
+  return grad;
+}
+
+void InverseStanceProblem::LagrangianGradientInto(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                  double sigma,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                  Eigen::Ref<Eigen::VectorXd> grad) {
   Refresh(x);
-  Eigen::VectorXd grad = Eigen::VectorXd::Zero(layout_.num_variables);
+  grad.setZero();
   cost_->Gradient(*point_, grad);
   grad *= sigma;
-  Eigen::MatrixXd block;
   for (size_t t = 0; t < terms_.size(); ++t) {
+    if (static_cast<int>(t) == collision_term_) continue;
     const ConstraintTerm& term = *terms_[t];
-    if (dynamic_cast<const CollisionConstraint*>(&term) != nullptr) continue;
     const std::vector<int>& cols = term.columns();
-    block.setZero(term.rows(), static_cast<int>(cols.size()));
+    Eigen::MatrixXd& block = blocks_[t];
+    block.setZero();
     term.Jacobian(*point_, block);
-    const Eigen::VectorXd contribution =
-        block.transpose() * lambda.segment(row_offset_[t], term.rows());
-    for (size_t c = 0; c < cols.size(); ++c) grad[cols[c]] += contribution[static_cast<int>(c)];
+    const auto multipliers = lambda.segment(row_offset_[t], term.rows());
+    for (size_t c = 0; c < cols.size(); ++c) {
+      grad[cols[c]] += block.col(static_cast<int>(c)).dot(multipliers);
+    }
   }
-  return grad;
 }
 
 void InverseStanceProblem::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
                                          const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                          double* values) {
   const int n = layout_.num_variables;
-  const Eigen::VectorXd base = LagrangianGradient(x, sigma, lambda);
-  Eigen::MatrixXd H(n, n);
-  Eigen::VectorXd xh = x;
+  hessian_base_.resize(n);
+  hessian_.resize(n, n);
+  hessian_x_ = x;
+  LagrangianGradientInto(x, sigma, lambda, hessian_base_);
   for (int j = 0; j < n; ++j) {
     // The step that balances truncation against rounding for a forward difference.
     const double h = 1e-7 * std::max(1.0, std::abs(x[j]));
-    xh[j] = x[j] + h;
-    H.col(j) = (LagrangianGradient(xh, sigma, lambda) - base) / h;
-    xh[j] = x[j];
+    hessian_x_[j] = x[j] + h;
+    LagrangianGradientInto(hessian_x_, sigma, lambda, hessian_.col(j));
+    hessian_.col(j) = (hessian_.col(j) - hessian_base_) / h;
+    hessian_x_[j] = x[j];
   }
   Refresh(x);
   size_t k = 0;
   for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) values[k++] = 0.5 * (H(i, j) + H(j, i));
+    for (int i = j; i < n; ++i) values[k++] = 0.5 * (hessian_(i, j) + hessian_(j, i));
   }
 }
 

@@ -80,6 +80,9 @@ class InverseStanceProblem {
 
  private:
   void Refresh(const Eigen::Ref<const Eigen::VectorXd>& x);
+  void LagrangianGradientInto(const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::Ref<Eigen::VectorXd> grad);
 
   const RobotSystem& system_;
   InverseStanceQuery query_;
@@ -91,6 +94,10 @@ class InverseStanceProblem {
   bool point_valid_ = false;
   std::vector<std::unique_ptr<ConstraintTerm>> terms_;
   std::vector<int> row_offset_;
+  std::vector<Eigen::MatrixXd> blocks_;  // per term, its Jacobian block (reused every call)
+  int collision_term_ = -1;              // left out of the Hessian
+  Eigen::VectorXd hessian_base_, hessian_x_;
+  Eigen::MatrixXd hessian_;
   int num_rows_ = 0;
   std::unique_ptr<PostureCost> cost_;
   Placement initial_placement_;

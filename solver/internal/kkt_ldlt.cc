@@ -196,7 +196,6 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
     for (int j = 0; j < n; ++j) {
       const double v = at(j, c);
       if (v == 0.0 || j == c || j == skip) continue;
-      if (v == 0.0) continue;
       m = std::max(m, std::abs(v));
       if (into != nullptr) into[count] = j;
       ++count;
@@ -212,6 +211,7 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
     int len = gather(k, -1, list, 0, &col_max);
     const double d = at(k, k);
     int l = -1;
+    double p = 0.0, q = 0.0, r = 0.0, det = 0.0;  // a 2x2 pivot [p q; q r] with k and l
     // Each sparse pivot is judged against its own rows: a barrier's slack weights span 1e-12
     // to 1e12 in one matrix, so no tolerance relative to the whole matrix fits them all.
     if (!(d != 0.0 && col_max * u <= std::abs(d))) {
@@ -224,8 +224,10 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
       gather(k, l, nullptr, 0, &k_max);
       const int l_len = gather(l, k, nullptr, 0, &l_max);
       if (l_len > DegreeCap(remaining)) continue;
-      const double p = at(k, k), q = at(l, k), r = at(l, l);
-      const double det = p * r - q * q;
+      p = at(k, k);
+      q = at(l, k);
+      r = at(l, l);
+      det = p * r - q * q;
       const double half_trace = 0.5 * (p + r);
       const double spread = std::hypot(0.5 * (p - r), q);
       const double small_eigen =
@@ -259,8 +261,6 @@ KktFactorResult FactorKkt(const KktStructure& s, const int* order, const KktFact
       eliminated[k] = 1;
       --remaining;
     } else {
-      const double p = at(k, k), q = at(l, k), r = at(l, l);
-      const double det = p * r - q * q;
       // K(j, c) -= (K(j, k), K(j, l)) (L(c, k), L(c, l)), L(c, .) = P^-1 (K(c, k), K(c, l)).
       for (int y = 0; y < len; ++y) {
         const int c = list[y];
