@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 #include "core/input_file.h"
@@ -43,6 +44,15 @@ class EvaluationTimer {
   double* total_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// A sparse structure into Ipopt's arrays (the first call of eval_jac_g and eval_h).
+bool CopyStructure(const std::vector<int>& rows, const std::vector<int>& cols, Index nele,
+                   Index* iRow, Index* jCol) {
+  if (static_cast<size_t>(nele) != rows.size()) return false;
+  std::copy(rows.begin(), rows.end(), iRow);
+  std::copy(cols.begin(), cols.end(), jCol);
+  return true;
+}
 
 class StanceTnlp : public Ipopt::TNLP {
  public:
@@ -116,13 +126,7 @@ class StanceTnlp : public Ipopt::TNLP {
 
   bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* iRow, Index* jCol,
                   Number* values) override {
-    if (values == nullptr) {
-      for (Index k = 0; k < nele; ++k) {
-        iRow[k] = rows_[static_cast<size_t>(k)];
-        jCol[k] = cols_[static_cast<size_t>(k)];
-      }
-      return true;
-    }
+    if (values == nullptr) return CopyStructure(rows_, cols_, nele, iRow, jCol);
     const EvaluationTimer timer(&evaluation_s_);
     p_->JacobianValues(Eigen::Map<const Eigen::VectorXd>(x, n), values);
     return Eigen::Map<Eigen::VectorXd>(values, nele).allFinite();
@@ -131,13 +135,7 @@ class StanceTnlp : public Ipopt::TNLP {
   bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
               bool, Index nele, Index* iRow, Index* jCol, Number* values) override {
     if (!exact_hessian_) return false;
-    if (values == nullptr) {
-      for (Index k = 0; k < nele; ++k) {
-        iRow[k] = h_rows_[static_cast<size_t>(k)];
-        jCol[k] = h_cols_[static_cast<size_t>(k)];
-      }
-      return true;
-    }
+    if (values == nullptr) return CopyStructure(h_rows_, h_cols_, nele, iRow, jCol);
     const EvaluationTimer timer(&evaluation_s_);
     p_->HessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
                       Eigen::Map<const Eigen::VectorXd>(lambda, m), values);
