@@ -14,6 +14,7 @@
 #include "core/validator.h"
 #include "solver/collision_model.h"
 #include "solver/fcl_collision_checker.h"
+#include "solver/independent_collision_checker.h"
 
 namespace mcsp {
 namespace {
@@ -229,10 +230,12 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
 ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
                                    double collision_margin) {
   std::unique_ptr<CollisionModel> model;
-  std::unique_ptr<FclCollisionChecker> checker;
+  std::unique_ptr<FclCollisionChecker> pairs;
+  std::unique_ptr<IndependentCollisionChecker> checker;
   if (collision_margin >= 0.0) {
     model = std::make_unique<CollisionModel>(system);
-    checker = std::make_unique<FclCollisionChecker>(system, *model);
+    pairs = std::make_unique<FclCollisionChecker>(system, *model);
+    checker = std::make_unique<IndependentCollisionChecker>(system, *pairs);
   }
   ValidationReport all;
   all.min_distance = std::numeric_limits<double>::infinity();

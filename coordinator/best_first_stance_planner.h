@@ -35,9 +35,10 @@ class BestFirstStancePlanner {
   std::unique_ptr<Impl> impl_;
 };
 
-// Checks every step of a plan with the independent validator (collisions through FCL when
-// margin >= 0) and that consecutive stances differ by exactly one contact. The report holds the
-// worst value of each residual over all steps and every failure, prefixed by its step.
+// Checks every step of a plan with the independent validator (collision distances by
+// IndependentCollisionChecker's second path through FCL when margin >= 0) and that consecutive
+// stances differ by exactly one contact. The report holds the worst value of each residual over all
+// steps and every failure, prefixed by its step.
 ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
                                    double collision_margin);
 

@@ -2,6 +2,7 @@
 // prints the worst residual of each kind. Exit 0 when valid, 1 when not, 2 on bad input.
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "coordinator/best_first_stance_planner.h"
 #include "core/error.h"
@@ -40,8 +41,13 @@ int main(int argc, char** argv) {
                 tol.joint_limit);
     std::printf("torque violation      %.3e (tolerance %.1e)\n", r.max_torque_violation,
                 tol.torque);
-    std::printf("minimum distance      %.4f m (margin %.3f)\n", r.min_distance,
-                mcsp::SolverOptions().collision_margin);
+    if (r.min_distance == -std::numeric_limits<double>::infinity()) {
+      std::printf("minimum distance      shapes intersect (margin %.3f)\n",
+                  mcsp::SolverOptions().collision_margin);
+    } else {
+      std::printf("minimum distance      %.4f m (margin %.3f)\n", r.min_distance,
+                  mcsp::SolverOptions().collision_margin);
+    }
     std::printf("collision pairs       %d checked at each step, at least\n",
                 plan.steps.empty() ? 0 : r.collision_pairs);
     for (const std::string& f : r.failures) std::printf("FAIL %s\n", f.c_str());

@@ -218,7 +218,10 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
   if (in.collisions) {
     const CollisionCheck check = in.collisions->Check(q, *in.geometry, in.robots);
     rep.min_distance = check.min_distance;
-    if (!(rep.min_distance >= in.collision_margin - tol.collision)) {  // NaN fails too
+    if (rep.min_distance == -std::numeric_limits<double>::infinity()) {
+      rep.ok = false;
+      rep.failures.push_back("collision " + check.pair + ": the shapes intersect");
+    } else if (!(rep.min_distance >= in.collision_margin - tol.collision)) {  // NaN fails too
       Fail(&rep, "collision " + check.pair + ": distance", rep.min_distance,
            in.collision_margin - tol.collision);
     }

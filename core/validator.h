@@ -27,9 +27,11 @@ struct ValidationTolerances {
 
 // What a collision check saw at one configuration.
 struct CollisionCheck {
-  double min_distance = 0.0;  // +inf when no pair was checked
-  std::string pair;           // the closest pair, "robot/body - robot/body"
-  int pairs = 0;              // pairs checked
+  // +inf when no pair was checked; -inf when some pair's shapes intersect and the checker does
+  // not measure depths; NaN for a pose it could not evaluate.
+  double min_distance = 0.0;
+  std::string pair;  // the closest pair, "robot/body - robot/body"
+  int pairs = 0;     // pairs checked
   // Per robot of the system, how many checked pairs involve one of its bodies.
   std::vector<int> pairs_per_robot;
 };

@@ -8,6 +8,7 @@ add_library(mcsp_solver STATIC
   fcl_collision_checker.cc
   friction_constraint.cc
   heap_reuse.cc
+  independent_collision_checker.cc
   support_margin_constraint.cc
   internal/ipopt_adapter.cc
   internal/kkt_ldlt.cc
