@@ -65,8 +65,9 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
       o.domain.domain_id = static_cast<uint32_t>(d);
     } else if (s == "--tag") {
       o.domain.tag = value();
-      if (const std::string problem = transport::TagProblem(o.domain.tag); !problem.empty()) {
-        std::cerr << name << ": --tag: " << problem << "\n";
+      if (const transport::ConfigurationCheck check = transport::CheckTag(o.domain.tag);
+          !check.accepted()) {
+        std::cerr << name << ": --tag: " << check.message << "\n";
         return 2;
       }
     } else if (s == "--verbose") {
@@ -82,8 +83,9 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
     PrintUsage(std::cerr, role);
     return 2;
   }
-  if (const std::string problem = transport::EnvironmentConfigurationProblem(); !problem.empty()) {
-    std::cerr << name << ": " << problem << "\n";
+  if (const transport::ConfigurationCheck check = transport::CheckEnvironmentConfiguration();
+      !check.accepted()) {
+    std::cerr << name << ": " << check.message << "\n";
     return 2;
   }
   const std::atomic<bool>* stop = transport::InstallStopSignals();

@@ -130,8 +130,9 @@ std::string ChildConfiguration(const LocalFleetOptions& o, const std::string& ro
     }
     uri += (uri.empty() ? "" : ",") + std::string("file://") + fragment;
   }
-  if (const std::string problem = transport::DdsConfigurationProblem(uri); !problem.empty())
-    throw InputError("mcsp-plan: " + problem);
+  if (const transport::ConfigurationCheck check = transport::CheckDdsConfiguration(uri);
+      !check.accepted())
+    throw InputError("mcsp-plan: " + check.message);
   return uri;
 }
 

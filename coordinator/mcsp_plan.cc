@@ -69,9 +69,10 @@ int main(int argc, char** argv) {
     } else {
       fleet.profile_uri = DefaultProfile();
     }
-    if (const std::string problem = mcsp::transport::DdsConfigurationProblem(fleet.profile_uri);
-        !problem.empty())
-      throw mcsp::InputError("mcsp-plan: " + problem);
+    if (const mcsp::transport::ConfigurationCheck check =
+            mcsp::transport::CheckDdsConfiguration(fleet.profile_uri);
+        !check.accepted())
+      throw mcsp::InputError("mcsp-plan: " + check.message);
     fleet.security_dir = args.security;
     if (fleet.security_dir.empty()) {
       if (const char* dir = std::getenv("MCSP_SECURITY"); dir && *dir) fleet.security_dir = dir;

@@ -131,8 +131,9 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
       a->domain = Count(me + "--domain", value(), 0, 232);
     } else if (s == "--tag") {
       a->tag = value();
-      if (const std::string problem = transport::TagProblem(a->tag); !problem.empty())
-        throw InputError(me + "--tag: " + problem);
+      if (const transport::ConfigurationCheck check = transport::CheckTag(a->tag);
+          !check.accepted())
+        throw InputError(me + "--tag: " + check.message);
     } else if (plan && s == "--in-process") {
       a->in_process = true;
     } else if (plan && s == "--workers") {
@@ -167,8 +168,9 @@ bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* 
     throw InputError(a->out + ": plan files end in .pb (binary) or .pbtxt (text)");
   // mcsp-plan checks the profile it hands its fleet (CYCLONEDDS_URI or --profile) itself.
   if (command == PlanCommand::kCoordinator) {
-    if (const std::string problem = transport::EnvironmentConfigurationProblem(); !problem.empty())
-      throw InputError(me + problem);
+    if (const transport::ConfigurationCheck check = transport::CheckEnvironmentConfiguration();
+        !check.accepted())
+      throw InputError(me + check.message);
   }
   return !a->scenario.empty();
 }

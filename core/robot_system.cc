@@ -34,8 +34,9 @@ RobotSystem::RobotSystem(std::vector<RobotModel> robots, std::vector<Surface> su
                       "surface '" + s.name + "' names no body of robot '" + r.name() + "'");
     MCSP_THROW_UNLESS(surface_names.insert({s.robot, s.name}).second,
                       "surface '" + r.name() + "/" + s.name + "' is defined twice");
-    const std::string why = CheckConvexPolygon(s.polygon);
-    MCSP_THROW_UNLESS(why.empty(), "surface '" + r.name() + "/" + s.name + "': " + why);
+    const PolygonCheck polygon = CheckConvexPolygon(s.polygon);
+    MCSP_THROW_UNLESS(polygon.ok(),
+                      "surface '" + r.name() + "/" + s.name + "': " + polygon.message);
     MCSP_THROW_UNLESS(s.friction >= 0.0,
                       "surface '" + r.name() + "/" + s.name + "': friction must be >= 0");
   }

@@ -37,16 +37,38 @@ struct SurfaceFrame {
 };
 SurfaceFrame ComputeSurfaceFrame(const Isometry3& X_WB, const Surface& surface);
 
-// Empty if the polygon has at least 3 distinct vertices, is strictly convex and
-// counter-clockwise; otherwise the reason, for an error message.
-std::string CheckConvexPolygon(const std::vector<Eigen::Vector2d>& polygon);
+// What is wrong with a contact polygon, if anything.
+enum class PolygonStatus {
+  kValid,
+  kTooFewVertices,      // fewer than 3
+  kCoincidentVertices,  // two consecutive vertices at the same point
+  kClockwise,           // negative area: listed clockwise
+  kNotConvex,           // a vertex where the boundary does not turn strictly left
+  kSelfIntersecting,    // left turns only, but winding more than once (a pentagram)
+  kNoArea,              // 3-D points collinear or enclosing nothing
+  kNotPlanar,           // 3-D points off their mean plane by more than the tolerance
+};
+const char* ToString(PolygonStatus s);
+
+// The status, and for an invalid polygon the reason with the vertex it concerns, for an error
+// message that the caller prefixes with the file and field.
+struct PolygonCheck {
+  PolygonStatus status = PolygonStatus::kValid;
+  std::string message;
+  bool ok() const { return status == PolygonStatus::kValid; }
+};
+
+// kValid if the polygon has at least 3 distinct vertices, is strictly convex and
+// counter-clockwise.
+PolygonCheck CheckConvexPolygon(const std::vector<Eigen::Vector2d>& polygon);
 
 // Polygon from 3-D points given in the body frame. The points must be coplanar within tol and
 // counter-clockwise when seen from outside the body: the outward normal follows the right-hand
 // rule, so the frame z (inward) is its opposite. The frame origin is the vertex centroid and x
-// points from it along the first edge direction. Returns the reason on failure, else empty.
-std::string SurfaceFromPoints(const std::vector<Vector3>& points_B, double tol, Isometry3* X_BS,
-                              std::vector<Eigen::Vector2d>* polygon);
+// points from it along the first edge direction. X_BS and polygon are meaningful only when the
+// check is ok.
+PolygonCheck SurfaceFromPoints(const std::vector<Vector3>& points_B, double tol, Isometry3* X_BS,
+                               std::vector<Eigen::Vector2d>* polygon);
 
 // Signed area of a polygon: > 0 when counter-clockwise.
 double PolygonArea(const std::vector<Eigen::Vector2d>& polygon);

@@ -461,13 +461,13 @@ class Builder {
                            "give either point (3-D) or frame with vertex (2-D), not both");
         std::vector<Vector3> pts;
         for (const auto& p : s.point()) pts.push_back(ToVector(p));
-        const std::string why = SurfaceFromPoints(pts, 1e-6, &out.X_BS, &out.polygon);
-        if (!why.empty()) throw site.Error("point", -1, why);
+        const PolygonCheck check = SurfaceFromPoints(pts, 1e-6, &out.X_BS, &out.polygon);
+        if (!check.ok()) throw site.Error("point", -1, check.message);
       } else {
         if (s.has_frame()) out.X_BS = ToPose(s.frame(), site.Nested("frame"));
         for (const auto& v : s.vertex()) out.polygon.emplace_back(v.x(), v.y());
-        const std::string why = CheckConvexPolygon(out.polygon);
-        if (!why.empty()) throw site.Error("vertex", -1, why);
+        const PolygonCheck check = CheckConvexPolygon(out.polygon);
+        if (!check.ok()) throw site.Error("vertex", -1, check.message);
       }
       out.type = s.type() == proto::BILATERAL ? ContactType::kBilateral : ContactType::kUnilateral;
       if (!(s.friction() >= 0.0))

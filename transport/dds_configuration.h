@@ -8,23 +8,47 @@
 #include <cstddef>
 #include <string>
 
-#include "transport/fleet_participant.h"  // DomainOptions, TagProblem
+#include "transport/fleet_participant.h"  // DomainOptions
 
 namespace mcsp::transport {
+
+// What is wrong with a tag or a Cyclone configuration, if anything.
+enum class ConfigurationStatus {
+  kAccepted,
+  kTagTooLong,            // a --tag longer than kMaxTagLength
+  kTagCharacter,          // a --tag character outside A-Z a-z 0-9 . _ -
+  kTooLarge,              // the value over kMaxDdsConfigurationBytes
+  kRefusedFile,           // a file it names missing, not a regular file, unreadable or too large
+  kConfiguredTagTooLong,  // a Discovery/Tag in the configuration longer than kMaxTagLength
+};
+const char* ToString(ConfigurationStatus s);
+
+// The status, and for a refused value the reason as the commands print it (the flag or
+// variable first: "CYCLONEDDS_URI: ...").
+struct ConfigurationCheck {
+  ConfigurationStatus status = ConfigurationStatus::kAccepted;
+  std::string message;
+  bool accepted() const { return status == ConfigurationStatus::kAccepted; }
+};
+
+// Tags go into Cyclone's XML configuration, so they are held to a character set that cannot
+// change its meaning ('<' or '&' would inject configuration) and a length Cyclone copes with
+// (65,540 characters crashed it): at most kMaxTagLength of A-Z a-z 0-9 . _ -; empty is accepted.
+inline constexpr size_t kMaxTagLength = 128;
+ConfigurationCheck CheckTag(const std::string& tag);
 
 // The inline text of the value, and each file it names.
 inline constexpr size_t kMaxDdsConfigurationBytes = 1 << 20;
 
-// Empty when the value is one mcsp hands to Cyclone, else the reason it is not (a file it names
-// missing, not a regular file or too large; a tag too long).
-std::string DdsConfigurationProblem(const std::string& uri);
+// Whether the value is one mcsp hands to Cyclone: bounded in size, the files it names readable
+// and bounded, no Discovery/Tag too long.
+ConfigurationCheck CheckDdsConfiguration(const std::string& uri);
 
-// DdsConfigurationProblem of CYCLONEDDS_URI; empty when it is unset. Every command checks it
+// CheckDdsConfiguration of CYCLONEDDS_URI; accepted when it is unset. Every command checks it
 // with its flags, so that a bad value exits 2 with the reason before any DDS call.
-std::string EnvironmentConfigurationProblem();
+ConfigurationCheck CheckEnvironmentConfiguration();
 
-// Empty when the tag and the environment's Cyclone configuration are ones mcsp accepts, else
-// what is wrong, as the commands report it.
-std::string DomainProblem(const DomainOptions& domain);
+// The tag (its message prefixed "--tag: ") and the environment's Cyclone configuration.
+ConfigurationCheck CheckDomain(const DomainOptions& domain);
 
 }  // namespace mcsp::transport

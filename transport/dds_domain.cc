@@ -39,11 +39,9 @@ void ReleaseDomain(const DomainParticipant& dp) {
 
 DomainParticipant CreateDomainParticipant(const DomainOptions& options) {
   DomainParticipant dp;
-  if (const std::string problem = TagProblem(options.tag); !problem.empty()) {
-    throw TransportError("--tag: " + problem);  // the flag parsers say so first; this holds
-  }
-  if (const std::string problem = EnvironmentConfigurationProblem(); !problem.empty())
-    throw TransportError(problem);  // the commands say so first, with their flags; this holds
+  // The commands say so first, with their flags; this holds whoever calls.
+  if (const ConfigurationCheck check = CheckDomain(options); !check.accepted())
+    throw TransportError(check.message);
   if (options.domain_id > 232) {
     throw TransportError("domain id " + std::to_string(options.domain_id) + " is not in 0..232");
   }
@@ -86,23 +84,6 @@ void DeleteDomainParticipant(const DomainParticipant& dp) {
   if (dp.participant > 0) dds_delete(dp.participant);
   std::lock_guard<std::mutex> lock(domains_mutex);
   ReleaseDomain(dp);
-}
-
-std::string TagProblem(const std::string& tag) {
-  if (tag.size() > kMaxTagLength) {
-    return "a tag of " + std::to_string(tag.size()) + " characters; at most " +
-           std::to_string(kMaxTagLength) + " are accepted";
-  }
-  for (const char c : tag) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '_' || c == '-';
-    if (!ok) {
-      return "a tag may hold only letters, digits, '.', '_' and '-' (it goes into Cyclone's "
-             "XML configuration), not '" +
-             std::string(1, c) + "'";
-    }
-  }
-  return "";
 }
 
 }  // namespace mcsp::transport

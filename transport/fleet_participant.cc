@@ -49,11 +49,6 @@ PlanProgressMessage KeyFromWire(const mcsp_wire_PlanProgress& w) {
   m.plan_id = w.plan_id ? w.plan_id : "";
   return m;
 }
-PlanMessage KeyFromWire(const mcsp_wire_Plan& w) {
-  PlanMessage m;
-  m.plan_id = w.plan_id ? w.plan_id : "";
-  return m;
-}
 
 struct TopicQos {
   bool transient_local = false;

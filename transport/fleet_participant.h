@@ -29,16 +29,10 @@ class TransportError : public std::runtime_error {
 struct DomainOptions {
   uint32_t domain_id = 0;
   // Discovery/Tag: only participants with an equal tag see each other. Appended to the
-  // CYCLONEDDS_URI profile; empty keeps the profile's. See TagProblem.
+  // CYCLONEDDS_URI profile; empty keeps the profile's. See CheckTag
+  // (transport/dds_configuration.h).
   std::string tag;
 };
-
-// Tags go into Cyclone's XML configuration, so they are held to a character set that cannot
-// change its meaning ('<' or '&' would inject configuration) and a length Cyclone copes with
-// (65,540 characters crashed it). Empty when the tag is one mcsp accepts (at most kMaxTagLength
-// of A-Z a-z 0-9 . _ -), else what is wrong with it.
-inline constexpr size_t kMaxTagLength = 128;
-std::string TagProblem(const std::string& tag);
 
 struct FleetEndpoints {
   bool write_scenario = false, read_scenario = false;

@@ -8,28 +8,32 @@ namespace mcsp {
 namespace {
 
 TEST(ConvexPolygon, AcceptsCounterClockwiseConvex) {
-  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), "");
-  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {1, 0}, {0, 1}}), "");
+  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).status, PolygonStatus::kValid);
+  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {1, 0}, {0, 1}}).status, PolygonStatus::kValid);
+  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {1, 0}, {0, 1}}).message, "");
 }
 
-TEST(ConvexPolygon, RejectsBadPolygons) {
-  EXPECT_NE(CheckConvexPolygon({{0, 0}, {1, 0}}).find("at least 3"), std::string::npos);
-  EXPECT_NE(CheckConvexPolygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}).find("clockwise"),
-            std::string::npos);
+TEST(ConvexPolygon, RejectsBadPolygonsEachForItsReason) {
+  const PolygonCheck two = CheckConvexPolygon({{0, 0}, {1, 0}});
+  EXPECT_EQ(two.status, PolygonStatus::kTooFewVertices);
+  EXPECT_EQ(two.message, "a polygon needs at least 3 vertices, got 2");
+  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {0, 1}, {1, 1}, {1, 0}}).status, PolygonStatus::kClockwise);
   // A dart: reflex vertex at (0.5, 0.3).
-  EXPECT_NE(CheckConvexPolygon({{0, 0}, {1, 0}, {0.5, 0.3}, {0.5, 1}}).find("convex"),
-            std::string::npos);
-  EXPECT_NE(CheckConvexPolygon({{0, 0}, {1, 0}, {1, 0}, {0, 1}}).find("coincide"),
-            std::string::npos);
+  const PolygonCheck dart = CheckConvexPolygon({{0, 0}, {1, 0}, {0.5, 0.3}, {0.5, 1}});
+  EXPECT_EQ(dart.status, PolygonStatus::kNotConvex);
+  EXPECT_EQ(dart.message, "polygon is not strictly convex at vertex 2");
+  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {1, 0}, {1, 0}, {0, 1}}).status,
+            PolygonStatus::kCoincidentVertices);
   // Collinear middle vertex.
-  EXPECT_NE(CheckConvexPolygon({{0, 0}, {0.5, 0}, {1, 0}, {0, 1}}), "");
+  EXPECT_EQ(CheckConvexPolygon({{0, 0}, {0.5, 0}, {1, 0}, {0, 1}}).status,
+            PolygonStatus::kNotConvex);
   // Pentagram: left turns only, but winds twice.
   std::vector<Eigen::Vector2d> star;
   for (int k = 0; k < 5; ++k) {
     const double a = 2 * M_PI * (2 * k) / 5.0;
     star.emplace_back(std::cos(a), std::sin(a));
   }
-  EXPECT_NE(CheckConvexPolygon(star), "");
+  EXPECT_EQ(CheckConvexPolygon(star).status, PolygonStatus::kSelfIntersecting);
 }
 
 TEST(SurfaceFromPoints, FrameFacesIntoTheBody) {
@@ -38,7 +42,7 @@ TEST(SurfaceFromPoints, FrameFacesIntoTheBody) {
       {-0.5, -0.5, 0.5}, {0.5, -0.5, 0.5}, {0.5, 0.5, 0.5}, {-0.5, 0.5, 0.5}};
   Isometry3 X;
   std::vector<Eigen::Vector2d> poly;
-  ASSERT_EQ(SurfaceFromPoints(pts, 1e-9, &X, &poly), "");
+  ASSERT_TRUE(SurfaceFromPoints(pts, 1e-9, &X, &poly).ok());
   EXPECT_NEAR((X.translation() - Vector3(0, 0, 0.5)).norm(), 0, 1e-12);
   EXPECT_NEAR((X.linear().col(2) - Vector3(0, 0, -1)).norm(), 0, 1e-12);  // inward
   EXPECT_NEAR(X.linear().determinant(), 1.0, 1e-12);
@@ -52,11 +56,18 @@ TEST(SurfaceFromPoints, FrameFacesIntoTheBody) {
   }
 }
 
-TEST(SurfaceFromPoints, RejectsNonPlanar) {
+TEST(SurfaceFromPoints, RejectsNonPlanarAndDegeneratePoints) {
   const std::vector<Vector3> pts{{0, 0, 0}, {1, 0, 0}, {1, 1, 0.01}, {0, 1, 0}};
   Isometry3 X;
   std::vector<Eigen::Vector2d> poly;
-  EXPECT_NE(SurfaceFromPoints(pts, 1e-6, &X, &poly).find("not planar"), std::string::npos);
+  const PolygonCheck check = SurfaceFromPoints(pts, 1e-6, &X, &poly);
+  EXPECT_EQ(check.status, PolygonStatus::kNotPlanar);
+  EXPECT_EQ(check.message.rfind("polygon is not planar: vertex 0 is ", 0), 0u) << check.message;
+  const std::vector<Vector3> line{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  EXPECT_EQ(SurfaceFromPoints(line, 1e-6, &X, &poly).status, PolygonStatus::kNoArea);
+  // The same square made planar is accepted.
+  const std::vector<Vector3> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  EXPECT_TRUE(SurfaceFromPoints(square, 1e-6, &X, &poly).ok());
 }
 
 TEST(Glob, MatchesStarAndQuestionMark) {

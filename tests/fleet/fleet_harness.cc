@@ -21,7 +21,7 @@ std::string SourceDir() { return MCSP_SOURCE_DIR; }
 std::string ScenarioPath(const std::string& name) { return SourceDir() + "/scenarios/" + name; }
 
 std::string UniqueTag(const std::string& test) {
-  // Within the tag rule (transport::TagProblem): a parameterised test's name holds '/', and
+  // Within the tag rule (transport::CheckTag): a parameterised test's name holds '/', and
   // the name is cut so that the unique tail always fits.
   std::string name = test.substr(0, 80);
   for (char& c : name) {

@@ -54,38 +54,55 @@ void ExpectSameConfiguration(const SystemConfiguration& a, const SystemConfigura
 }
 
 TEST(DomainOptions, TagsThatCouldChangeCyclonesConfigurationAreRefused) {
-  EXPECT_EQ(transport::TagProblem(""), "");
-  EXPECT_EQ(transport::TagProblem("mcsp-1234-0a1b2c3d"), "");
-  EXPECT_EQ(transport::TagProblem("test-Works-0_x.y"), "");
-  EXPECT_EQ(transport::TagProblem(std::string(transport::kMaxTagLength, 'a')), "");
-  EXPECT_NE(transport::TagProblem(std::string(transport::kMaxTagLength + 1, 'a')).find("at most"),
-            std::string::npos);
+  using transport::CheckTag;
+  using transport::ConfigurationStatus;
+  EXPECT_TRUE(CheckTag("").accepted());
+  EXPECT_TRUE(CheckTag("mcsp-1234-0a1b2c3d").accepted());
+  EXPECT_TRUE(CheckTag("test-Works-0_x.y").accepted());
+  EXPECT_TRUE(CheckTag(std::string(transport::kMaxTagLength, 'a')).accepted());
+  const transport::ConfigurationCheck long_tag =
+      CheckTag(std::string(transport::kMaxTagLength + 1, 'a'));
+  EXPECT_EQ(long_tag.status, ConfigurationStatus::kTagTooLong);
+  EXPECT_EQ(long_tag.message, "a tag of 129 characters; at most 128 are accepted");
   for (const char* bad : {"a<b", "a&amp;", "x</Tag><Foo>", "a b", "a/b", "\xc3\xa9"}) {
-    EXPECT_NE(transport::TagProblem(bad).find("a tag may hold only"), std::string::npos) << bad;
+    EXPECT_EQ(CheckTag(bad).status, ConfigurationStatus::kTagCharacter) << bad;
   }
+  EXPECT_NE(CheckTag("a<b").message.find("not '<'"), std::string::npos);
+  transport::DomainOptions domain;
+  domain.tag = "a b";
+  const transport::ConfigurationCheck flagged = transport::CheckDomain(domain);
+  EXPECT_EQ(flagged.status, ConfigurationStatus::kTagCharacter);
+  EXPECT_EQ(flagged.message.rfind("--tag: a tag may hold only", 0), 0u) << flagged.message;
 }
 
 TEST(DdsConfiguration, ALongTagOrAnUnreadableFileIsRefusedBeforeCycloneSeesIt) {
-  EXPECT_EQ(transport::DdsConfigurationProblem(""), "");
-  EXPECT_EQ(transport::DdsConfigurationProblem("<Discovery><Tag>abc</Tag></Discovery>"), "");
+  using transport::CheckDdsConfiguration;
+  using transport::ConfigurationStatus;
+  EXPECT_TRUE(CheckDdsConfiguration("").accepted());
+  EXPECT_TRUE(CheckDdsConfiguration("<Discovery><Tag>abc</Tag></Discovery>").accepted());
   // A comma inside inline XML is not a file name.
-  EXPECT_EQ(transport::DdsConfigurationProblem(
-                "<General><Interfaces>lo,eth0</Interfaces></General>,<Discovery/>"),
-            "");
+  EXPECT_TRUE(
+      CheckDdsConfiguration("<General><Interfaces>lo,eth0</Interfaces></General>,<Discovery/>")
+          .accepted());
   const std::string long_tag = "<Discovery><tag>" + std::string(70000, 'x') + "</tag></Discovery>";
-  EXPECT_NE(transport::DdsConfigurationProblem(long_tag).find("a Discovery/Tag of 70000"),
-            std::string::npos);
-  EXPECT_NE(transport::DdsConfigurationProblem("<Domain/>,file:///dev/zero").find("/dev/zero"),
-            std::string::npos);
-  EXPECT_NE(transport::DdsConfigurationProblem("/nonexistent/cyclone.xml").find("cannot open"),
-            std::string::npos);
-  EXPECT_EQ(transport::DdsConfigurationProblem("file://${HOME}/cyclone.xml"), "")
+  const transport::ConfigurationCheck tag = CheckDdsConfiguration(long_tag);
+  EXPECT_EQ(tag.status, ConfigurationStatus::kConfiguredTagTooLong);
+  EXPECT_EQ(tag.message,
+            "CYCLONEDDS_URI: a Discovery/Tag of 70000 characters; at most 128 are accepted");
+  const transport::ConfigurationCheck device = CheckDdsConfiguration("<Domain/>,file:///dev/zero");
+  EXPECT_EQ(device.status, ConfigurationStatus::kRefusedFile);
+  EXPECT_NE(device.message.find("/dev/zero"), std::string::npos) << device.message;
+  const transport::ConfigurationCheck missing = CheckDdsConfiguration("/nonexistent/cyclone.xml");
+  EXPECT_EQ(missing.status, ConfigurationStatus::kRefusedFile);
+  EXPECT_NE(missing.message.find("cannot open"), std::string::npos) << missing.message;
+  EXPECT_TRUE(CheckDdsConfiguration("file://${HOME}/cyclone.xml").accepted())
       << "expansions are Cyclone's to follow";
-  EXPECT_NE(transport::DdsConfigurationProblem(std::string(2 << 20, ' ')).find("bytes; at most"),
-            std::string::npos);
+  EXPECT_EQ(CheckDdsConfiguration(std::string(2 << 20, ' ')).status,
+            ConfigurationStatus::kTooLarge);
   for (const char* profile : {"loopback.xml", "lan-multicast.xml", "unicast-peers.xml"}) {
     const std::string path = std::string(MCSP_SOURCE_DIR) + "/deploy/cyclonedds/" + profile;
-    EXPECT_EQ(transport::DdsConfigurationProblem("file://" + path), "") << profile;
+    const transport::ConfigurationCheck check = CheckDdsConfiguration("file://" + path);
+    EXPECT_TRUE(check.accepted()) << profile << ": " << check.message;
   }
 }
 

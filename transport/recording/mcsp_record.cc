@@ -94,8 +94,10 @@ int main(int argc, char** argv) {
   }
 
   if (options.output.empty()) return Usage("-o FILE.mcap is required");
-  if (const std::string problem = mcsp::transport::DomainProblem(options.domain); !problem.empty())
-    return Usage(problem);
+  if (const mcsp::transport::ConfigurationCheck check =
+          mcsp::transport::CheckDomain(options.domain);
+      !check.accepted())
+    return Usage(check.message);
   const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals({10});
   try {
     Recorder recorder(options, std::cerr);
