@@ -97,24 +97,25 @@ std::string RobotSystem::PairName(const SurfacePair& p) const {
   return SurfaceName(p.s1) + " on " + SurfaceName(p.s2);
 }
 
-std::string RobotSystem::WhyNotAContact(int a, int b) const {
+ContactPairCheck RobotSystem::CheckContactPair(int a, int b) const {
   const Surface& sa = surface(a);
   const Surface& sb = surface(b);
-  if (a == b) return "a surface cannot touch itself";
+  if (a == b) return {ContactPairStatus::kSameSurface, "a surface cannot touch itself"};
   if (robot(sa.robot).kind() == RobotKind::kEnvironment &&
       robot(sb.robot).kind() == RobotKind::kEnvironment) {
-    return "both surfaces belong to the environment";
+    return {ContactPairStatus::kBothEnvironment, "both surfaces belong to the environment"};
   }
   if (sa.robot == sb.robot && sa.body == sb.body) {
-    return "both surfaces are on body '" + robot(sa.robot).body(sa.body).name + "'";
+    return {ContactPairStatus::kSameBody,
+            "both surfaces are on body '" + robot(sa.robot).body(sa.body).name + "'"};
   }
-  return "";
+  return {};
 }
 
 SurfacePair RobotSystem::MakePair(int a, int b, bool* swapped) const {
-  const std::string why = WhyNotAContact(a, b);
-  MCSP_THROW_UNLESS(why.empty(),
-                    SurfaceName(a) + " and " + SurfaceName(b) + " cannot form a contact: " + why);
+  const ContactPairCheck check = CheckContactPair(a, b);
+  MCSP_THROW_UNLESS(check.possible(), SurfaceName(a) + " and " + SurfaceName(b) +
+                                          " cannot form a contact: " + check.message);
   const int ra = surface(a).robot;
   const int rb = surface(b).robot;
   // Definition 1: r2 <= r1, and s2 < s1 within one robot.
@@ -134,7 +135,7 @@ std::vector<SurfacePair> RobotSystem::CandidatePairs() const {
   std::vector<SurfacePair> out;
   for (int a = 0; a < num_surfaces(); ++a) {
     for (int b = 0; b < a; ++b) {
-      if (!WhyNotAContact(a, b).empty()) continue;
+      if (!CheckContactPair(a, b).possible()) continue;
       const int ra = surface(a).robot;
       if (ra == surface(b).robot && self_contact(ra) == SelfContact::kExcluded) continue;
       if (!accepts(a, b) || !accepts(b, a)) continue;

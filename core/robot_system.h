@@ -22,6 +22,19 @@ using SystemConfiguration = std::vector<Eigen::VectorXd>;
 // Whether a robot's surfaces may touch other surfaces of the same robot.
 enum class SelfContact { kExcluded, kAllowed };
 
+// Why two surfaces cannot form a contact under Definition 1, if they cannot.
+enum class ContactPairStatus {
+  kPossible,
+  kSameSurface,      // a surface and itself
+  kBothEnvironment,  // two surfaces of the environment
+  kSameBody,         // two surfaces of one body
+};
+struct ContactPairCheck {
+  ContactPairStatus status = ContactPairStatus::kPossible;
+  std::string message;  // empty when possible
+  bool possible() const { return status == ContactPairStatus::kPossible; }
+};
+
 class RobotSystem {
  public:
   // Throws InputError if an environment robot comes after a non-environment one, if robot names
@@ -42,9 +55,9 @@ class RobotSystem {
   std::string SurfaceName(int s) const;  // "robot/surface"
   std::string PairName(const SurfacePair& p) const;
 
-  // Why surfaces a and b cannot form a contact under Definition 1 (both environment, same body),
-  // or empty if they can. Does not look at contact_with rules.
-  std::string WhyNotAContact(int a, int b) const;
+  // Whether surfaces a and b can form a contact under Definition 1, and if not why (for an
+  // error message). Does not look at contact_with rules.
+  ContactPairCheck CheckContactPair(int a, int b) const;
   // The canonical pair of surfaces a and b (order of Definition 1); throws InputError if they
   // cannot form a contact. *swapped tells whether a became s2.
   SurfacePair MakePair(int a, int b, bool* swapped = nullptr) const;

@@ -534,10 +534,11 @@ class Builder {
     if (!b)
       throw site.Error("surface2", -1,
                        "unknown surface '" + c.surface2() + "' (write robot/surface)");
-    const std::string why = system_->WhyNotAContact(*a, *b);
-    if (!why.empty())
-      throw site.Error("surface2", -1,
-                       c.surface1() + " and " + c.surface2() + " cannot form a contact: " + why);
+    const ContactPairCheck check = system_->CheckContactPair(*a, *b);
+    if (!check.possible())
+      throw site.Error(
+          "surface2", -1,
+          c.surface1() + " and " + c.surface2() + " cannot form a contact: " + check.message);
     // MakePair numbers the surfaces canonically; *swapped says surface1 became s2.
     return system_->MakePair(*a, *b, swapped);
   }

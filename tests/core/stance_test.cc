@@ -66,8 +66,16 @@ TEST(Contact, OrderingRulesOfDefinitionOne) {
   p = sys.MakePair(hand, foot);
   EXPECT_EQ(p.r1, p.r2);
   EXPECT_GT(p.s1, p.s2);
-  // Environment-environment, same body, same surface: not contacts.
-  EXPECT_THROW(sys.MakePair(floor, *sys.FindSurface("ground/floor2")), InputError);
+  // Environment-environment, same body, same surface: not contacts, each for its reason.
+  const int floor2 = *sys.FindSurface("ground/floor2");
+  const int back = *sys.FindSurface("branchy/back");
+  EXPECT_TRUE(sys.CheckContactPair(hand, floor).possible());
+  EXPECT_EQ(sys.CheckContactPair(floor, floor2).status, ContactPairStatus::kBothEnvironment);
+  EXPECT_EQ(sys.CheckContactPair(foot, back).status, ContactPairStatus::kSameBody);
+  EXPECT_EQ(sys.CheckContactPair(foot, foot).status, ContactPairStatus::kSameSurface);
+  EXPECT_NE(sys.CheckContactPair(foot, back).message.find("both surfaces are on body"),
+            std::string::npos);
+  EXPECT_THROW(sys.MakePair(floor, floor2), InputError);
   EXPECT_THROW(sys.MakePair(foot, *sys.FindSurface("branchy/back")), InputError);
   EXPECT_THROW(sys.MakePair(foot, foot), InputError);
 }
