@@ -65,7 +65,7 @@ struct DdsEvaluator::Impl {
   FleetChannel* channel;
   const RobotSystem& system;
   DdsEvaluatorOptions options;
-  DdsEvaluatorStats stats;
+  FleetStatistics stats;
   std::map<std::string, WorkerEntry> workers;
   OncePerCause logged;  // causes of refusals already logged
   uint64_t next_request_id = 1;
@@ -333,6 +333,7 @@ struct DdsEvaluator::Impl {
       Log("request " + std::to_string(id) + " unanswered by " + r.worker + " after " +
           std::to_string(options.request_timeout_s) + " s: reassigning");
       ++stats.reassigned;
+      ++stats.timed_out;
       r.timed_out.insert(r.worker);
       Unassign(r);
     }
@@ -413,7 +414,7 @@ DdsEvaluator::DdsEvaluator(FleetChannel* channel, const RobotSystem& system,
 
 DdsEvaluator::~DdsEvaluator() = default;
 
-const DdsEvaluatorStats& DdsEvaluator::stats() const { return impl_->stats; }
+const FleetStatistics& DdsEvaluator::stats() const { return impl_->stats; }
 
 bool DdsEvaluator::WaitForWorkers(int count, double timeout_s) {
   Impl& m = *impl_;

@@ -19,6 +19,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -46,15 +47,6 @@ class EvaluationInterrupted : public std::runtime_error {
   explicit EvaluationInterrupted(const std::string& what) : std::runtime_error(what) {}
 };
 
-struct DdsEvaluatorStats {
-  int requests = 0;
-  int reassigned = 0;
-  int rejected = 0;          // results dropped as invalid
-  int duplicates = 0;        // valid results for a request already answered
-  int speculative = 0;       // look-ahead requests sent
-  int speculative_hits = 0;  // queries answered by (or waiting on) a look-ahead solve
-};
-
 class DdsEvaluator : public Evaluator {
  public:
   // The channel is the bus and the clock (coordinator/fleet_channel.h); it outlives this.
@@ -66,7 +58,8 @@ class DdsEvaluator : public Evaluator {
   // Waits until at least `count` workers are known and matched, or the timeout; returns
   // whether they are.
   bool WaitForWorkers(int count, double timeout_s);
-  const DdsEvaluatorStats& stats() const;
+  const FleetStatistics& stats() const;
+  std::optional<FleetStatistics> fleet_statistics() const override { return stats(); }
 
  private:
   struct Impl;

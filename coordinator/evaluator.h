@@ -6,9 +6,11 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/inverse_stance_query.h"
+#include "core/plan.h"
 
 namespace mcsp {
 
@@ -38,6 +40,8 @@ class Evaluator {
   std::vector<InverseStanceResult> Evaluate(const std::vector<InverseStanceQuery>& queries) {
     return Evaluate(queries, EvaluationHints{});
   }
+  // What a fleet's scheduler did so far; none for an evaluator that solves in-process.
+  virtual std::optional<FleetStatistics> fleet_statistics() const { return std::nullopt; }
 };
 
 }  // namespace mcsp

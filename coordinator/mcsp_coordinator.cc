@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
         },
         &plan);
     participant.Write(mcsp::transport::PlanMessage{plan_id, plan});
-    const mcsp::DdsEvaluatorStats& st = evaluator.stats();
+    const mcsp::FleetStatistics& st = evaluator.stats();
     log("requests " + std::to_string(st.requests) + ", reassigned " +
         std::to_string(st.reassigned) + ", rejected " + std::to_string(st.rejected) +
         ", duplicates " + std::to_string(st.duplicates) + ", look-ahead " +

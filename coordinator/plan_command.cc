@@ -192,7 +192,8 @@ int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* e
     }
     if (on_progress) on_progress(p);
   };
-  const Plan plan = RunStancePlanner(args.planner, sc, evaluator, solver_options, run);
+  Plan plan = RunStancePlanner(args.planner, sc, evaluator, solver_options, run);
+  plan.stats.fleet = evaluator->fleet_statistics();
   if (!quiet) std::fprintf(stderr, "\n");
   const PlanStatistics& st = plan.stats;
   std::printf(

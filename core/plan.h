@@ -3,6 +3,7 @@
 // forces. Step 0 holds the start stance and its type 1 configuration.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,17 @@ enum class PlanStatus {
 };
 const char* ToString(PlanStatus s);
 
+// What the fleet's scheduler did in a run (coordinator/dds_evaluator.h); absent in-process.
+struct FleetStatistics {
+  int requests = 0;          // queries the search asked of the fleet
+  int reassigned = 0;        // requests moved to another worker, for any reason
+  int timed_out = 0;         // of those, moved because the worker missed the deadline
+  int rejected = 0;          // results dropped as invalid, unsent or from the wrong sender
+  int duplicates = 0;        // valid results for a request already answered
+  int speculative = 0;       // look-ahead requests sent
+  int speculative_hits = 0;  // queries answered by (or waiting on) a look-ahead solve
+};
+
 struct PlanStatistics {
   int steps = 0;
   int tree_size = 0;  // nodes in V
@@ -41,6 +53,7 @@ struct PlanStatistics {
   int rejected_close = 0;  // feasible results closer than epsilon to the tree
   double solve_time_s = 0.0;
   double wall_time_s = 0.0;
+  std::optional<FleetStatistics> fleet;
   int solves() const { return solves_type1 + solves_type2 + solves_type3; }
 };
 

@@ -267,8 +267,19 @@ void WriteRunStatistics(const std::string& path, const Scenario& sc, const Plan&
   summary.status = plan.status;
   summary.planner = plan.planner;
   summary.stats = plan.stats;
+  proto::Plan msg = ToProto(sc, summary);
+  if (const std::optional<FleetStatistics>& f = plan.stats.fleet) {
+    proto::FleetStatistics* out = msg.mutable_stats()->mutable_fleet();
+    out->set_requests(f->requests);
+    out->set_reassigned(f->reassigned);
+    out->set_timed_out(f->timed_out);
+    out->set_rejected(f->rejected);
+    out->set_duplicates(f->duplicates);
+    out->set_look_ahead(f->speculative);
+    out->set_look_ahead_used(f->speculative_hits);
+  }
   std::string text;
-  MCSP_THROW_UNLESS(google::protobuf::TextFormat::PrintToString(ToProto(sc, summary), &text),
+  MCSP_THROW_UNLESS(google::protobuf::TextFormat::PrintToString(msg, &text),
                     path + ": cannot format the run statistics");
   WriteTextFile(path, text);
 }
@@ -291,6 +302,12 @@ Plan ReadRunStatistics(const std::string& path) {
   plan.stats.screened = st.screened_candidates();
   plan.stats.solve_time_s = st.solve_time_s();
   plan.stats.wall_time_s = st.wall_time_s();
+  if (st.has_fleet()) {
+    const proto::FleetStatistics& f = st.fleet();
+    plan.stats.fleet =
+        FleetStatistics{f.requests(),   f.reassigned(), f.timed_out(),      f.rejected(),
+                        f.duplicates(), f.look_ahead(), f.look_ahead_used()};
+  }
   return plan;
 }
 

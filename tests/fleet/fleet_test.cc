@@ -47,12 +47,20 @@ class FleetTest : public ::testing::Test {
                                      "--expect-workers",
                                      std::to_string(workers),
                                      "--plan-id",
-                                     name};
+                                     name,
+                                     "--stats",
+                                     dir_ + "/" + name + ".stats.pbtxt"};
     args.insert(args.end(), extra.begin(), extra.end());
     return Start("mcsp-coordinator", args, name);
   }
   Plan ReadPlan(const std::string& name, const Scenario& sc) {
     return ReadPlanFile(dir_ + "/" + name + ".pb", sc);
+  }
+  // The scheduler's counters of a coordinator's run (its --stats file).
+  FleetStatistics ReadFleetStatistics(const std::string& name) {
+    const Plan stats = ReadRunStatistics(dir_ + "/" + name + ".stats.pbtxt");
+    EXPECT_TRUE(stats.stats.fleet.has_value()) << "a fleet run's statistics without the fleet's";
+    return stats.stats.fleet.value_or(FleetStatistics{});
   }
   // An observer on this test's tag: reads worker status and plan progress.
   std::unique_ptr<FleetParticipant> Observer() {
@@ -124,8 +132,10 @@ TEST_F(FleetTest, KilledWorkerMidPlanChangesNothing) {
   solver.Signal(SIGKILL);
   ASSERT_EQ(coordinator.Wait(120), 0) << coordinator.Output();
   EXPECT_EQ(PlanDifference(reference, ReadPlan("killed", sc)), "") << coordinator.Output();
-  EXPECT_NE(coordinator.Output().find("moves off solver-1"), std::string::npos)
-      << coordinator.Output();
+  const FleetStatistics fleet = ReadFleetStatistics("killed");
+  EXPECT_GE(fleet.reassigned, 1) << coordinator.Output();
+  EXPECT_EQ(fleet.timed_out, 0) << "moved for the lost lease, not a deadline\n"
+                                << coordinator.Output();
 }
 
 TEST_F(FleetTest, StoppedWorkerIsReassignedAfterDeadline) {
@@ -142,8 +152,7 @@ TEST_F(FleetTest, StoppedWorkerIsReassignedAfterDeadline) {
   solver.Signal(SIGCONT);
   ASSERT_EQ(rc, 0) << coordinator.Output();
   EXPECT_EQ(PlanDifference(reference, ReadPlan("stopped", sc)), "") << coordinator.Output();
-  EXPECT_NE(coordinator.Output().find("unanswered by solver-1"), std::string::npos)
-      << coordinator.Output();
+  EXPECT_GE(ReadFleetStatistics("stopped").timed_out, 1) << coordinator.Output();
   solver.Signal(SIGTERM);
   EXPECT_GE(solver.Wait(10), 0) << "a resumed worker stops on SIGTERM";
 }
@@ -161,10 +170,9 @@ TEST_F(FleetTest, RestartedWorkerIsSeenAndUsed) {
   Child again = StartSolver("solver-1");
   ASSERT_EQ(coordinator.Wait(120), 0) << coordinator.Output();
   EXPECT_EQ(PlanDifference(reference, ReadPlan("restarted", sc)), "") << coordinator.Output();
-  const std::string log = coordinator.Output();
-  EXPECT_TRUE(log.find("worker solver-1 restarted (new incarnation") != std::string::npos ||
-              log.find("worker solver-1 lost") != std::string::npos)
-      << log;
+  // Its requests in flight at the kill moved to the new incarnation (or, had the lease run
+  // out first, off the lost worker).
+  EXPECT_GE(ReadFleetStatistics("restarted").reassigned, 1) << coordinator.Output();
 }
 
 // A participant that answers every request first, with garbage, and sends workers garbage.
@@ -233,9 +241,10 @@ TEST_F(FleetTest, RogueSamplesAreRejectedAndThePlanIsUnchanged) {
   EXPECT_EQ(PlanDifference(reference, ReadPlan("rogue-target", sc)), "") << coordinator.Output();
   EXPECT_GT(sent.load(), 0);
   const std::string log = coordinator.Output();
+  // NaN (dropped by the sample checks before the scheduler), never sent and wrong sender
+  // (rejected by it), another plan's (not this plan's to count): the operator is told of each.
+  EXPECT_GE(ReadFleetStatistics("rogue-target").rejected, 2) << log;
   EXPECT_NE(log.find("rejected a malformed sample"), std::string::npos) << log;
-  EXPECT_NE(log.find("never sent"), std::string::npos) << log;
-  EXPECT_NE(log.find("not sent to"), std::string::npos) << log;
   EXPECT_NE(log.find("ignoring results of plan 'no-such-plan'"), std::string::npos) << log;
   agent.Signal(SIGTERM);
   solver.Signal(SIGTERM);

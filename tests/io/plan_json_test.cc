@@ -12,6 +12,7 @@
 
 #include "core/contact_patch.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/kinematics.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
@@ -409,6 +410,25 @@ TEST(RunStatistics, RoundTripAndBadFile) {
   EXPECT_EQ(back.stats.solves(), 14);
   EXPECT_EQ(back.stats.screened, 3);
   EXPECT_DOUBLE_EQ(back.stats.wall_time_s, 14.25);
+  EXPECT_FALSE(back.stats.fleet.has_value()) << "an in-process run has no fleet counters";
+
+  // A fleet run's counters go into its statistics, and never into its plan file.
+  plan.stats.fleet = FleetStatistics{40, 3, 1, 2, 5, 7, 6};
+  WriteRunStatistics(path, sc, plan);
+  const Plan fleet = ReadRunStatistics(path);
+  ASSERT_TRUE(fleet.stats.fleet.has_value());
+  const FleetStatistics& f = *fleet.stats.fleet;
+  EXPECT_EQ(f.requests, 40);
+  EXPECT_EQ(f.reassigned, 3);
+  EXPECT_EQ(f.timed_out, 1);
+  EXPECT_EQ(f.rejected, 2);
+  EXPECT_EQ(f.duplicates, 5);
+  EXPECT_EQ(f.speculative, 7);
+  EXPECT_EQ(f.speculative_hits, 6);
+  plan.status = PlanStatus::kSolved;
+  const std::string plan_path = ::testing::TempDir() + "/fleet_plan.pbtxt";
+  WritePlanFile(plan_path, sc, plan);
+  EXPECT_EQ(ReadInputFile(plan_path, kMaxTextFileBytes, "plan").find("fleet"), std::string::npos);
 
   const std::string bad = ::testing::TempDir() + "/not_statistics.pbtxt";
   WriteTextFile(bad, "tree_size: [\n");
