@@ -32,6 +32,8 @@ PACKAGES=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev dart-doc
   # test hosts in network namespaces
   iproute2 procps
+  # systemd-analyze verify of the worker units (deploy/systemd; a minimal Debian root lacks it)
+  systemd
 )
 
 if [ "$fuzz" -eq 1 ]; then PACKAGES+=(clang-14 libclang-rt-14-dev); fi
