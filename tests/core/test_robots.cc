@@ -1,5 +1,7 @@
 #include "tests/core/test_robots.h"
 
+#include <cmath>
+
 namespace mcsp::testing {
 namespace {
 
@@ -78,6 +80,27 @@ RobotModel MakeCube() {
   g.size = Vector3(0.2, 0.2, 0.2);
   c.geometries.push_back(g);
   return RobotModel("cube", RobotKind::kRigidObject, {c});
+}
+
+Surface MakeGroundTop(int robot) {
+  Surface top;
+  top.name = "top";
+  top.robot = robot;
+  top.body = 0;
+  top.X_BS = MakeIsometry(RotationFromRpy(Vector3(M_PI, 0, 0)), Vector3::Zero());
+  top.polygon = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  return top;
+}
+
+Surface MakeCubeBottom(int robot) {
+  Surface bottom;
+  bottom.name = "bottom";
+  bottom.robot = robot;
+  bottom.body = 0;
+  bottom.X_BS = MakeIsometry(Matrix3::Identity(), Vector3(0, 0, -0.1));
+  bottom.polygon = {{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}};
+  bottom.friction = 0.5;
+  return bottom;
 }
 
 }  // namespace mcsp::testing

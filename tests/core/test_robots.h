@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/robot_model.h"
+#include "core/surface.h"
 
 namespace mcsp::testing {
 
@@ -13,5 +14,9 @@ RobotModel MakeBranchyFreeBase();
 RobotModel MakePlanarArm(const Isometry3& X_WB = Isometry3::Identity());
 // A 2 kg cube of side 0.2 (rigid object).
 RobotModel MakeCube();
+// The ground's top: a 2 m square on body 0 of `robot`, z pointing down into the ground.
+Surface MakeGroundTop(int robot);
+// The bottom face of MakeCube() on body 0 of `robot`, z up into the cube, friction 0.5.
+Surface MakeCubeBottom(int robot);
 
 }  // namespace mcsp::testing

@@ -34,20 +34,7 @@ class CubeOnGround : public ::testing::Test {
     return {RobotModel("ground", RobotKind::kEnvironment, {ground}), testing::MakeCube()};
   }
   static std::vector<Surface> MakeSurfaces() {
-    Surface top;
-    top.name = "top";
-    top.robot = 0;
-    top.body = 0;
-    top.X_BS = MakeIsometry(RotationFromRpy(Vector3(M_PI, 0, 0)), Vector3::Zero());
-    top.polygon = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    Surface bottom;
-    bottom.name = "bottom";
-    bottom.robot = 1;
-    bottom.body = 0;
-    bottom.X_BS = MakeIsometry(Matrix3::Identity(), Vector3(0, 0, -0.1));  // z up, into the cube
-    bottom.polygon = {{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}};
-    bottom.friction = 0.5;
-    return {top, bottom};
+    return {testing::MakeGroundTop(0), testing::MakeCubeBottom(1)};
   }
   ValidationReport Check(const CollisionChecker* collisions = nullptr) const {
     ValidationInput in;

@@ -27,36 +27,14 @@ tag="systemd-$$"
 tmp=$(mktemp -d)
 pids=()
 
-stop_all() {
-  local p
-  for p in "${pids[@]+"${pids[@]}"}"; do kill -TERM "$p" 2>/dev/null; done
-  for _ in $(seq 50); do
-    local alive=0
-    for p in "${pids[@]+"${pids[@]}"}"; do kill -0 "$p" 2>/dev/null && alive=1; done
-    [ "$alive" -eq 0 ] && break
-    sleep 0.1
-  done
-  for p in "${pids[@]+"${pids[@]}"}"; do
-    kill -KILL "$p" 2>/dev/null
-    wait "$p" 2>/dev/null
-  done
-  pids=()
-}
+# shellcheck source=tests/lib/processes.sh
+source "$(dirname "$0")/../lib/processes.sh"
 cleanup() {
   stop_all
   rm -rf "$tmp"
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.log; do
-    [ -e "$f" ] || continue
-    echo "--- $(basename "$f")"
-    tail -20 "$f"
-  done
-  exit 1
-}
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
 # wait_ready ID PID LABEL: until the worker ID logs "ready"; fails at once if it exits first.
 wait_ready() {

@@ -40,21 +40,8 @@ pids=()
 nsa=""
 nsb=""
 
-stop_all() {
-  local p alive
-  for p in "${pids[@]+"${pids[@]}"}"; do kill -TERM "$p" 2>/dev/null; done
-  for _ in $(seq 50); do
-    alive=0
-    for p in "${pids[@]+"${pids[@]}"}"; do kill -0 "$p" 2>/dev/null && alive=1; done
-    [ "$alive" -eq 0 ] && break
-    sleep 0.1
-  done
-  for p in "${pids[@]+"${pids[@]}"}"; do
-    kill -KILL "$p" 2>/dev/null
-    wait "$p" 2>/dev/null
-  done
-  pids=()
-}
+# shellcheck source=tests/lib/processes.sh
+source "$(dirname "$0")/../lib/processes.sh"
 cleanup() {
   stop_all
   [ -n "$nsa" ] && ip netns del "$nsa" 2>/dev/null
@@ -63,15 +50,6 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
-fail() {
-  echo "FAIL: $*"
-  for f in "$tmp"/*.log; do
-    [ -e "$f" ] || continue
-    echo "--- $(basename "$f")"
-    tail -20 "$f"
-  done
-  exit 1
-}
 
 # wait_for FILE TEXT SECONDS: until FILE holds TEXT.
 wait_for() {

@@ -14,6 +14,7 @@
 
 #include "core/validator.h"
 #include "solver/collision_model.h"
+#include "tests/core/test_robots.h"
 #include "tests/solver/shape_cases.h"
 
 namespace mcsp {
@@ -137,26 +138,13 @@ TEST(IndependentCollisionChecker, TheValidatorFailsAStepWhoseShapesIntersect) {
   Body ground;
   ground.name = "ground";
   ground.geometries.push_back(Geom(Shape::kBox, {4, 4, 0.1}, At({0, 0, -0.05})));
-  Surface top;
-  top.name = "top";
-  top.robot = 0;
-  top.body = 0;
-  top.X_BS = MakeIsometry(RotationFromRpy(Vector3(M_PI, 0, 0)), Vector3::Zero());
-  top.polygon = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  Surface bottom;
-  bottom.name = "bottom";
-  bottom.robot = 2;
-  bottom.body = 0;
-  bottom.X_BS = MakeIsometry(Matrix3::Identity(), Vector3(0, 0, -0.1));
-  bottom.polygon = {{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}};
-  bottom.friction = 0.5;
-  RobotModel cube = Object("cube", {Geom(Shape::kBox, {0.2, 0.2, 0.2})});
+  const RobotModel cube = testing::MakeCube();
   Body post;  // a second environment body the cube is always checked against
   post.name = "post";
   post.geometries.push_back(Geom(Shape::kBox, {0.2, 0.2, 1.0}, At({1, 0, 0.5})));
   const RobotSystem system({RobotModel("ground", RobotKind::kEnvironment, {ground}),
                             RobotModel("post", RobotKind::kEnvironment, {post}), cube},
-                           {top, bottom});
+                           {testing::MakeGroundTop(0), testing::MakeCubeBottom(2)});
   const CollisionModel model(system);
   const FclCollisionChecker pairs(system, model);
   const IndependentCollisionChecker checker(system, pairs);
