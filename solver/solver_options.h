@@ -55,7 +55,9 @@ struct SolverOptions {
   double acceptable_tolerance = 1e-2;             // see internal/ipopt_adapter.cc
   double acceptable_constraint_tolerance = 1e-6;  // m, rad and N: well inside the validator's
   double constraint_tolerance = 1e-7;
-  double max_solve_time_s = 10.0;  // s of wall time per Ipopt run (internal/ipopt_adapter.cc)
+  // s of the solving thread's CPU time per Ipopt run, checked once per iteration: a loaded
+  // machine gives the answers an idle one does (internal/ipopt_adapter.cc).
+  double max_solve_time_s = 10.0;
   // An L-BFGS run can sit feasible for hundreds of iterations while its cost creeps down by
   // fractions of a percent: once a feasible point is known and the lowest feasible cost has not
   // dropped by stall_improvement (relative) within stall_iterations iterations, stop there and

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -54,6 +55,16 @@ bool CopyStructure(const std::vector<int>& rows, const std::vector<int>& cols, I
   return true;
 }
 
+// CPU time of the calling thread. The time bound of a solve is in CPU time, not wall time, so
+// that a loaded machine (ctest -j, two workers on one core) gives the same answers as an idle
+// one. Read once per Ipopt iteration: a system call of about a microsecond, where Ipopt's
+// thousands of timer reads per solve use the monotonic clock (Ipopt::CpuTime below).
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 class StanceTnlp : public Ipopt::TNLP {
  public:
   StanceTnlp(InverseStanceProblem* p, const SolverOptions& options)
@@ -61,7 +72,9 @@ class StanceTnlp : public Ipopt::TNLP {
         tolerance_(options.acceptable_constraint_tolerance),
         stall_iterations_(options.stall_iterations),
         stall_improvement_(options.stall_improvement),
-        exact_hessian_(options.hessian == HessianSource::kDifferences) {}
+        exact_hessian_(options.hessian == HessianSource::kDifferences),
+        max_cpu_s_(options.max_solve_time_s),
+        cpu_start_s_(ThreadCpuSeconds()) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -158,17 +171,23 @@ class StanceTnlp : public Ipopt::TNLP {
     }
   }
 
-  // Ends the run (User_Requested_Stop) once the lowest feasible cost has stalled.
+  // Ends the run (User_Requested_Stop) once the lowest feasible cost has stalled, or once the
+  // run has used its CPU time.
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iteration_ = iter;
+    if (ThreadCpuSeconds() - cpu_start_s_ > max_cpu_s_) {
+      timed_out_ = true;
+      return false;
+    }
     if (stall_iterations_ <= 0 || feasible_x_.size() == 0) return true;
     stalled_ = iter - improved_at_ >= stall_iterations_;
     return !stalled_;
   }
 
   bool stalled_ = false;
+  bool timed_out_ = false;
   double algorithm_s_ = 0.0;
   double linear_algebra_s_ = 0.0;
   double evaluation_s_ = 0.0;
@@ -209,6 +228,8 @@ class StanceTnlp : public Ipopt::TNLP {
   Index improved_at_ = 0;
   double reference_cost_ = std::numeric_limits<double>::infinity();
   bool exact_hessian_;
+  double max_cpu_s_;
+  double cpu_start_s_;
   std::vector<int> rows_, cols_, h_rows_, h_cols_;
   Eigen::VectorXd x_lo_, x_hi_, g_lo_, g_hi_;
 };
@@ -281,7 +302,9 @@ IpoptRunner::IpoptRunner(const SolverOptions& options) : impl_(std::make_unique<
   app.Options()->SetNumericValue("acceptable_obj_change_tol", 1e-4);
   app.Options()->SetIntegerValue("acceptable_iter", 2);
   app.Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app.Options()->SetNumericValue("max_cpu_time", options.max_solve_time_s);
+  // The time bound is StanceTnlp's (thread CPU time, checked each iteration); Ipopt's own
+  // max_cpu_time would read the replaced, monotonic clock below.
+  app.Options()->SetNumericValue("max_cpu_time", 1e20);
   // The warm start is usually close to the answer: do not push it far from the bounds.
   app.Options()->SetNumericValue("bound_push", 1e-6);
   app.Options()->SetNumericValue("bound_frac", 1e-6);
@@ -318,6 +341,7 @@ IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
   out.cost = tnlp->cost_;
   // Out of iterations or time, or stalled, with a feasible point met on the way: that is a posture
   // in static equilibrium (the validator still checks it); the cost was only a preference.
+  if (tnlp->timed_out_) out.mapped = InverseStanceStatus::kTimeLimit;
   const bool stopped = out.mapped == InverseStanceStatus::kIterationLimit ||
                        out.mapped == InverseStanceStatus::kTimeLimit || tnlp->stalled_;
   if (stopped && tnlp->feasible_x_.size()) {
@@ -343,9 +367,9 @@ IpoptOutcome IpoptRunner::Run(InverseStanceProblem* problem) {
 // same), a quarter of the solve once the KKT solver stopped dominating. libipopt calls both
 // through its PLT, so these definitions, in the file every program using IpoptRunner links,
 // take the place of Ipopt's own: CpuTime reads the monotonic clock (vDSO, 0.03 us) and SysTime
-// reports no system time. Ipopt reads them for its timing statistics and for max_cpu_time,
-// which therefore bounds the wall time of one run (SolverOptions::max_solve_time_s). Test:
-// IpoptClock.IsTheMonotonicClock.
+// reports no system time. Ipopt reads them for its timing statistics (and for max_cpu_time,
+// which is therefore left unbounded: SolverOptions::max_solve_time_s is enforced in CPU time by
+// StanceTnlp). Test: IpoptClock.IsTheMonotonicClock.
 namespace Ipopt {
 
 Number CpuTime() {

@@ -208,6 +208,23 @@ TEST(HumanoidStep, Type3PlacesTheRightFootOnTheStep) {
               1e3 * r.solve_time_s, f.o.x(), f.o.y(), f.o.z());
 }
 
+// The time bound is the solving thread's CPU time, checked at every iteration: a bound of none
+// ends the run at its first iteration, before any feasible point of the step, as a time limit
+// (and a longer bound leaves the run alone: the step is solved within the default 10 s).
+TEST(HumanoidStep, ATimeBoundOfNoCpuTimeEndsTheRunAsATimeLimit) {
+  const Scenario sc = LoadData("biped_step.pbtxt");
+  InverseStanceSolver timely(sc.system);
+  const InverseStanceQuery step = StepQuery(sc, &timely);  // solves the lift before it
+  SolverOptions none;
+  none.max_solve_time_s = 0.0;
+  none.active_set_rounds = 0;
+  const InverseStanceResult r = InverseStanceSolver(sc.system, none).Solve(step);
+  EXPECT_EQ(r.status, InverseStanceStatus::kTimeLimit) << ToString(r.status) << " " << r.message;
+  constexpr int kUserRequestedStop = 5;  // Ipopt::ApplicationReturnStatus
+  EXPECT_EQ(r.ipopt_status, kUserRequestedStop);
+  EXPECT_LE(r.iterations, 1);
+}
+
 // A run whose lowest feasible cost has stopped dropping ends there (solver_options.h): with a
 // deliberately impatient rule (3 iterations, 50 %) the run stops soon after its first feasible
 // point and answers that point (validated inside Solve like any other), its cost near the one
