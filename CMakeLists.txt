@@ -50,6 +50,8 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # SRDF files (urdfd
 
 set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
 
+include(GNUInstallDirs)
+
 include(cmake/mcsp_layers.cmake)
 include(cmake/mcsp_test.cmake)
 
@@ -62,6 +64,9 @@ add_subdirectory(coordinator)
 add_subdirectory(agents)
 add_subdirectory(bench)
 add_subdirectory(viewer)
+
+include(cmake/mcsp_install.cmake)
+include(cmake/mcsp_package.cmake)
 
 if(MCSP_FUZZ)
   add_subdirectory(tests/fuzz)

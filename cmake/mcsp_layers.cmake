@@ -9,5 +9,7 @@ function(mcsp_layer target folder)
   if(NOT IS_SYMLINK ${root}/${folder})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
   endif()
-  target_include_directories(${target} PUBLIC ${root})
+  # Installed, the headers of every layer sit side by side under include/mcsp (cmake/mcsp_install.cmake).
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mcsp>)
 endfunction()

@@ -23,7 +23,6 @@ target_compile_options(mcsp_plan_command PRIVATE ${MCSP_WARNINGS})
 add_executable(mcsp-plan mcsp_plan.cc)
 target_link_libraries(mcsp-plan PRIVATE mcsp_plan_command)
 target_compile_options(mcsp-plan PRIVATE ${MCSP_WARNINGS})
-target_compile_definitions(mcsp-plan PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(mcsp-coordinator mcsp_coordinator.cc)
 target_link_libraries(mcsp-coordinator PRIVATE mcsp_plan_command)

@@ -26,9 +26,11 @@ std::string FreshTag() {
   return buf;
 }
 
+// The loopback profile next to the programs: bin/../share/mcsp, installed or in the build tree
+// (where it links to deploy/cyclonedds). Without it, Cyclone's defaults.
 std::string DefaultProfile() {
-  const std::string installed = MCSP_SOURCE_DIR "/deploy/cyclonedds/loopback.xml";
-  if (access(installed.c_str(), R_OK) == 0) return "file://" + installed;
+  const std::string profile = mcsp::ExecutableDir() + "/../share/mcsp/cyclonedds/loopback.xml";
+  if (access(profile.c_str(), R_OK) == 0) return "file://" + profile;
   return "";
 }
 

@@ -5,10 +5,16 @@
 # plan. Fails on any error. Nothing from this host goes into the root but the clone and, where
 # the host reaches the registries through a proxy, its proxy settings and CA bundle for npm.
 #
-# Usage: scripts/fresh-debian-check.sh [--root DIR] [--keep] [--test] [--mirror URL]
+# With --deb DIR it proves the Debian packages instead: installs DIR's mcsp_*.deb and
+# mcsp-dev_*.deb (cpack -G DEB) with apt-get into the fresh root, plans and validates
+# /usr/share/mcsp/scenarios/biped_flat.pbtxt with the installed programs (a local fleet), and
+# builds and runs tests/install/consumer against the installed CMake package.
+#
+# Usage: scripts/fresh-debian-check.sh [--root DIR] [--keep] [--test] [--deb DIR] [--mirror URL]
 #   --root DIR    where to make the root (default: build/fresh-debian; emptied first)
 #   --keep        leave the root in place afterwards (default: removed)
 #   --test        also run the README's test command (scripts/test.sh) in the root
+#   --deb DIR     check the packages in DIR instead of the source set-up
 #   --mirror URL  Debian mirror (default: http://deb.debian.org/debian)
 # Needs root (debootstrap, chroot, mounts). Exit 0 passed, 1 a step failed, 2 bad arguments or
 # missing tools.
@@ -17,12 +23,14 @@ repo="$(cd "$(dirname "$0")/.." && pwd)"
 root_dir="$repo/build/fresh-debian"
 keep=0
 run_tests=0
+deb_dir=""
 mirror="http://deb.debian.org/debian"
 while [ $# -gt 0 ]; do
   case "$1" in
     --root) root_dir="$2"; shift 2 ;;
     --keep) keep=1; shift ;;
     --test) run_tests=1; shift ;;
+    --deb) deb_dir="$(cd "$2" && pwd)" || exit 2; shift 2 ;;
     --mirror) mirror="$2"; shift 2 ;;
     *) echo "fresh-debian-check: unknown argument '$1'" >&2; exit 2 ;;
   esac
@@ -109,10 +117,19 @@ for v in http_proxy https_proxy no_proxy HTTP_PROXY HTTPS_PROXY NO_PROXY; do
   if [ -n "${!v:-}" ]; then proxy_env+=("$v=${!v}"); fi
 done
 
-phase "clean clone of $(git -C "$repo" rev-parse --short HEAD) into /mcsp"
-commit="$(git -C "$repo" rev-parse HEAD)"
-git clone --quiet --no-hardlinks "$repo" "$target/mcsp" >>"$log" 2>&1 || fail "git clone"
-git -C "$target/mcsp" checkout --quiet --detach "$commit" >>"$log" 2>&1 || fail "git checkout"
+if [ -n "$deb_dir" ]; then
+  debs=("$deb_dir"/mcsp_*.deb "$deb_dir"/mcsp-dev_*.deb)
+  for d in "${debs[@]}"; do [ -f "$d" ] || fail "no $d (cpack -G DEB in the build folder)"; done
+  phase "the packages $(cd "$deb_dir" && ls mcsp_*.deb mcsp-dev_*.deb | tr '\n' ' ')into /mcsp"
+  mkdir -p "$target/mcsp"
+  cp "${debs[@]}" "$target/mcsp/"
+  cp -r "$repo/tests/install/consumer" "$target/mcsp/consumer"
+else
+  phase "clean clone of $(git -C "$repo" rev-parse --short HEAD) into /mcsp"
+  commit="$(git -C "$repo" rev-parse HEAD)"
+  git clone --quiet --no-hardlinks "$repo" "$target/mcsp" >>"$log" 2>&1 || fail "git clone"
+  git -C "$target/mcsp" checkout --quiet --detach "$commit" >>"$log" 2>&1 || fail "git checkout"
+fi
 
 bind() {
   mount "$@" || fail "mount $*"
@@ -131,6 +148,24 @@ in_root() {
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin "${proxy_env[@]}" \
     /bin/bash -c "cd /mcsp && $1" >>"$log" 2>&1
 }
+
+if [ -n "$deb_dir" ]; then
+  phase "apt-get install ./mcsp_*.deb ./mcsp-dev_*.deb"
+  in_root "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+    --no-install-recommends ./mcsp_*.deb ./mcsp-dev_*.deb" || fail "apt-get install of the packages"
+  phase "mcsp-plan /usr/share/mcsp/scenarios/biped_flat.pbtxt (a local fleet) and mcsp-validate"
+  in_root "mcsp-plan /usr/share/mcsp/scenarios/biped_flat.pbtxt --quiet --out /tmp/plan.pbtxt \
+    && mcsp-validate /usr/share/mcsp/scenarios/biped_flat.pbtxt /tmp/plan.pbtxt" ||
+    fail "the installed mcsp-plan or mcsp-validate"
+  grep "biped_flat: solved" "$log" | tail -1
+  phase "a find_package(mcsp) project against mcsp-dev (installs a compiler first)"
+  in_root "DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends g++ make \
+    && cmake -S consumer -B /tmp/consumer -DCMAKE_BUILD_TYPE=Release \
+    && cmake --build /tmp/consumer && /tmp/consumer/plan_biped" || fail "the consumer project"
+  grep "biped_flat: solved" "$log" | tail -1
+  phase "passed: the packages install on a fresh Debian 12 root, plan, validate and build; log in $log"
+  exit 0
+fi
 
 phase "the README's run command: ./scripts/run.sh (set-up, build, plan biped_flat)"
 in_root "./scripts/run.sh" || fail "./scripts/run.sh"
