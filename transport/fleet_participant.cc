@@ -91,7 +91,14 @@ struct Endpoint {
     dds_delete_qos(q);
     Check(topic, name);
     if (write) {
-      writer = dds_create_writer(pp, topic, nullptr, nullptr);
+      // XCDR1 only (the topic would offer XCDR2 too, and a writer sends the first it offers):
+      // the encoding Foxglove's decoder reads (idl/fleet.idl). Readers keep both, so they
+      // match any writer of these types; creating a writer fails if a type stops being @final.
+      dds_qos_t* wq = dds_create_qos();
+      const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+      dds_qset_data_representation(wq, 1, &xcdr1);
+      writer = dds_create_writer(pp, topic, wq, nullptr);
+      dds_delete_qos(wq);
       Check(writer, name);
     }
     if (read) {

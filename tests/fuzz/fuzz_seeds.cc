@@ -43,17 +43,18 @@ class RecordingEvaluator : public mcsp::Evaluator {
   mcsp::Evaluator* inner_;
 };
 
-// Serializes a domain message as Cyclone sends it (XCDR2, little-endian) behind the frame byte.
+// Serializes a domain message as the fleet's writers send it (XCDR1, little-endian) behind the
+// frame byte.
 template <class W, class M>
 void WriteSample(const std::string& path, WireKind kind, const M& message) {
   const dds_topic_descriptor_t* desc = mcsp::fuzz::DescriptorOf(kind);
   mcsp::transport::WireSample<W> sample(desc);
   mcsp::transport::ToWire(message, sample.get());
   dds_ostream_t os;
-  dds_ostream_init(&os, 0, CDR_ENC_VERSION_2);
+  dds_ostream_init(&os, 0, CDR_ENC_VERSION_1);
   dds_stream_write(&os, reinterpret_cast<const char*>(sample.get()), desc->m_ops);
   std::ofstream out(path, std::ios::binary);
-  const char frame[5] = {static_cast<char>(kind), 0, static_cast<char>(mcsp::fuzz::kDCdr2Le), 0, 0};
+  const char frame[5] = {static_cast<char>(kind), 0, static_cast<char>(mcsp::fuzz::kCdrLe), 0, 0};
   out.write(frame, sizeof(frame));
   out.write(reinterpret_cast<const char*>(os.m_buffer), os.m_index);
   dds_ostream_fini(&os);

@@ -38,8 +38,9 @@ inline const dds_topic_descriptor_t* DescriptorOf(WireKind k) {
   }
 }
 
-// The encapsulation identifiers of DDS-XTypes 7.6.3.1.2: CDR (XCDR1) and D_CDR2 (XCDR2, what
-// appendable types are sent as), big- or little-endian by the low bit.
+// The encapsulation identifiers of DDS-XTypes 7.6.3.1.2: CDR (XCDR1, what the fleet's @final
+// types are sent as) and D_CDR2 (XCDR2 of appendable types), big- or little-endian by the low
+// bit.
 inline constexpr uint8_t kCdrLe = 0x01;
 inline constexpr uint8_t kDCdr2Le = 0x09;
 

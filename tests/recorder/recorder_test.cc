@@ -184,6 +184,11 @@ class RecorderTest : public ::testing::Test {
     EXPECT_EQ(JsonNumber(out, "decoded"), messages - schemaless)
         << "every message with a schema decoded\n"
         << out;
+    // The fleet's own topics decode with the library as published: only a foreign topic named
+    // --foreign-xcdr2 may need the rule it lacks.
+    if (std::find(extra.begin(), extra.end(), "--foreign-xcdr2") == extra.end()) {
+      EXPECT_EQ(JsonNumber(out, "foreignXcdr2"), 0) << out;
+    }
   }
   // A planning run of the fleet, recorded.
   // A planning run of the fleet, recorded; `kill_hard`: the recorder is killed with SIGKILL
@@ -440,9 +445,14 @@ TEST_F(RecorderTest, ForeignTypesGetIdlFromTheirTypeObjectsAndReplay) {
                               "IDL text cannot express it for the omgidl readers: bitmasks"),
             std::string::npos)
       << rec.Output();
+  // Reading and Camera are @appendable with sequences of structs and strings: XCDR2, which
+  // Foxglove's decoder (1.0.3) cannot read as published; the validator shows they hold what
+  // was sent by decoding them with the one rule it lacks. Settings (@mutable, no such
+  // sequence) decodes as published.
   ExpectValid(file,
               {"--expect-topic", "probe/reading", "--expect-topic", "probe/settings",
-               "--expect-topic", "probe/camera", "--min-messages", "120"},
+               "--expect-topic", "probe/camera", "--min-messages", "120", "--foreign-xcdr2",
+               "probe/reading", "--foreign-xcdr2", "probe/camera"},
               30);
   const mcap::Recording r = mcap::LoadRecording(file);
   std::string idl;

@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <thread>
 
 #include "dds/dds.h"
@@ -19,6 +21,14 @@
 
 namespace mcsp::transport {
 namespace {
+
+// Whether an encapsulation identifier (the first two bytes of a serialized sample) is one of
+// XCDR2's: CDR2, D_CDR2 or PL_CDR2, either byte order (DDS-XTypes 7.6.3.1.2).
+bool IsXcdr2(std::string_view encapsulation) {
+  return encapsulation.size() >= 2 && encapsulation[0] == 0 &&
+         static_cast<unsigned char>(encapsulation[1]) >= 0x06 &&
+         static_cast<unsigned char>(encapsulation[1]) <= 0x0b;
+}
 
 void Check(dds_return_t rc, const std::string& what) {
   if (rc < 0) throw TransportError(what + ": " + dds_strretcode(rc));
@@ -272,11 +282,12 @@ ReplayTotals Replayer::Run(const std::atomic<bool>* stop) {
     // Cyclone 0.10 sends the key-only samples of a derived @appendable type under another
     // encapsulation identifier than its data (CDR2 or PL_CDR2 instead of D_CDR2) and then
     // refuses to take such a key back; the key's bytes are the same under the identifier of the
-    // type's data samples.
+    // type's data samples when both are XCDR2. An XCDR1 type's keys (CDR2 beside CDR data) are
+    // laid out differently (8-byte members align to 8, not 4), so they are never relabelled.
     if (rc < 0 && s->key_only) {
       auto enc = m.data_encoding.find(s->channel_id);
       if (enc != m.data_encoding.end() && s->data.size() >= 4 &&
-          s->data.substr(0, 2) != enc->second) {
+          s->data.substr(0, 2) != enc->second && IsXcdr2(s->data) && IsXcdr2(enc->second)) {
         std::string key(s->data);
         key.replace(0, 2, enc->second);
         rc = ForwardSerialized(w->writer, key, kind, static_cast<int64_t>(s->publish_time));

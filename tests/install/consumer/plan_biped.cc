@@ -18,8 +18,8 @@ int main() {
     const mcsp::Plan plan = planner.Run(mcsp::PlannerRunOptions{});
     const mcsp::ValidationReport report =
         mcsp::ValidatePlanSteps(sc.system, plan, options.collision_margin);
-    std::printf("%s: %s, %zu steps, %d solves, %s\n", sc.name.c_str(), mcsp::ToString(plan.status),
-                plan.steps.size(), plan.stats.solves(), report.ok ? "valid" : "INVALID");
+    std::printf("%s: %s, %d steps, %d solves, %s\n", sc.name.c_str(), mcsp::ToString(plan.status),
+                plan.stats.steps, plan.stats.solves(), report.ok ? "valid" : "INVALID");
     for (const std::string& f : report.failures) std::printf("  %s\n", f.c_str());
     return plan.status == mcsp::PlanStatus::kSolved && report.ok ? 0 : 1;
   } catch (const mcsp::InputError& e) {

@@ -5,6 +5,12 @@
 // - @mcap/core McapStreamReader (CRCs on): the file from start to end, record by record.
 // - every message decoded against its channel's embedded schema with @foxglove/omgidl-parser
 //   and @foxglove/omgidl-serialization, as Foxglove decodes cdr + omgidl.
+//   --foreign-xcdr2 TOPIC: a topic of another application whose types are @appendable or
+//   @mutable with sequences of structs or strings: Cyclone sends them in XCDR2, whose length
+//   headers before such sequences @foxglove/omgidl-serialization 1.0.3 does not read (it reads
+//   the fleet's own topics, @final and XCDR1, as published). Its messages must fail to decode
+//   with the library as published and decode whole with that one rule added, so the recording
+//   is shown to hold what the application sent; they are counted as `foreignXcdr2`.
 // Prints a JSON summary on stdout; exit 0 if all is well, 1 otherwise (reasons on stderr).
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parseIDL } from "@foxglove/omgidl-parser";
@@ -12,12 +18,10 @@ import { MessageReader } from "@foxglove/omgidl-serialization";
 import { CdrReader, EncapsulationKind } from "@foxglove/cdr";
 import { readFileSync } from "node:fs";
 
-// @foxglove/omgidl-serialization 1.0.3 (the newest on npm here) reads a sequence or array of
-// non-primitive elements (structs, strings) without the DHEADER that XCDR2 puts before it
-// (DDS-XTypes 1.3, 7.4.3.5.3), which Cyclone DDS writes for @appendable types. This reader is
-// the library's own with that one rule added; messages it is needed for are counted apart, and
-// every message must decode to its last byte either way.
-// (The RTPS_* kinds are the identifiers DDS puts in its encapsulation header.)
+// The XCDR2 rule @foxglove/omgidl-serialization 1.0.3 (the newest on npm) lacks: a DHEADER before
+// a sequence or array of non-primitive elements (structs, strings), DDS-XTypes 1.3, 7.4.3.5.3.
+// Used only for --foreign-xcdr2 topics; every other message is decoded by the library as
+// published. (The RTPS_* kinds are the identifiers DDS puts in its encapsulation header.)
 const XCDR2_KINDS = new Set([
   EncapsulationKind.CDR2_BE, EncapsulationKind.CDR2_LE,
   EncapsulationKind.DELIMITED_CDR2_BE, EncapsulationKind.DELIMITED_CDR2_LE,
@@ -46,30 +50,17 @@ function decodeWhole(messageReader, data) {
   if (left < 0 || left > 3) throw new Error(`${left} bytes left after decoding`);
   return value;
 }
-// Whether the type `root` reaches a collection that needs the rule (then its XCDR2 messages do).
-function needsCollectionDheader(definitions, root) {
-  const byName = new Map(definitions.map((d) => [d.name, d]));
-  const seen = new Set();
-  const visit = (name) => {
-    if (seen.has(name)) return false;
-    seen.add(name);
-    const fields = byName.get(name)?.definitions ?? byName.get(name)?.cases?.map((c) => c.type) ?? [];
-    return fields.some((f) =>
-      (f.isArray === true && (f.isComplex === true || f.type === "string")) ||
-      (f.isComplex === true && visit(f.type)));
-  };
-  return visit(root);
-}
-
 const args = process.argv.slice(2);
 const file = args[0];
 const expectTopics = [];
+const foreignXcdr2 = new Set();
 let minMessages = 1;
 let sampleTopic;
 for (let i = 1; i < args.length; ++i) {
   if (args[i] === "--expect-topic") expectTopics.push(args[++i]);
   else if (args[i] === "--min-messages") minMessages = Number(args[++i]);
   else if (args[i] === "--sample") sampleTopic = args[++i];
+  else if (args[i] === "--foreign-xcdr2") foreignXcdr2.add(args[++i]);
   else {
     console.error(`validate.mjs: unknown argument ${args[i]}`);
     process.exit(2);
@@ -140,12 +131,12 @@ if (streamed !== count) fail(`stream reader saw ${streamed} messages, indexed re
 
 // Decoding against the embedded schemas.
 const topics = {};
-let decoded = 0, decodedWithRule = 0, schemaless = 0;
+let decoded = 0, foreignDecoded = 0, schemaless = 0;
 let sample;
 const toJson = (v) => JSON.stringify(v, (k, x) => (typeof x === "bigint" ? x.toString() : x instanceof Uint8Array ? `<${x.length} bytes>` : x));
 for (const [id, channel] of reader.channelsById) {
   const schema = reader.schemasById.get(channel.schemaId);
-  const t = (topics[channel.topic] ??= { messages: 0, decoded: 0, decodedWithRule: 0, type: schema?.name ?? "", channels: 0 });
+  const t = (topics[channel.topic] ??= { messages: 0, decoded: 0, foreignXcdr2: 0, type: schema?.name ?? "", channels: 0 });
   t.channels++;
   const msgs = byChannel.get(id) ?? [];
   t.messages += msgs.length;
@@ -156,23 +147,32 @@ for (const [id, channel] of reader.channelsById) {
     schemaless += msgs.length;
     continue;
   }
-  let plain, withRule, needsRule;
+  let plain, withRule;
   try {
     const definitions = parseIDL(new TextDecoder().decode(schema.data));
     plain = new MessageReader(schema.name, definitions);
     withRule = new Xcdr2CollectionReader(schema.name, definitions);
-    needsRule = needsCollectionDheader(definitions, schema.name);
   } catch (e) {
     fail(`schema ${schema.name}: ${e.message}`);
     continue;
   }
+  const foreign = foreignXcdr2.has(channel.topic);
   for (const m of msgs) {
     try {
-      const rule = needsRule && XCDR2_KINDS.has(new CdrReader(m.data).kind);
-      const value = decodeWhole(rule ? withRule : plain, m.data);
-      if (rule) {
-        ++t.decodedWithRule;
-        ++decodedWithRule;
+      let value;
+      if (foreign) {
+        let published = true;
+        try {
+          decodeWhole(plain, m.data);
+        } catch {
+          published = false;
+        }
+        if (published) throw new Error("decodes as published: not a --foreign-xcdr2 topic");
+        value = decodeWhole(withRule, m.data);
+        ++t.foreignXcdr2;
+        ++foreignDecoded;
+      } else {
+        value = decodeWhole(plain, m.data);
       }
       ++t.decoded;
       ++decoded;
@@ -189,6 +189,6 @@ if (count < minMessages) fail(`${count} messages, fewer than ${minMessages}`);
 
 const metadata = [];
 for await (const m of reader.readMetadata()) metadata.push(m.name);
-console.log(toJson({ file, messages: count, decoded, decodedWithRule, schemaless, chunks: reader.chunkIndexes.length, ordered, records, topics, metadata: [...new Set(metadata)], sample, library: reader.header.library }));
+console.log(toJson({ file, messages: count, decoded, foreignXcdr2: foreignDecoded, schemaless, chunks: reader.chunkIndexes.length, ordered, records, topics, metadata: [...new Set(metadata)], sample, library: reader.header.library }));
 for (const p of problems) console.error(`validate.mjs: ${file}: ${p}`);
 process.exit(problems.length ? 1 : 0);
