@@ -37,7 +37,7 @@ add_library(mcsp_mcap STATIC
 )
 add_library(mcsp::mcap ALIAS mcsp_mcap)
 mcsp_layer(mcsp_mcap transport/mcap)
-target_link_libraries(mcsp_mcap PRIVATE mcsp::core)  # core/input_file.h: bounded reads
+target_link_libraries(mcsp_mcap PRIVATE mcsp::core ZLIB::ZLIB)  # bounded reads; CRC-32
 target_compile_options(mcsp_mcap PRIVATE ${MCSP_WARNINGS})
 
 # mcsp::recording — mcsp-record and mcsp-replay (transport/recording/): DDS discovery and
@@ -71,10 +71,10 @@ target_compile_options(mcsp_recording PRIVATE ${MCSP_WARNINGS})
 target_compile_definitions(mcsp_recording PRIVATE MCSP_VERSION="${PROJECT_VERSION}")
 
 add_executable(mcsp-record recording/mcsp_record.cc)
-target_link_libraries(mcsp-record PRIVATE mcsp::recording)
+target_link_libraries(mcsp-record PRIVATE mcsp::recording mcsp::cli)
 target_compile_options(mcsp-record PRIVATE ${MCSP_WARNINGS})
 target_compile_definitions(mcsp-record PRIVATE MCSP_VERSION="${PROJECT_VERSION}")
 
 add_executable(mcsp-replay recording/mcsp_replay.cc)
-target_link_libraries(mcsp-replay PRIVATE mcsp::recording)
+target_link_libraries(mcsp-replay PRIVATE mcsp::recording mcsp::cli)
 target_compile_options(mcsp-replay PRIVATE ${MCSP_WARNINGS})

@@ -1,6 +1,7 @@
 // CRC-32 as MCAP uses it (the IEEE 802.3 polynomial, reflected, initial value and final XOR
-// 0xFFFFFFFF: the checksum of zlib and PNG). Incremental, because the writer checksums the data
-// section as it goes and the reader checksums chunks and the summary piece by piece.
+// 0xFFFFFFFF: the checksum of zlib and PNG, computed by zlib). Incremental, because the writer
+// checksums the data section as it goes and the reader checksums chunks and the summary piece by
+// piece.
 #pragma once
 
 #include <cstddef>
