@@ -47,5 +47,5 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
     "mcsp (= ${PROJECT_VERSION}), cmake, pkg-config, libeigen3-dev, coinor-libipopt-dev, \
 liburdfdom-dev, libfcl-dev, libassimp-dev, libqhull-dev, libtinyxml-dev, liblapack-dev, \
-libprotobuf-dev")
+libprotobuf-dev, nlohmann-json3-dev")
 include(CPack)

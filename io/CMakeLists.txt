@@ -16,6 +16,6 @@ add_library(mcsp::io ALIAS mcsp_io)
 mcsp_layer(mcsp_io io)
 target_link_libraries(mcsp_io PUBLIC mcsp::core
   PRIVATE mcsp::proto urdfdom::urdfdom_model assimp::assimp Qhull::qhull_r
-  PkgConfig::TINYXML)
+  PkgConfig::TINYXML nlohmann_json::nlohmann_json)
 target_compile_options(mcsp_io PRIVATE ${MCSP_WARNINGS})
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/error.h"
@@ -171,72 +172,6 @@ proto::Plan ToProto(const Scenario& sc, const Plan& plan) {
   st->set_wall_time_s(plan.stats.wall_time_s);
   return out;
 }
-
-// JSON with full precision doubles.
-class Json {
- public:
-  std::string str() const { return s_.str(); }
-  Json& raw(const std::string& t) {
-    s_ << t;
-    return *this;
-  }
-  // URDF text inlined in the plan has newlines and tabs: JSON wants every control character
-  // escaped. Bytes >= 0x80 (UTF-8) pass through unchanged.
-  Json& str(const std::string& t) {
-    s_ << '"';
-    for (char c : t) {
-      switch (c) {
-        case '"':
-          s_ << "\\\"";
-          break;
-        case '\\':
-          s_ << "\\\\";
-          break;
-        case '\n':
-          s_ << "\\n";
-          break;
-        case '\r':
-          s_ << "\\r";
-          break;
-        case '\t':
-          s_ << "\\t";
-          break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            static const char* kHex = "0123456789abcdef";
-            s_ << "\\u00" << kHex[(c >> 4) & 0xf] << kHex[c & 0xf];
-          } else {
-            s_ << c;
-          }
-      }
-    }
-    s_ << '"';
-    return *this;
-  }
-  Json& num(double v) {
-    if (std::isfinite(v)) {
-      s_ << std::setprecision(17) << v;
-    } else {
-      s_ << "null";
-    }
-    return *this;
-  }
-  Json& vec(const Vector3& v) {
-    raw("[").num(v.x()).raw(", ").num(v.y()).raw(", ").num(v.z()).raw("]");
-    return *this;
-  }
-  // A pose as {"position": [x, y, z], "quaternion": [x, y, z, w]}, the order of the plan's
-  // free-flyer bases (and of three.js).
-  Json& pose(const Isometry3& X) {
-    const Eigen::Quaterniond q(X.linear());
-    raw("{\"position\": ").vec(X.translation()).raw(", \"quaternion\": [").num(q.x());
-    raw(", ").num(q.y()).raw(", ").num(q.z()).raw(", ").num(q.w()).raw("]}");
-    return *this;
-  }
-
- private:
-  std::ostringstream s_;
-};
 
 }  // namespace
 
@@ -419,201 +354,184 @@ const char* ContactTypeName(ContactType t) {
   return t == ContactType::kBilateral ? "bilateral" : "unilateral";
 }
 
+using Json = nlohmann::ordered_json;  // keys in the order written: the file reads top-down
+
+// Non-finite numbers (a failed step's residue) become null, as JavaScript's JSON.stringify
+// writes them; nlohmann does the same when dumping, this keeps the intent visible.
+Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json Vec(const Vector3& v) { return Json::array({Num(v.x()), Num(v.y()), Num(v.z())}); }
+
+// A pose as {"position": [x, y, z], "quaternion": [x, y, z, w]}, the order of the plan's
+// free-flyer bases (and of three.js).
+Json Pose(const Isometry3& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return Json{{"position", Vec(X.translation())},
+              {"quaternion", Json::array({Num(q.x()), Num(q.y()), Num(q.z()), Num(q.w())})}};
+}
+
 // One contact of a step: the pair by name, the placement, and where its patch lies in world at
 // the step's configuration (the bearer's vertices, where its forces act).
-void ContactJson(const RobotSystem& sys, const Contact& c, const std::vector<RobotData>& poses,
-                 Json* j) {
+Json ContactJson(const RobotSystem& sys, const Contact& c, const std::vector<RobotData>& poses) {
   const ContactPatch patch = MakeContactPatch(sys, c);
-  j->raw("{\"robot1\": ").str(sys.robot(c.pair.r1).name());
-  j->raw(", \"surface1\": ").str(sys.surface(c.pair.s1).name);
-  j->raw(", \"robot2\": ").str(sys.robot(c.pair.r2).name());
-  j->raw(", \"surface2\": ").str(sys.surface(c.pair.s2).name);
-  j->raw(", \"x\": ").num(c.placement.x).raw(", \"y\": ").num(c.placement.y);
-  j->raw(", \"theta\": ").num(c.placement.theta);
-  j->raw(", \"type\": ").str(ContactTypeName(patch.type)).raw(", \"friction\": ");
-  j->num(patch.friction).raw(", \"bearer\": ").str(sys.SurfaceName(patch.bearer));
-  j->raw(", \"points\": [");
-  const std::vector<Vector3> pts = VertexPoints(sys, patch, poses);
-  for (size_t v = 0; v < pts.size(); ++v) j->raw(v ? ", " : "").vec(pts[v]);
-  j->raw("]}");
+  Json points = Json::array();
+  for (const Vector3& p : VertexPoints(sys, patch, poses)) points.push_back(Vec(p));
+  return Json{{"robot1", sys.robot(c.pair.r1).name()},
+              {"surface1", sys.surface(c.pair.s1).name},
+              {"robot2", sys.robot(c.pair.r2).name()},
+              {"surface2", sys.surface(c.pair.s2).name},
+              {"x", Num(c.placement.x)},
+              {"y", Num(c.placement.y)},
+              {"theta", Num(c.placement.theta)},
+              {"type", ContactTypeName(patch.type)},
+              {"friction", Num(patch.friction)},
+              {"bearer", sys.SurfaceName(patch.bearer)},
+              {"points", points}};
 }
 
 // What the viewer needs to draw the system without the scenario's folder: each robot with its
 // URDF text and where fixed roots sit, and every surface in its body frame.
 void SystemJson(const Scenario& sc, Json* j) {
   const RobotSystem& sys = sc.system;
-  j->raw(",\n  \"robots\": [");
+  Json robots = Json::array();
   for (int r = 0; r < sys.num_robots(); ++r) {
     const RobotModel& m = sys.robot(r);
-    j->raw(r ? ",\n    {" : "\n    {").raw("\"name\": ").str(m.name());
-    j->raw(", \"kind\": ").str(std::string(ToString(m.kind())));
-    j->raw(", \"root_body\": ").str(m.body(0).name).raw(", \"mass\": ").num(m.total_mass());
-    if (!HasFreeFlyer(m.kind())) j->raw(", \"base_placement\": ").pose(m.base_placement());
+    Json robot{{"name", m.name()},
+               {"kind", ToString(m.kind())},
+               {"root_body", m.body(0).name},
+               {"mass", Num(m.total_mass())}};
+    if (!HasFreeFlyer(m.kind())) robot["base_placement"] = Pose(m.base_placement());
     const bool has_source = static_cast<size_t>(r) < sc.robot_sources.size();
-    j->raw(", \"urdf\": ");
-    if (has_source) {
-      j->str(sc.robot_sources[static_cast<size_t>(r)].urdf);
-    } else {
-      j->raw("null");
-    }
-    j->raw(",\n     \"urdf_text\": ");
-    if (has_source) {
-      j->str(sc.robot_sources[static_cast<size_t>(r)].urdf_text);
-    } else {
-      j->raw("null");
-    }
+    const RobotSource* source = has_source ? &sc.robot_sources[static_cast<size_t>(r)] : nullptr;
+    robot["urdf"] = source ? Json(source->urdf) : Json(nullptr);
+    robot["urdf_text"] = source ? Json(source->urdf_text) : Json(nullptr);
     // Where the URDF's meshes are on this host, so that mcsp-view can serve them.
-    j->raw(",\n     \"mesh_files\": {");
-    if (has_source) {
-      const auto& files = sc.robot_sources[static_cast<size_t>(r)].mesh_files;
-      for (size_t k = 0; k < files.size(); ++k) {
-        j->raw(k ? ", " : "").str(files[k].first).raw(": ").str(files[k].second);
-      }
+    Json meshes = Json::object();
+    if (source) {
+      for (const auto& [name, path] : source->mesh_files) meshes[name] = path;
     }
-    j->raw("}}");
+    robot["mesh_files"] = meshes;
+    robots.push_back(robot);
   }
-  j->raw("\n  ],\n  \"surfaces\": [");
+  (*j)["robots"] = robots;
+  Json surfaces = Json::array();
   for (int k = 0; k < sys.num_surfaces(); ++k) {
     const Surface& s = sys.surface(k);
     const RobotModel& m = sys.robot(s.robot);
-    j->raw(k ? ",\n    {" : "\n    {").raw("\"robot\": ").str(m.name());
-    j->raw(", \"name\": ").str(s.name).raw(", \"body\": ").str(m.body(s.body).name);
-    j->raw(", \"type\": ").str(ContactTypeName(s.type)).raw(", \"friction\": ").num(s.friction);
-    if (s.sphere_radius > 0) j->raw(", \"sphere_radius\": ").num(s.sphere_radius);
-    j->raw(", \"frame\": ").pose(s.X_BS).raw(", \"polygon\": [");
-    for (size_t v = 0; v < s.polygon.size(); ++v) {
-      j->raw(v ? ", [" : "[").num(s.polygon[v].x()).raw(", ").num(s.polygon[v].y()).raw("]");
-    }
-    j->raw("]}");
+    Json surface{{"robot", m.name()},
+                 {"name", s.name},
+                 {"body", m.body(s.body).name},
+                 {"type", ContactTypeName(s.type)},
+                 {"friction", Num(s.friction)}};
+    if (s.sphere_radius > 0) surface["sphere_radius"] = Num(s.sphere_radius);
+    surface["frame"] = Pose(s.X_BS);
+    Json polygon = Json::array();
+    for (const Eigen::Vector2d& v : s.polygon) polygon.push_back({Num(v.x()), Num(v.y())});
+    surface["polygon"] = polygon;
+    surfaces.push_back(surface);
   }
-  j->raw("\n  ]");
+  (*j)["surfaces"] = surfaces;
+}
+
+Json ForceJson(const RobotSystem& sys, const Contact& c, const ContactForce& f,
+               const std::vector<RobotData>& poses, size_t step) {
+  const ContactPatch patch = MakeContactPatch(sys, c);
+  // Forces act on the bearer's body; the other body gets the opposite.
+  Json out{{"robot1", sys.robot(c.pair.r1).name()}, {"surface1", sys.surface(c.pair.s1).name},
+           {"robot2", sys.robot(c.pair.r2).name()}, {"surface2", sys.surface(c.pair.s2).name},
+           {"type", ContactTypeName(patch.type)},   {"bearer", sys.SurfaceName(patch.bearer)}};
+  if (f.vertex_forces.empty()) {
+    out["wrench"] = Json{{"force", Vec(f.wrench.head<3>())},
+                         {"torque", Vec(f.wrench.tail<3>())},
+                         {"origin", Vec(BodyPose(sys, poses, patch.bearer) * patch.origin_bearer)}};
+    return out;
+  }
+  const std::vector<Vector3> pts = VertexPoints(sys, patch, poses);
+  MCSP_THROW_UNLESS(pts.size() == f.vertex_forces.size(),
+                    "plan JSON: step " + std::to_string(step) + ": " +
+                        std::to_string(f.vertex_forces.size()) + " vertex forces for " +
+                        std::to_string(pts.size()) + " patch vertices");
+  Json points = Json::array();
+  for (size_t v = 0; v < pts.size(); ++v) {
+    points.push_back(Json{{"point", Vec(pts[v])}, {"force", Vec(f.vertex_forces[v])}});
+  }
+  out["points"] = points;
+  return out;
+}
+
+Json StepJson(const RobotSystem& sys, const PlanStep& s, size_t index) {
+  const std::vector<RobotData> poses = PosesAt(sys, s.q);
+  Json contacts = Json::array();
+  for (const Contact& c : s.stance.contacts()) contacts.push_back(ContactJson(sys, c, poses));
+  // Contacts still closed at the transition configuration but gone from sigma_i: the one a
+  // "remove" step lifts (sigma_{i-1} ∪ sigma_i minus sigma_i).
+  Json released = Json::array();
+  for (const Contact& c : s.geometry.contacts()) {
+    if (!s.stance.Contains(c.pair)) released.push_back(ContactJson(sys, c, poses));
+  }
+  Json configuration = Json::object();
+  Json base = Json::object();
+  // Centres of mass in world of every robot with mass: the viewer projects them onto the
+  // support polygon.
+  Json com = Json::object();
+  for (int r = 0; r < sys.num_robots(); ++r) {
+    const RobotModel& m = sys.robot(r);
+    const Eigen::VectorXd& q = s.q[static_cast<size_t>(r)];
+    if (m.num_joint_dofs() > 0) {
+      Json joints = Json::object();
+      for (int b : m.moving_joint_bodies()) {
+        const Joint& jt = m.body(b).joint;
+        joints[jt.name] = Num(q[jt.q_index]);
+      }
+      configuration[m.name()] = joints;
+    }
+    if (HasFreeFlyer(m.kind())) {
+      base[m.name()] =
+          Json{{"position", Vec(q.head<3>())},
+               {"quaternion", Json::array({Num(q[3]), Num(q[4]), Num(q[5]), Num(q[6])})}};
+    }
+    if (m.kind() != RobotKind::kEnvironment && m.total_mass() > 0) {
+      com[m.name()] = Vec(CenterOfMass(m, poses[static_cast<size_t>(r)]));
+    }
+  }
+  Json forces = Json::array();
+  for (size_t k = 0; k < s.force_stance.size(); ++k) {
+    forces.push_back(ForceJson(sys, s.force_stance.contacts()[k], s.forces[k], poses, index));
+  }
+  return Json{{"change", s.change},   {"contacts", contacts},
+              {"released", released}, {"configuration", configuration},
+              {"base", base},         {"com", com},
+              {"forces", forces}};
 }
 
 }  // namespace
 
 std::string PlanToJson(const Scenario& sc, const Plan& plan) {
-  const RobotSystem& sys = sc.system;
-  Json j;
   // version 2 added robots, surfaces, contact patches in world, released contacts and CoMs.
-  j.raw("{\n  \"version\": 2");
-  j.raw(",\n  \"scenario\": ").str(sc.name).raw(",\n  \"status\": ").str(ToString(plan.status));
-  j.raw(",\n  \"planner\": ").str(plan.planner);
-  if (!plan.message.empty()) j.raw(",\n  \"message\": ").str(plan.message);
+  Json j{{"version", 2},
+         {"scenario", sc.name},
+         {"status", ToString(plan.status)},
+         {"planner", plan.planner}};
+  if (!plan.message.empty()) j["message"] = plan.message;
   const PlanStatistics& st = plan.stats;
-  j.raw(",\n  \"stats\": {\"steps\": ").num(st.steps).raw(", \"tree_size\": ").num(st.tree_size);
-  j.raw(", \"expansions\": ").num(st.expansions).raw(", \"solves\": ").num(st.solves());
-  j.raw(", \"solves_type1\": ")
-      .num(st.solves_type1)
-      .raw(", \"solves_type2\": ")
-      .num(st.solves_type2);
-  j.raw(", \"solves_type3\": ").num(st.solves_type3).raw(", \"screened\": ").num(st.screened);
-  j.raw(", \"solve_time_s\": ").num(st.solve_time_s).raw(", \"wall_time_s\": ").num(st.wall_time_s);
-  j.raw("}");
+  j["stats"] = Json{{"steps", st.steps},
+                    {"tree_size", st.tree_size},
+                    {"expansions", st.expansions},
+                    {"solves", st.solves()},
+                    {"solves_type1", st.solves_type1},
+                    {"solves_type2", st.solves_type2},
+                    {"solves_type3", st.solves_type3},
+                    {"screened", st.screened},
+                    {"solve_time_s", Num(st.solve_time_s)},
+                    {"wall_time_s", Num(st.wall_time_s)}};
   SystemJson(sc, &j);
-  j.raw(",\n  \"steps\": [");
-  for (size_t i = 0; i < plan.steps.size(); ++i) {
-    const PlanStep& s = plan.steps[i];
-    const std::vector<RobotData> poses = PosesAt(sys, s.q);
-    j.raw(i ? ",\n    {" : "\n    {").raw("\"change\": ").str(s.change).raw(", \"contacts\": [");
-    for (size_t k = 0; k < s.stance.size(); ++k) {
-      j.raw(k ? ", " : "");
-      ContactJson(sys, s.stance.contacts()[k], poses, &j);
-    }
-    // Contacts still closed at the transition configuration but gone from sigma_i: the one a
-    // "remove" step lifts (sigma_{i-1} ∪ sigma_i minus sigma_i).
-    j.raw("],\n     \"released\": [");
-    bool first = true;
-    for (const Contact& c : s.geometry.contacts()) {
-      if (s.stance.Contains(c.pair)) continue;
-      j.raw(first ? "" : ", ");
-      first = false;
-      ContactJson(sys, c, poses, &j);
-    }
-    j.raw("],\n     \"configuration\": {");
-    first = true;
-    for (int r = 0; r < sys.num_robots(); ++r) {
-      const RobotModel& m = sys.robot(r);
-      if (m.num_joint_dofs() == 0) continue;
-      j.raw(first ? "" : ", ").str(m.name()).raw(": {");
-      first = false;
-      for (size_t b = 0; b < m.moving_joint_bodies().size(); ++b) {
-        const Joint& jt = m.body(m.moving_joint_bodies()[b]).joint;
-        j.raw(b ? ", " : "").str(jt.name).raw(": ").num(s.q[static_cast<size_t>(r)][jt.q_index]);
-      }
-      j.raw("}");
-    }
-    j.raw("},\n     \"base\": {");
-    first = true;
-    for (int r = 0; r < sys.num_robots(); ++r) {
-      const RobotModel& m = sys.robot(r);
-      if (!HasFreeFlyer(m.kind())) continue;
-      const Eigen::VectorXd& q = s.q[static_cast<size_t>(r)];
-      j.raw(first ? "" : ", ").str(m.name()).raw(": {\"position\": ").vec(q.head<3>());
-      j.raw(", \"quaternion\": [")
-          .num(q[3])
-          .raw(", ")
-          .num(q[4])
-          .raw(", ")
-          .num(q[5])
-          .raw(", ")
-          .num(q[6])
-          .raw("]}");
-      first = false;
-    }
-    // Centres of mass in world of every robot with mass: the viewer projects them onto the
-    // support polygon.
-    j.raw("},\n     \"com\": {");
-    first = true;
-    for (int r = 0; r < sys.num_robots(); ++r) {
-      const RobotModel& m = sys.robot(r);
-      if (m.kind() == RobotKind::kEnvironment || !(m.total_mass() > 0)) continue;
-      j.raw(first ? "" : ", ").str(m.name()).raw(": ");
-      j.vec(CenterOfMass(m, poses[static_cast<size_t>(r)]));
-      first = false;
-    }
-    j.raw("},\n     \"forces\": [");
-    for (size_t k = 0; k < s.force_stance.size(); ++k) {
-      const Contact& c = s.force_stance.contacts()[k];
-      const ContactForce& f = s.forces[k];
-      const ContactPatch patch = MakeContactPatch(sys, c);
-      j.raw(k ? ", {" : "{").raw("\"robot1\": ").str(sys.robot(c.pair.r1).name());
-      j.raw(", \"surface1\": ").str(sys.surface(c.pair.s1).name);
-      j.raw(", \"robot2\": ").str(sys.robot(c.pair.r2).name());
-      j.raw(", \"surface2\": ").str(sys.surface(c.pair.s2).name);
-      // Forces act on the bearer's body; the other body gets the opposite.
-      j.raw(", \"type\": ").str(ContactTypeName(patch.type));
-      j.raw(", \"bearer\": ").str(sys.SurfaceName(patch.bearer));
-      if (f.vertex_forces.empty()) {
-        j.raw(", \"wrench\": {\"force\": ")
-            .vec(f.wrench.head<3>())
-            .raw(", \"torque\": ")
-            .vec(f.wrench.tail<3>())
-            .raw(", \"origin\": ")
-            .vec(BodyPose(sys, poses, patch.bearer) * patch.origin_bearer)
-            .raw("}");
-      } else {
-        const std::vector<Vector3> pts = VertexPoints(sys, patch, poses);
-        MCSP_THROW_UNLESS(pts.size() == f.vertex_forces.size(),
-                          "plan JSON: step " + std::to_string(i) + ": " +
-                              std::to_string(f.vertex_forces.size()) + " vertex forces for " +
-                              std::to_string(pts.size()) + " patch vertices");
-        j.raw(", \"points\": [");
-        for (size_t v = 0; v < pts.size(); ++v) {
-          j.raw(v ? ", {" : "{")
-              .raw("\"point\": ")
-              .vec(pts[v])
-              .raw(", \"force\": ")
-              .vec(f.vertex_forces[v])
-              .raw("}");
-        }
-        j.raw("]");
-      }
-      j.raw("}");
-    }
-    j.raw("]}");
-  }
-  j.raw("\n  ]\n}\n");
-  return j.str();
+  Json steps = Json::array();
+  for (size_t i = 0; i < plan.steps.size(); ++i)
+    steps.push_back(StepJson(sc.system, plan.steps[i], i));
+  j["steps"] = steps;
+  // Indented by one space (the viewer and scripts read it; people grep it); bytes that are not
+  // UTF-8 in a name or URDF become U+FFFD rather than an exception.
+  return j.dump(1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace mcsp

@@ -1,6 +1,6 @@
 mcsp_add_test(io_test
   SOURCES urdf_loader_test.cc scenario_loader_test.cc plan_json_test.cc mesh_test.cc
-  DEPS mcsp::io mcsp::proto)
+  DEPS mcsp::io mcsp::proto nlohmann_json::nlohmann_json)
 
 add_test(NAME mcsp_check_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.sh $<TARGET_FILE:mcsp-check>

@@ -4,9 +4,8 @@
 // core kinematics. Plans are built by hand from scenario starts: no solver runs here.
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <map>
-#include <stdexcept>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -21,8 +20,8 @@
 namespace mcsp {
 namespace {
 
-// A small JSON reader, strict enough to reject what a browser's JSON.parse rejects (raw control
-// characters in strings, trailing garbage): the point is to prove the text parses.
+// The parsed plan JSON as the tests read it (nlohmann/json parses, strictly: raw control
+// characters in strings and trailing text are errors, as for a browser's JSON.parse).
 struct JsonValue {
   enum Type { kNull, kBool, kNumber, kString, kArray, kObject } type = kNull;
   double number = 0;
@@ -43,128 +42,28 @@ struct JsonValue {
   }
 };
 
-class JsonReader {
- public:
-  explicit JsonReader(const std::string& text) : t_(text) {}
+JsonValue From(const nlohmann::json& j) {
+  JsonValue v;
+  if (j.is_object()) {
+    v.type = JsonValue::kObject;
+    for (const auto& [key, value] : j.items()) v.object[key] = From(value);
+  } else if (j.is_array()) {
+    v.type = JsonValue::kArray;
+    for (const nlohmann::json& e : j) v.array.push_back(From(e));
+  } else if (j.is_string()) {
+    v.type = JsonValue::kString;
+    v.string = j.get<std::string>();
+  } else if (j.is_boolean()) {
+    v.type = JsonValue::kBool;
+    v.boolean = j.get<bool>();
+  } else if (j.is_number()) {
+    v.type = JsonValue::kNumber;
+    v.number = j.get<double>();
+  }
+  return v;
+}
 
-  JsonValue Document() {
-    JsonValue v = Value();
-    Space();
-    if (i_ != t_.size()) Fail("trailing text");
-    return v;
-  }
-
- private:
-  [[noreturn]] void Fail(const std::string& what) {
-    throw std::runtime_error("JSON: " + what + " at offset " + std::to_string(i_));
-  }
-  void Space() {
-    while (i_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[i_]))) ++i_;
-  }
-  bool Take(char c) {
-    Space();
-    if (i_ < t_.size() && t_[i_] == c) {
-      ++i_;
-      return true;
-    }
-    return false;
-  }
-  void Expect(char c) {
-    if (!Take(c)) Fail(std::string("expected '") + c + "'");
-  }
-  JsonValue Value() {
-    Space();
-    if (i_ >= t_.size()) Fail("unexpected end");
-    JsonValue v;
-    const char c = t_[i_];
-    if (c == '{') {
-      v.type = JsonValue::kObject;
-      ++i_;
-      if (Take('}')) return v;
-      do {
-        Space();
-        const std::string key = String();
-        Expect(':');
-        v.object[key] = Value();
-      } while (Take(','));
-      Expect('}');
-    } else if (c == '[') {
-      v.type = JsonValue::kArray;
-      ++i_;
-      if (Take(']')) return v;
-      do {
-        v.array.push_back(Value());
-      } while (Take(','));
-      Expect(']');
-    } else if (c == '"') {
-      v.type = JsonValue::kString;
-      v.string = String();
-    } else if (t_.compare(i_, 4, "null") == 0) {
-      i_ += 4;
-    } else if (t_.compare(i_, 4, "true") == 0 || t_.compare(i_, 5, "false") == 0) {
-      v.type = JsonValue::kBool;
-      v.boolean = t_[i_] == 't';
-      i_ += v.boolean ? 4 : 5;
-    } else {
-      v.type = JsonValue::kNumber;
-      size_t used = 0;
-      try {
-        v.number = std::stod(t_.substr(i_, 40), &used);
-      } catch (const std::exception&) {
-        Fail("bad value");
-      }
-      i_ += used;
-    }
-    return v;
-  }
-  std::string String() {
-    if (i_ >= t_.size() || t_[i_] != '"') Fail("expected a string");
-    ++i_;
-    std::string out;
-    while (true) {
-      if (i_ >= t_.size()) Fail("unterminated string");
-      const char c = t_[i_++];
-      if (c == '"') return out;
-      if (static_cast<unsigned char>(c) < 0x20) Fail("raw control character in a string");
-      if (c != '\\') {
-        out += c;
-        continue;
-      }
-      if (i_ >= t_.size()) Fail("unterminated escape");
-      const char e = t_[i_++];
-      switch (e) {
-        case 'n':
-          out += '\n';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case '"':
-        case '\\':
-        case '/':
-          out += e;
-          break;
-        case 'u': {
-          const int code = std::stoi(t_.substr(i_, 4), nullptr, 16);
-          if (code >= 0x80) Fail("\\u escapes above 0x7f are not used by mcsp");
-          out += static_cast<char>(code);
-          i_ += 4;
-          break;
-        }
-        default:
-          Fail("unknown escape");
-      }
-    }
-  }
-
-  const std::string& t_;
-  size_t i_ = 0;
-};
-
-JsonValue Parse(const std::string& text) { return JsonReader(text).Document(); }
+JsonValue Parse(const std::string& text) { return From(nlohmann::json::parse(text)); }
 
 Scenario Load(const std::string& name) {
   return LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/" + name).scenario;

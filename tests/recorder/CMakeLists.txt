@@ -5,7 +5,8 @@ mcsp_add_test(mcap_test SOURCES mcap_test.cc DEPS mcsp::mcap TIMEOUT 120)
 # packages installed by scripts/setup.sh). Tests needing node are skipped without it. Serial:
 # replayed timing is compared within 100 ms, which a loaded 2-core machine (ctest -j2) broke.
 mcsp_add_test(recorder_test SOURCES recorder_test.cc ../fleet/fleet_harness.cc
-              DEPS mcsp_plan_command mcsp::mcap TIMEOUT 300 RUN_SERIAL)
+              DEPS mcsp_plan_command mcsp::mcap nlohmann_json::nlohmann_json TIMEOUT 300
+                   RUN_SERIAL)
 target_include_directories(recorder_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(recorder_test PRIVATE
   MCSP_RECORDER_JS="${CMAKE_CURRENT_SOURCE_DIR}/js")

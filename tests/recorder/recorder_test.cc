@@ -17,7 +17,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "tests/fleet/fleet_harness.h"
@@ -50,11 +52,18 @@ void WriteBytes(const std::string& path, const std::string& b) {
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(b.data(), b.size());
 }
 
-// The integer after "key": in the validator's JSON line.
-long JsonNumber(const std::string& json, const std::string& key) {
-  const size_t at = json.find("\"" + key + "\":");
-  if (at == std::string::npos) return -1;
-  return std::atol(json.c_str() + at + key.size() + 3);
+// A number of the validator's JSON summary (the line of its output that is a JSON object; its
+// complaints are other lines), -1 when there is none or it lacks the key.
+long JsonNumber(const std::string& output, const std::string& key) {
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] != '{') continue;
+    const nlohmann::json summary = nlohmann::json::parse(line, nullptr, false);
+    if (summary.is_discarded() || !summary.is_object()) continue;
+    if (!summary.contains(key) || !summary[key].is_number()) return -1;
+    return summary[key].get<long>();
+  }
+  return -1;
 }
 
 // One writer's messages on one topic.
