@@ -47,6 +47,9 @@ find_package(CycloneDDS 0.10 REQUIRED)
 find_package(assimp 5 REQUIRED)  # collision meshes (STL, COLLADA, OBJ)
 find_package(Qhull REQUIRED)     # their convex hulls (Qhull::qhull_r, the reentrant C library)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # SRDF files (urdfdom's own parser)
+find_package(ZLIB REQUIRED)                  # CRC-32 of MCAP recordings
+find_package(CLI11 2.1 REQUIRED CONFIG)      # every program's command line
+find_package(nlohmann_json 3.10 REQUIRED)   # plan JSON for the viewer
 
 set(MCSP_WARNINGS -Wall -Wextra -Wpedantic)
 

@@ -33,14 +33,14 @@ mcsp_install_library(mcsp_solver solver solver)
 # The coordinator folder's other headers belong to the fleet's launcher and DDS evaluator,
 # which only the programs link.
 mcsp_install_library(mcsp_planner planner coordinator
-                     EXCLUDE child_process.h dds_evaluator.h fleet_channel.h local_fleet.h
+                     EXCLUDE child_process.h dds_evaluator.h fleet_channel.h fleet_roster.h local_fleet.h
                              plan_command.h query_fingerprint.h)
 set_target_properties(mcsp_proto PROPERTIES EXPORT_NAME proto)
 install(TARGETS mcsp_proto EXPORT mcspTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 
 install(TARGETS mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver mcsp-check mcsp-validate
-                mcsp-surfaces mcsp-record mcsp-replay
+                mcsp-surfaces mcsp-record mcsp-replay mcsp-fleet
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${MCSP_DATA_DIR}/scenarios

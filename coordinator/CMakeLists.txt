@@ -16,7 +16,7 @@ target_link_libraries(mcsp_planner PUBLIC mcsp::core mcsp::solver)
 target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 
 add_library(mcsp_plan_command STATIC plan_command.cc child_process.cc dds_evaluator.cc local_fleet.cc
-            query_fingerprint.cc)
+            query_fingerprint.cc fleet_roster.cc)
 target_link_libraries(mcsp_plan_command PUBLIC mcsp::planner mcsp::io mcsp::transport)
 target_compile_options(mcsp_plan_command PRIVATE ${MCSP_WARNINGS})
 
@@ -42,3 +42,9 @@ target_compile_options(mcsp-validate PRIVATE ${MCSP_WARNINGS})
 add_executable(mcsp-surfaces mcsp_surfaces.cc)
 target_link_libraries(mcsp-surfaces PRIVATE mcsp::io)
 target_compile_options(mcsp-surfaces PRIVATE ${MCSP_WARNINGS})
+
+# mcsp-fleet lists the workers of a domain and tag (and the plans running there).
+add_executable(mcsp-fleet mcsp_fleet.cc)
+target_link_libraries(mcsp-fleet PRIVATE mcsp_plan_command CLI11::CLI11)
+target_compile_options(mcsp-fleet PRIVATE ${MCSP_WARNINGS})
+target_compile_definitions(mcsp-fleet PRIVATE MCSP_VERSION="${PROJECT_VERSION}")

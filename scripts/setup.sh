@@ -27,6 +27,8 @@ PACKAGES=(
   # libblas.so); at run time an optimised BLAS for MUMPS' dense fronts takes libblas.so.3
   liblapack-dev libblas-dev libopenblas0-serial
   libprotobuf-dev protobuf-compiler
+  # command lines (CLI11), plan JSON (nlohmann/json), CRC-32 of recordings (zlib)
+  libcli11-dev nlohmann-json3-dev zlib1g-dev
   # tests and benchmarks; dart-doc ships the DRC-Hubo and WAM URDFs with meshes that the
   # third-party robot tests read where Debian puts them
   googletest libgtest-dev libgmock-dev libbenchmark-dev dart-doc

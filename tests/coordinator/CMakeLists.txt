@@ -14,3 +14,6 @@ mcsp_add_test(fleet_scheduler_test SOURCES fleet_scheduler_test.cc DEPS mcsp_pla
 target_include_directories(fleet_scheduler_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 mcsp_add_test(planning_goal_test SOURCES planning_goal_test.cc DEPS mcsp::planner mcsp::io)
+
+# What mcsp-fleet lists, from statuses given in memory.
+mcsp_add_test(fleet_roster_test SOURCES fleet_roster_test.cc DEPS mcsp_plan_command)

@@ -6,7 +6,7 @@ target_include_directories(wire_conversion_test PRIVATE ${PROJECT_BINARY_DIR}/tr
 mcsp_add_test(fleet_test SOURCES fleet_test.cc fleet_harness.cc
               DEPS mcsp_plan_command)
 target_include_directories(fleet_test PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(fleet_test mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver)
+add_dependencies(fleet_test mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver mcsp-fleet)
 
 # The fleet without DDS Security against a participant that knows its types (issue 17).
 mcsp_add_test(fleet_attack_test SOURCES fleet_attack_test.cc fleet_harness.cc

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <thread>
 
 #include "io/plan_io.h"
@@ -119,6 +120,35 @@ bool WaitUntilBusy(FleetParticipant* observer, const std::string& id, double tim
         return expansions >= 2 && busy;
       },
       timeout_s);
+}
+
+// mcsp-fleet lists the pool of its tag: both workers with their roles, robot and pid, once
+// the observer has seen them announce themselves; with --tag of an empty pool, none (exit 1).
+TEST_F(FleetTest, McspFleetListsTheWorkersOfItsTag) {
+  auto observer = Observer();
+  Child agent = StartAgent("hrp2");
+  Child solver = StartSolver("solver-1");
+  std::set<std::string> seen;
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        for (auto& s : observer->TakeStatuses())
+          if (s.valid_data) seen.insert(s.value.worker_id);
+        return seen.count("agent-hrp2") && seen.count("solver-1");
+      },
+      30));
+  Child list = Start("mcsp-fleet", {"--wait", "2"}, "fleet-list");
+  ASSERT_EQ(list.Wait(30), 0) << list.Output();
+  const std::string out = list.Output();
+  EXPECT_NE(out.find("agent-hrp2  agent   hrp2"), std::string::npos) << out;
+  EXPECT_NE(out.find("solver-1    solver  -"), std::string::npos) << out;
+  EXPECT_NE(out.find(" " + std::to_string(solver.pid()) + " "), std::string::npos) << out;
+  EXPECT_NE(out.find("2 workers, 0 plans"), std::string::npos) << out;
+  Child empty(BinDir() + "/mcsp-fleet", {"--tag", tag_ + "-empty", "--wait", "1"},
+              dir_ + "/fleet-empty.log");
+  EXPECT_EQ(empty.Wait(30), 1) << empty.Output();
+  EXPECT_NE(empty.Output().find("no workers"), std::string::npos) << empty.Output();
+  Child bad(BinDir() + "/mcsp-fleet", {"--domain", "999"}, dir_ + "/fleet-bad.log");
+  EXPECT_EQ(bad.Wait(30), 2) << bad.Output();
 }
 
 TEST_F(FleetTest, KilledWorkerMidPlanChangesNothing) {
