@@ -10,7 +10,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 python3 "$src/scripts/check_layers.py" "$src" || fail "the tree breaks its layer table"
 
-mkdir -p "$tmp/docs" "$tmp/core" "$tmp/solver" "$tmp/transport/mcap" "$tmp/coordinator"
+mkdir -p "$tmp/docs" "$tmp/core" "$tmp/solver" "$tmp/transport/mcap" "$tmp/coordinator" "$tmp/cli"
 cp "$src/docs/architecture.md" "$tmp/docs/"
 printf '#include "core/b.h"\n#include <vector>\n#include "fleet.h"\n' >"$tmp/core/a.h"
 printf '#pragma once\n' >"$tmp/core/b.h"
@@ -29,4 +29,9 @@ plant solver/up.cc transport/messages.h
 plant transport/up.h transport/mcap/reader.h
 plant transport/mcap/up.cc transport/fleet_participant.h
 plant coordinator/up.cc transport/recording/recorder.h
+# The command-line library is for programs: no library below them parses a command line.
+plant core/up.cc cli/command.h
+plant solver/up.h cli/command.h
+plant transport/up.cc cli/dds_options.h
+plant cli/up.cc coordinator/plan_command.h
 echo "layer check passed"

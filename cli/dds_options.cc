@@ -1,0 +1,34 @@
+#include "cli/dds_options.h"
+
+#include "cli/command.h"
+#include "transport/dds_configuration.h"
+
+namespace mcsp::cli {
+
+CLI::Option* AddDomain(CLI::App& app, uint32_t* domain, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          "--domain",
+          [domain](const std::string& text) {
+            *domain = static_cast<uint32_t>(
+                ParseInteger("--domain", text, 0, kMaxDomainId, "a domain id"));
+          },
+          help)
+      ->type_name("D");
+}
+
+CLI::Option* AddTag(CLI::App& app, std::string* tag, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          "--tag",
+          [tag](const std::string& text) {
+            if (const transport::ConfigurationCheck check = transport::CheckTag(text);
+                !check.accepted())
+              throw CLI::ValidationError("--tag: " + check.message);
+            *tag = text;
+          },
+          help)
+      ->type_name("T");
+}
+
+}  // namespace mcsp::cli
