@@ -17,7 +17,8 @@ target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 
 add_library(mcsp_plan_command STATIC plan_command.cc child_process.cc dds_evaluator.cc local_fleet.cc
             query_fingerprint.cc fleet_roster.cc)
-target_link_libraries(mcsp_plan_command PUBLIC mcsp::planner mcsp::io mcsp::transport)
+target_link_libraries(mcsp_plan_command PUBLIC mcsp::planner mcsp::io mcsp::transport
+                      PRIVATE mcsp::cli)  # the command line of mcsp-plan and mcsp-coordinator
 target_compile_options(mcsp_plan_command PRIVATE ${MCSP_WARNINGS})
 
 add_executable(mcsp-plan mcsp_plan.cc)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "coordinator/dds_evaluator.h"
 #include "coordinator/plan_command.h"
@@ -30,11 +31,10 @@ int main(int argc, char** argv) {
   auto log = [&plan_id](const std::string& s) {
     std::fprintf(stderr, "[coordinator %s] %s\n", plan_id.c_str(), s.c_str());
   };
+  if (const std::optional<int> exit =
+          mcsp::ParsePlanArgs(argc, argv, mcsp::PlanCommand::kCoordinator, &args))
+    return *exit;
   try {
-    if (!mcsp::ParsePlanArgs(argc, argv, mcsp::PlanCommand::kCoordinator, &args)) {
-      mcsp::PrintPlanUsage(std::cerr, mcsp::PlanCommand::kCoordinator);
-      return 2;
-    }
     mcsp::ScenarioSources sources;
     const mcsp::LoadedScenario loaded = mcsp::LoadScenarioFile(args.scenario, &sources);
     const mcsp::Scenario& sc = loaded.scenario;
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals();
 
     mcsp::transport::DomainOptions domain;
-    domain.domain_id = static_cast<uint32_t>(args.domain);
+    domain.domain_id = args.domain;
     domain.tag = args.tag;
     mcsp::transport::FleetParticipant participant(domain,
                                                   mcsp::transport::FleetEndpoints::Coordinator());

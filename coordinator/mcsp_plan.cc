@@ -6,6 +6,7 @@
 #include <climits>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -39,11 +40,10 @@ std::string DefaultProfile() {
 int main(int argc, char** argv) {
   mcsp::KeepFreedHeapForReuse();  // it may solve in process
   mcsp::PlanCommandArgs args;
+  if (const std::optional<int> exit =
+          mcsp::ParsePlanArgs(argc, argv, mcsp::PlanCommand::kPlan, &args))
+    return *exit;
   try {
-    if (!mcsp::ParsePlanArgs(argc, argv, mcsp::PlanCommand::kPlan, &args)) {
-      mcsp::PrintPlanUsage(std::cerr, mcsp::PlanCommand::kPlan);
-      return 2;
-    }
     // Bad input is reported here, before any process starts.
     const mcsp::LoadedScenario loaded = mcsp::LoadScenarioFile(args.scenario);
     const mcsp::Scenario& sc = loaded.scenario;
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     fleet.workers = args.workers;
     if (fleet.agent_robots.empty() && fleet.workers == 0)
       throw mcsp::InputError("mcsp-plan: no robot to give an agent; --workers must be > 0");
-    fleet.domain = args.domain;
+    fleet.domain = static_cast<int>(args.domain);
     fleet.tag = args.tag.empty() ? FreshTag() : args.tag;
     if (!args.profile.empty()) {
       fleet.profile_uri = args.profile.find("://") == std::string::npos && args.profile[0] != '<'

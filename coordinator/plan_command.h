@@ -4,7 +4,9 @@
 // within the limits, 2 bad input, 3 fleet failure (no workers, DDS error), 130 interrupted.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +27,7 @@ struct PlanCommandArgs {
   // The fleet.
   bool in_process = false;
   int workers = 1;  // joint solver workers mcsp-plan starts (besides one agent per robot)
-  int domain = 0;
+  uint32_t domain = 0;
   std::string tag;      // empty: a fresh one per run
   std::string plan_id;  // empty: derived from host, pid and time
   std::string profile;  // CYCLONEDDS_URI for the local fleet; empty: deploy/cyclonedds/loopback.xml
@@ -43,10 +45,11 @@ struct PlanCommandArgs {
 
 enum class PlanCommand { kPlan, kCoordinator };
 
-// Parses argv into *args; prints usage and exits 0 on --help; throws InputError on bad
-// arguments. Returns false if no scenario was given.
-bool ParsePlanArgs(int argc, char** argv, PlanCommand command, PlanCommandArgs* args);
-void PrintPlanUsage(std::ostream& os, PlanCommand command);
+// Parses argv into *args (the conventions of cli/command.h). Empty: run on. Otherwise the exit
+// status to end with: 0 after --help or --version, 2 after a bad or missing argument (or, for
+// mcsp-coordinator, a refused CYCLONEDDS_URI), its message printed on stderr.
+std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand command,
+                                 PlanCommandArgs* args);
 
 // Plans, prints, writes. on_progress (may be empty) sees every expansion as well.
 int RunPlanCommand(const PlanCommandArgs& args, const Scenario& scenario, Evaluator* evaluator,
