@@ -32,16 +32,16 @@ target_compile_options(mcsp-coordinator PRIVATE ${MCSP_WARNINGS})
 # mcsp-check lives here, not in io/: it reports what the planner will see (the goal's stance,
 # the collision pairs), which needs the layers above io.
 add_executable(mcsp-check mcsp_check.cc)
-target_link_libraries(mcsp-check PRIVATE mcsp::io mcsp::planner)
+target_link_libraries(mcsp-check PRIVATE mcsp::io mcsp::planner mcsp::cli)
 target_compile_options(mcsp-check PRIVATE ${MCSP_WARNINGS})
 
 add_executable(mcsp-validate mcsp_validate.cc)
-target_link_libraries(mcsp-validate PRIVATE mcsp::planner mcsp::io)
+target_link_libraries(mcsp-validate PRIVATE mcsp::planner mcsp::io mcsp::cli)
 target_compile_options(mcsp-validate PRIVATE ${MCSP_WARNINGS})
 
 # mcsp-surfaces proposes contact surfaces from a URDF's collision geometry (core's flat faces).
 add_executable(mcsp-surfaces mcsp_surfaces.cc)
-target_link_libraries(mcsp-surfaces PRIVATE mcsp::io)
+target_link_libraries(mcsp-surfaces PRIVATE mcsp::io mcsp::cli)
 target_compile_options(mcsp-surfaces PRIVATE ${MCSP_WARNINGS})
 
 # mcsp-fleet lists the workers of a domain and tag (and the plans running there).

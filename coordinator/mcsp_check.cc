@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
+#include "cli/command.h"
 #include "coordinator/planning_goal.h"
 #include "core/contact_equations.h"
 #include "core/contact_patch.h"
@@ -18,12 +20,6 @@ namespace {
 
 // Contact residual at the start guess above which mcsp-check warns (m, or rad for the normals).
 constexpr double kLargeStartResidual = 0.05;
-
-void PrintUsage(std::ostream& os) {
-  os << "usage: mcsp-check SCENARIO.pbtxt [--pairs]\n"
-        "  Loads a scenario (robots, surfaces, start, goal, options), checks it and prints a\n"
-        "  summary. --pairs lists every candidate surface pair. Exit 0 if sound, 2 on bad input.\n";
-}
 
 const char* GoalKindName(mcsp::Goal::Kind k) {
   switch (k) {
@@ -229,28 +225,14 @@ void PrintSummary(const mcsp::LoadedScenario& loaded, const mcsp::ScenarioSource
 int main(int argc, char** argv) {
   std::string path;
   bool list_pairs = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
-      PrintUsage(std::cout);
-      return 0;
-    } else if (a == "--pairs") {
-      list_pairs = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "mcsp-check: unknown option " << a << "\n";
-      PrintUsage(std::cerr);
-      return 2;
-    } else if (path.empty()) {
-      path = a;
-    } else {
-      std::cerr << "mcsp-check: one scenario at a time\n";
-      return 2;
-    }
-  }
-  if (path.empty()) {
-    PrintUsage(std::cerr);
-    return 2;
-  }
+  mcsp::cli::Command cmd(
+      "mcsp-check", "mcsp-check SCENARIO.pbtxt [--pairs]",
+      "  Loads a scenario (robots, surfaces, start, goal, options), checks it and prints a\n"
+      "  summary.");
+  cmd.app().add_option("SCENARIO", path, "the scenario file (.pbtxt)")->required()->type_name("");
+  cmd.app().add_flag("--pairs", list_pairs, "list every candidate surface pair");
+  cmd.app().footer("  Exit 0 if sound, 2 on bad input (file:line:col: field: message).");
+  if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   try {
     mcsp::ScenarioSources sources;
     const mcsp::LoadedScenario loaded = mcsp::LoadScenarioFile(path, &sources);

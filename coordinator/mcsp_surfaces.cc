@@ -9,10 +9,12 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "cli/command.h"
 #include "core/error.h"
 #include "core/flat_faces.h"
 #include "core/input_file.h"
@@ -21,17 +23,6 @@
 #include "io/urdf_loader.h"
 
 namespace {
-
-void PrintUsage(std::ostream& os) {
-  os << "usage: mcsp-surfaces URDF [--robot NAME] [--link LINK]... [--environment]\n"
-        "                     [--package-path DIR]... [--package NAME=DIR]... [--up-angle DEG]\n"
-        "  Proposes contact surfaces from the URDF's collision shapes (boxes, cylinders, mesh\n"
-        "  hulls) as scenario text. Robot: the largest flat face of each end link (or of each\n"
-        "  --link), runners-up as comments. --environment: every face that faces up within\n"
-        "  --up-angle degrees (default 45). --robot names the robot in the text (default: the\n"
-        "  URDF's name). --package-path adds a folder holding package:// packages,\n"
-        "  --package NAME=DIR the folder of package NAME (as the scenario's meshes block).\n";
-}
 
 struct Options {
   std::string urdf;
@@ -292,63 +283,49 @@ int Run(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "mcsp-surfaces: %s needs a value\n", flag);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      PrintUsage(std::cout);
-      return 0;
-    } else if (a == "--robot") {
-      o.robot = value("--robot");
-    } else if (a == "--link") {
-      o.links.push_back(value("--link"));
-    } else if (a == "--environment") {
-      o.environment = true;
-    } else if (a == "--package-path") {
-      o.package_paths.push_back(value("--package-path"));
-    } else if (a == "--package") {
-      const std::string v = value("--package");
-      const size_t eq = v.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) {
-        std::fprintf(stderr, "mcsp-surfaces: --package wants NAME=DIR, not '%s'\n", v.c_str());
-        return 2;
-      }
-      o.packages.emplace_back(v.substr(0, eq), v.substr(eq + 1));
-    } else if (a == "--up-angle") {
-      const std::string v = value("--up-angle");
-      char* end = nullptr;
-      o.up_angle_deg = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !std::isfinite(o.up_angle_deg) ||
-          o.up_angle_deg < 0.0 || o.up_angle_deg >= 90.0) {
-        std::fprintf(stderr, "mcsp-surfaces: --up-angle wants degrees in [0, 90), not '%s'\n",
-                     v.c_str());
-        return 2;
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "mcsp-surfaces: unknown option %s\n", a.c_str());
-      PrintUsage(std::cerr);
-      return 2;
-    } else if (o.urdf.empty()) {
-      o.urdf = a;
-    } else {
-      std::fprintf(stderr, "mcsp-surfaces: one URDF at a time (got %s too)\n", a.c_str());
-      return 2;
-    }
+  mcsp::cli::Command cmd(
+      "mcsp-surfaces",
+      "mcsp-surfaces URDF [--robot NAME] [--link LINK]... [--environment]\n"
+      "                     [--package-path DIR]... [--package NAME=DIR]... [--up-angle DEG]",
+      "  Proposes contact surfaces from the URDF's collision shapes (boxes, cylinders, mesh\n"
+      "  hulls) as scenario text. Robot: the largest flat face of each end link (or of each\n"
+      "  --link), runners-up as comments. --environment: every face that faces up within\n"
+      "  --up-angle degrees.");
+  CLI::App& app = cmd.app();
+  app.add_option("URDF", o.urdf, "the URDF file")->required()->type_name("");
+  app.add_option("--robot", o.robot, "the robot's name in the text (default: the URDF's name)")
+      ->type_name("NAME");
+  // Repeated, each adds one: these are lists, not a value the last one replaces.
+  app.add_option("--link", o.links, "propose a surface on this link (repeat for more)")
+      ->type_name("LINK")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_flag("--environment", o.environment, "every face that faces up (ground, steps, tables)");
+  app.add_option("--package-path", o.package_paths,
+                 "a folder holding package:// packages (repeat for more)")
+      ->type_name("DIR")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  std::vector<std::string> packages;
+  app.add_option("--package", packages,
+                 "the folder of package NAME, as the scenario's meshes block\n"
+                 "(repeat for more)")
+      ->type_name("NAME=DIR")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  mcsp::cli::AddReal(app, "--up-angle", &o.up_angle_deg, {0.0, 90.0, false, true, "degrees"},
+                     "with --environment: how far from up a face may turn (default 45)")
+      ->type_name("DEG");
+  app.footer("  Exit 0 on success, 2 on bad input or a link with no flat face.");
+  if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
+  for (const std::string& v : packages) {
+    const size_t eq = v.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
+      return cmd.Refuse("--package wants NAME=DIR, got '" + v + "'");
+    o.packages.emplace_back(v.substr(0, eq), v.substr(eq + 1));
   }
-  if (o.urdf.empty()) {
-    PrintUsage(std::cerr);
-    return 2;
-  }
-  if (o.environment && !o.links.empty()) {
-    std::fprintf(stderr, "mcsp-surfaces: --link is for robots, not with --environment\n");
-    return 2;
-  }
+  if (o.environment && !o.links.empty())
+    return cmd.Refuse("--link is for robots, not with --environment");
   try {
     return Run(o);
   } catch (const mcsp::InputError& e) {

@@ -3,7 +3,10 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <optional>
+#include <string>
 
+#include "cli/command.h"
 #include "coordinator/best_first_stance_planner.h"
 #include "core/error.h"
 #include "io/plan_io.h"
@@ -11,20 +14,21 @@
 #include "solver/solver_options.h"
 
 int main(int argc, char** argv) {
-  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-    std::cout << "usage: mcsp-validate SCENARIO PLAN.pb|PLAN.pbtxt\n"
-                 "  Checks every step of the plan: contact residuals, polygon inclusion, static\n"
-                 "  equilibrium, friction, joint limits, torques, collisions, adjacency.\n"
-                 "  Exit 0 valid, 1 invalid, 2 bad input.\n";
-    return 0;
-  }
-  if (argc != 3) {
-    std::cerr << "usage: mcsp-validate SCENARIO PLAN.pb|PLAN.pbtxt\n";
-    return 2;
-  }
+  std::string scenario_path, plan_path;
+  mcsp::cli::Command cmd(
+      "mcsp-validate", "mcsp-validate SCENARIO PLAN.pb|PLAN.pbtxt",
+      "  Checks every step of the plan: contact residuals, polygon inclusion, static\n"
+      "  equilibrium, friction, joint limits, torques, collisions, adjacency.");
+  cmd.app().add_option("SCENARIO", scenario_path, "the scenario file")->required()->type_name("");
+  cmd.app()
+      .add_option("PLAN", plan_path, "the plan file, binary (.pb) or text (.pbtxt)")
+      ->required()
+      ->type_name("");
+  cmd.app().footer("  Exit 0 valid, 1 invalid, 2 bad input.");
+  if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   try {
-    const mcsp::Scenario sc = mcsp::LoadScenarioFile(argv[1]).scenario;
-    const mcsp::Plan plan = mcsp::ReadPlanFile(argv[2], sc);
+    const mcsp::Scenario sc = mcsp::LoadScenarioFile(scenario_path).scenario;
+    const mcsp::Plan plan = mcsp::ReadPlanFile(plan_path, sc);
     const mcsp::ValidationReport r =
         mcsp::ValidatePlanSteps(sc.system, plan, mcsp::SolverOptions().collision_margin);
     const mcsp::ValidationTolerances tol;
