@@ -3,74 +3,62 @@
 //   mcsp-record -o FILE.mcap [--domain D] [--tag T] [--topics GLOB...] [--duration S]
 //   mcsp-record --recover FILE.mcap [-o OUT.mcap]
 // Exit codes: 0 done, 2 bad arguments or an unreadable file, 3 DDS failure.
-#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/command.h"
+#include "cli/dds_options.h"
+#include "core/scenario.h"
 #include "transport/dds_configuration.h"
 #include "transport/mcap/bytes.h"
 #include "transport/mcap/recovery.h"
 #include "transport/process_lifetime.h"
-#include "transport/recording/command_line.h"
 #include "transport/recording/recorder.h"
-
-namespace {
-
-const char* kUsage =
-    "usage: mcsp-record -o FILE.mcap [--domain D] [--tag T] [--topics GLOB...] [--duration S]\n"
-    "                   [--flush-interval S]\n"
-    "       mcsp-record --recover FILE.mcap [-o OUT.mcap]\n";
-
-int Usage(const std::string& why) {
-  std::cerr << "mcsp-record: " << why << "\n" << kUsage;
-  return 2;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using mcsp::transport::Recorder;
   using mcsp::transport::RecorderOptions;
   RecorderOptions options;
   std::string recover;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= args.size()) return false;
-      *out = args[++i];
-      return true;
-    };
-    std::string v;
-    double x = 0;
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "-o" || a == "--output") {
-      if (!value(&options.output)) return Usage(a + " needs a file");
-    } else if (a == "--recover") {
-      if (!value(&recover)) return Usage("--recover needs a file");
-    } else if (a == "--domain") {
-      if (!value(&v) || !mcsp::transport::ParseNonNegative(v, &x) || x != static_cast<uint32_t>(x))
-        return Usage("--domain needs a domain id");
-      options.domain.domain_id = static_cast<uint32_t>(x);
-    } else if (a == "--tag") {
-      if (!value(&options.domain.tag)) return Usage("--tag needs a tag");
-    } else if (a == "--duration") {
-      if (!value(&v) || !mcsp::transport::ParseNonNegative(v, &options.duration_s))
-        return Usage("--duration needs seconds");
-    } else if (a == "--flush-interval") {
-      if (!value(&v) || !mcsp::transport::ParseNonNegative(v, &options.flush_interval_s) ||
-          options.flush_interval_s <= 0)
-        return Usage("--flush-interval needs seconds");
-    } else if (a == "--topics") {
-      options.topic_globs = mcsp::transport::TakeValues(args, &i);
-      if (options.topic_globs.empty()) return Usage("--topics needs at least one pattern");
-    } else {
-      return Usage("unknown argument '" + a + "'");
-    }
-  }
+  mcsp::cli::Command cmd(
+      "mcsp-record",
+      "mcsp-record -o FILE.mcap [--domain D] [--tag T] [--topics GLOB...] [--duration S]\n"
+      "                   [--flush-interval S]\n"
+      "       mcsp-record --recover FILE.mcap [-o OUT.mcap]",
+      "  Records every DDS topic of the domain and tag into an MCAP file that Foxglove opens,\n"
+      "  sample bytes as received, until Ctrl-C/SIGTERM or --duration; or rebuilds the\n"
+      "  summary of a recording that was not closed (--recover).");
+  CLI::App& app = cmd.app();
+  app.add_option("-o,--output", options.output,
+                 "the recording to write (with --recover: where to write the\n"
+                 "recovered one, default FILE.mcap itself)")
+      ->type_name("FILE.mcap");
+  app.add_option("--recover", recover,
+                 "rebuild the summary of FILE.mcap, keeping every complete chunk")
+      ->type_name("FILE.mcap");
+  mcsp::cli::AddDomain(app, &options.domain.domain_id);
+  mcsp::cli::AddTag(app, &options.domain.tag);
+  app.add_option("--topics", options.topic_globs,
+                 "record only the topics matching one of these shell patterns\n"
+                 "('*' also matches '/'; default every topic)")
+      ->type_name("GLOB")
+      ->expected(1, -1);
+  mcsp::cli::AddReal(app, "--duration", &options.duration_s,
+                     mcsp::cli::NonNegativeSeconds(mcsp::kMaxTimeLimitS),
+                     "stop after S seconds (default 0: until stopped)")
+      ->type_name("S");
+  mcsp::cli::AddReal(app, "--flush-interval", &options.flush_interval_s,
+                     mcsp::cli::PositiveSeconds(mcsp::kMaxTimeLimitS),
+                     "write a chunk at least every S seconds (default 1): a hard kill\n"
+                     "loses at most about this much")
+      ->type_name("S");
+  app.footer(
+      "  DDS configuration: CYCLONEDDS_URI (profiles in share/mcsp/cyclonedds/).\n"
+      "  Stops cleanly on SIGINT/SIGTERM (within 10 s).\n"
+      "  Exit 0 done (or recovered); 2 bad arguments or an unreadable file; 3 DDS failure.");
+  if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
 
   if (!recover.empty()) {
     const std::string out = options.output.empty() ? recover : options.output;
@@ -93,11 +81,13 @@ int main(int argc, char** argv) {
     }
   }
 
-  if (options.output.empty()) return Usage("-o FILE.mcap is required");
+  if (options.output.empty()) return cmd.Refuse("-o FILE.mcap is required");
   if (const mcsp::transport::ConfigurationCheck check =
           mcsp::transport::CheckDomain(options.domain);
-      !check.accepted())
-    return Usage(check.message);
+      !check.accepted()) {
+    std::cerr << "mcsp-record: " << check.message << "\n";
+    return mcsp::cli::kBadInput;
+  }
   const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals({10});
   try {
     Recorder recorder(options, std::cerr);

@@ -6,86 +6,79 @@
 // "<recorded tag>-replay", never into the run that was recorded; into a domain and tag where a
 // fleet is live (a coordinator or worker writes there) only with --force.
 // Exit codes: 0 done, 1 samples were refused, 2 bad arguments or a bad file, 3 DDS failure.
-#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/command.h"
+#include "cli/dds_options.h"
+#include "core/scenario.h"
 #include "transport/dds_configuration.h"
 #include "transport/mcap/bytes.h"
 #include "transport/mcap/recording_file.h"
 #include "transport/mcap/recording_info.h"
 #include "transport/process_lifetime.h"
-#include "transport/recording/command_line.h"
 #include "transport/recording/replayer.h"
-
-namespace {
-
-const char* kUsage =
-    "usage: mcsp-replay FILE.mcap [--domain D] [--tag T] [--rate R] [--start S] [--end S]\n"
-    "                   [--topics GLOB...] [--wait-for-readers S] [--min-readers N] [--force]\n"
-    "  --force   publish even where a fleet is live (its workers would solve again)\n"
-    "       mcsp-replay --info FILE.mcap [--samples]\n";
-
-int Usage(const std::string& why) {
-  std::cerr << "mcsp-replay: " << why << "\n" << kUsage;
-  return 2;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   mcsp::transport::ReplayOptions options;
   bool info = false, samples = false;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto number = [&](double* out) {
-      return i + 1 < args.size() && mcsp::transport::ParseNonNegative(args[++i], out);
-    };
-    double x = 0;
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--info") {
-      info = true;
-    } else if (a == "--force") {
-      options.force = true;
-    } else if (a == "--samples") {
-      samples = true;
-    } else if (a == "--domain") {
-      if (!number(&x) || x != static_cast<uint32_t>(x)) return Usage("--domain needs a domain id");
-      options.domain.domain_id = static_cast<uint32_t>(x);
-      options.domain_given = true;
-    } else if (a == "--tag") {
-      if (i + 1 >= args.size()) return Usage("--tag needs a tag");
-      options.domain.tag = args[++i];
-      options.tag_given = true;
-    } else if (a == "--rate") {
-      if (!number(&options.rate) || options.rate <= 0) return Usage("--rate needs a number > 0");
-    } else if (a == "--start") {
-      if (!number(&options.start_s)) return Usage("--start needs seconds");
-    } else if (a == "--end") {
-      if (!number(&options.end_s)) return Usage("--end needs seconds");
-    } else if (a == "--min-readers") {
-      if (!number(&x) || x < 1 || x != static_cast<int>(x))
-        return Usage("--min-readers needs a count of at least 1");
-      options.min_readers = static_cast<int>(x);
-    } else if (a == "--wait-for-readers") {
-      if (!number(&options.wait_for_readers_s)) return Usage("--wait-for-readers needs seconds");
-    } else if (a == "--topics") {
-      options.topic_globs = mcsp::transport::TakeValues(args, &i);
-      if (options.topic_globs.empty()) return Usage("--topics needs at least one pattern");
-    } else if (a.rfind("-", 0) == 0) {
-      return Usage("unknown option '" + a + "'");
-    } else if (options.input.empty()) {
-      options.input = a;
-    } else {
-      return Usage("one recording at a time ('" + a + "')");
-    }
-  }
-  if (options.input.empty()) return Usage("which recording?");
-  if (options.end_s < options.start_s) return Usage("--end is before --start");
+  mcsp::cli::Command cmd(
+      "mcsp-replay",
+      "mcsp-replay FILE.mcap [--domain D] [--tag T] [--rate R] [--start S] [--end S]\n"
+      "                   [--topics GLOB...] [--wait-for-readers S] [--min-readers N] [--force]\n"
+      "       mcsp-replay --info FILE.mcap [--samples]",
+      "  Publishes a recording made by mcsp-record again, with its recorded QoS, bytes and\n"
+      "  source timestamps, at the recorded pace times R; or describes it (--info).\n"
+      "  Without --domain and --tag the samples go to the recorded domain under the tag\n"
+      "  \"<recorded tag>-replay\", never into the run that was recorded.");
+  CLI::App& app = cmd.app();
+  app.add_option("FILE.mcap", options.input, "the recording")->required()->type_name("");
+  app.add_flag("--info", info,
+               "print what the recording holds (where and when it was made, topics,\n"
+               "counts, QoS, schemas) instead of publishing it");
+  app.add_flag("--samples", samples, "with --info: list every sample");
+  const CLI::Option* domain = mcsp::cli::AddDomain(app, &options.domain.domain_id,
+                                                   "DDS domain id (default: the recorded one)");
+  const CLI::Option* tag =
+      mcsp::cli::AddTag(app, &options.domain.tag,
+                        "Discovery/Tag to publish under (default \"<recorded tag>-replay\")");
+  mcsp::cli::AddReal(app, "--rate", &options.rate, {0.0, 1e6, true, false, "a rate"},
+                     "the recorded pace times R (default 1; 2: twice as fast)")
+      ->type_name("R");
+  // Offsets into a recording are bounded like every duration: the longest a recorder runs.
+  mcsp::cli::AddReal(app, "--start", &options.start_s,
+                     mcsp::cli::NonNegativeSeconds(mcsp::kMaxTimeLimitS),
+                     "begin S seconds after the recording's first sample")
+      ->type_name("S");
+  mcsp::cli::AddReal(app, "--end", &options.end_s,
+                     mcsp::cli::NonNegativeSeconds(mcsp::kMaxTimeLimitS),
+                     "end S seconds after the recording's first sample (default: its end)")
+      ->type_name("S");
+  app.add_option("--topics", options.topic_globs,
+                 "publish only the topics matching one of these shell patterns\n"
+                 "('*' also matches '/'; default every topic)")
+      ->type_name("GLOB")
+      ->expected(1, -1);
+  mcsp::cli::AddReal(app, "--wait-for-readers", &options.wait_for_readers_s,
+                     mcsp::cli::NonNegativeSeconds(mcsp::kMaxTimeLimitS),
+                     "before the first sample, wait up to S s for every writer to have\n"
+                     "--min-readers readers (default 2)")
+      ->type_name("S");
+  mcsp::cli::AddInteger(app, "--min-readers", &options.min_readers, 1, 10000,
+                        "readers each writer waits for (default 1)")
+      ->type_name("N");
+  app.add_flag("--force", options.force,
+               "publish even where a fleet is live (its workers would solve again)");
+  app.footer(
+      "  DDS configuration: CYCLONEDDS_URI (profiles in share/mcsp/cyclonedds/).\n"
+      "  Stops cleanly on SIGINT/SIGTERM (within 10 s).\n"
+      "  Exit 0 done; 1 samples were refused; 2 bad arguments or a damaged file; 3 DDS failure.");
+  if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
+  options.domain_given = domain->count() > 0;
+  options.tag_given = tag->count() > 0;
+  if (options.end_s < options.start_s) return cmd.Refuse("--end is before --start");
 
   if (info) {
     try {
@@ -101,8 +94,10 @@ int main(int argc, char** argv) {
 
   if (const mcsp::transport::ConfigurationCheck check =
           mcsp::transport::CheckDomain(options.domain);
-      !check.accepted())
-    return Usage(check.message);
+      !check.accepted()) {
+    std::cerr << "mcsp-replay: " << check.message << "\n";
+    return mcsp::cli::kBadInput;
+  }
   const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals({10});
   try {
     mcsp::transport::Replayer replayer(options, std::cerr);
