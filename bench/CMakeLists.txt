@@ -10,7 +10,7 @@ target_include_directories(mcsp-bench-solver PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The scenario table harness (plans whole scenarios; not a Google Benchmark).
 add_executable(mcsp-bench-plans plans_bench.cc)
-target_link_libraries(mcsp-bench-plans PRIVATE mcsp_plan_command)
+target_link_libraries(mcsp-bench-plans PRIVATE mcsp_plan_command mcsp::cli)
 target_compile_definitions(mcsp-bench-plans PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(mcsp-bench-plans PRIVATE ${MCSP_WARNINGS})
 target_include_directories(mcsp-bench-plans PRIVATE ${PROJECT_SOURCE_DIR})

@@ -12,14 +12,17 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/command.h"
 #include "coordinator/child_process.h"
 #include "coordinator/in_process_evaluator.h"
 #include "coordinator/local_fleet.h"
 #include "coordinator/stance_planner.h"
 #include "core/error.h"
+#include "core/scenario.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
 #include "solver/heap_reuse.h"
@@ -164,62 +167,47 @@ void PrintRow(const BenchOptions& o, const mcsp::Scenario& sc, const mcsp::Plan&
   std::fflush(stdout);
 }
 
-void PrintUsage(FILE* f) {
-  std::fprintf(f,
-               "usage: mcsp-bench-plans [SCENARIO...] [--in-process | --workers N]\n"
-               "                        [--planner continuous|discrete] [--time-limit S]\n"
-               "                        [--json-dir DIR] [--markdown]\n"
-               "  Plans each scenario (default: the paper's five in scenarios/) and prints one\n"
-               "  row each beside Table I of Bouyarmane & Kheddar (ICRA 2011).\n"
-               "  --workers N   through the DDS fleet, mcsp-plan --workers N (default 1)\n"
-               "  --in-process  in this process, no DDS\n"
-               "  --json-dir D  write each plan found as D/<scenario>.json (mcsp-view --png)\n"
-               "  --markdown    the table as Markdown (for the README)\n");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   mcsp::KeepFreedHeapForReuse();
   BenchOptions o;
+  mcsp::cli::Command cmd(
+      "mcsp-bench-plans",
+      "mcsp-bench-plans [SCENARIO...] [--in-process | --workers N]\n"
+      "                        [--planner continuous|discrete] [--time-limit S]\n"
+      "                        [--json-dir DIR] [--markdown]",
+      "  Plans each scenario (default: the paper's five in scenarios/) and prints one\n"
+      "  row each beside Table I of Bouyarmane & Kheddar (ICRA 2011).");
+  CLI::App& app = cmd.app();
+  app.add_option("SCENARIO", o.scenarios, "scenario files (default: the paper's five)")
+      ->type_name("");
+  mcsp::cli::AddInteger(app, "--workers", &o.workers, 0, 64,
+                        "through the DDS fleet, mcsp-plan --workers N (default 1)")
+      ->type_name("N");
+  app.add_flag("--in-process", o.in_process, "in this process, no DDS");
+  app.add_option_function<std::string>(
+         "--planner",
+         [&o](const std::string& v) {
+           try {
+             o.planner = mcsp::ParsePlannerKind(v, "--planner");
+           } catch (const mcsp::InputError& e) {
+             throw CLI::ValidationError(e.what());
+           }
+         },
+         "continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)")
+      ->type_name("P");
+  mcsp::cli::AddReal(app, "--time-limit", &o.time_limit,
+                     mcsp::cli::PositiveSeconds(mcsp::kMaxTimeLimitS),
+                     "override each scenario's time limit")
+      ->type_name("S");
+  app.add_option("--json-dir", o.json_dir,
+                 "write each plan found as DIR/<scenario>.json (mcsp-view --png)")
+      ->type_name("DIR");
+  app.add_flag("--markdown", o.markdown, "the table as Markdown (for the README)");
+  app.footer("  Exit 0 done, 2 bad input or a plan that failed to run.");
+  if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw mcsp::InputError("mcsp-bench-plans: " + a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--planner") {
-        o.planner = mcsp::ParsePlannerKind(value(), "mcsp-bench-plans: --planner");
-      } else if (a == "--time-limit") {
-        const std::string v = value();
-        char* end = nullptr;
-        o.time_limit = std::strtod(v.c_str(), &end);
-        if (*end != '\0' || !(o.time_limit > 0))
-          throw mcsp::InputError("mcsp-bench-plans: --time-limit wants seconds > 0, got '" + v +
-                                 "'");
-      } else if (a == "--workers") {
-        const std::string v = value();
-        char* end = nullptr;
-        const long n = std::strtol(v.c_str(), &end, 10);
-        if (*end != '\0' || n < 0 || n > 64)
-          throw mcsp::InputError("mcsp-bench-plans: --workers wants 0..64, got '" + v + "'");
-        o.workers = static_cast<int>(n);
-      } else if (a == "--in-process") {
-        o.in_process = true;
-      } else if (a == "--json-dir") {
-        o.json_dir = value();
-      } else if (a == "--markdown") {
-        o.markdown = true;
-      } else if (a == "-h" || a == "--help") {
-        PrintUsage(stdout);
-        return 0;
-      } else if (!a.empty() && a[0] == '-') {
-        throw mcsp::InputError("mcsp-bench-plans: unknown option " + a);
-      } else {
-        o.scenarios.push_back(a);
-      }
-    }
     if (o.scenarios.empty()) {
       for (const char* name :
            {"biped_terrain", "dexterous_ball", "table_carry", "box_turn", "monkey_bars"}) {
