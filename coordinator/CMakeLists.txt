@@ -46,6 +46,5 @@ target_compile_options(mcsp-surfaces PRIVATE ${MCSP_WARNINGS})
 
 # mcsp-fleet lists the workers of a domain and tag (and the plans running there).
 add_executable(mcsp-fleet mcsp_fleet.cc)
-target_link_libraries(mcsp-fleet PRIVATE mcsp_plan_command CLI11::CLI11)
+target_link_libraries(mcsp-fleet PRIVATE mcsp_plan_command mcsp::cli)
 target_compile_options(mcsp-fleet PRIVATE ${MCSP_WARNINGS})
-target_compile_definitions(mcsp-fleet PRIVATE MCSP_VERSION="${PROJECT_VERSION}")

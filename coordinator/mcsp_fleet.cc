@@ -3,12 +3,14 @@
 // a late reader gets every live worker's last status), listens for S seconds and prints each
 // live worker (id, role, robot, host, pid, load, solves, incarnation) and each running plan.
 // Exit 0 with at least one worker, 1 with none, 2 on bad arguments, 3 on a DDS failure.
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
+#include "cli/command.h"
+#include "cli/dds_options.h"
 #include "coordinator/fleet_roster.h"
 #include "transport/dds_configuration.h"
 #include "transport/dds_domain.h"
@@ -16,28 +18,27 @@
 #include "transport/process_lifetime.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "The workers of a domain and tag (from their mcsp/worker_status) and the plans running on "
-      "it.\nDDS configuration: CYCLONEDDS_URI (profiles in share/mcsp/cyclonedds/).",
-      "mcsp-fleet"};
   mcsp::transport::DomainOptions domain;
   double wait_s = 2.0;
-  app.add_option("--domain", domain.domain_id, "DDS domain id (default 0)")
-      ->check(CLI::Range(0, 232));
-  app.add_option("--tag", domain.tag,
-                 "Discovery/Tag of the pool: only processes with the same tag are seen");
-  app.add_option("--wait", wait_s, "seconds to listen before printing (default 2)")
-      ->check(CLI::Range(0.1, 600.0));
-  app.set_version_flag("--version", MCSP_VERSION);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // --help and --version exit 0, bad arguments 2
-  }
+  mcsp::cli::Command cmd(
+      "mcsp-fleet", "mcsp-fleet [--domain D] [--tag T] [--wait S]",
+      "  The workers of a domain and tag (from their mcsp/worker_status) and the plans\n"
+      "  running on it.");
+  CLI::App& app = cmd.app();
+  mcsp::cli::AddDomain(app, &domain.domain_id);
+  mcsp::cli::AddTag(app, &domain.tag,
+                    "Discovery/Tag of the pool: only processes with the same tag are seen");
+  mcsp::cli::AddReal(app, "--wait", &wait_s, {0.1, 600.0, false, false, "seconds"},
+                     "seconds to listen before printing (default 2)")
+      ->type_name("S");
+  app.footer(
+      "  DDS configuration: CYCLONEDDS_URI (profiles in share/mcsp/cyclonedds/).\n"
+      "  Exit 0 with at least one worker, 1 with none, 2 on bad arguments, 3 on a DDS failure.");
+  if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   if (const mcsp::transport::ConfigurationCheck check = mcsp::transport::CheckDomain(domain);
       !check.accepted()) {
     std::cerr << "mcsp-fleet: " << check.message << "\n";
-    return 2;
+    return mcsp::cli::kBadInput;
   }
   const std::atomic<bool>* stop = mcsp::transport::InstallStopSignals();
   try {
