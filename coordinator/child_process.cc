@@ -28,7 +28,7 @@ pid_t SpawnChild(const std::string& exe, const std::vector<std::string>& args,
     if (output != nullptr) {
       const int fd = open(output, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
       if (fd >= 0) {
-        dup2(fd, STDOUT_FILENO);
+        if (!options.stderr_only) dup2(fd, STDOUT_FILENO);
         dup2(fd, STDERR_FILENO);
       }
     } else if (options.stdout_to_stderr) {

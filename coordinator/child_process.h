@@ -15,6 +15,7 @@ namespace mcsp {
 struct SpawnOptions {
   int death_signal = SIGTERM;     // the child gets this if this process dies first
   std::string output_file;        // the child's stdout and stderr, truncated; empty: inherited
+  bool stderr_only = false;       // output_file takes the child's stderr alone
   bool stdout_to_stderr = false;  // with no output file, the child's stdout joins its stderr
 };
 

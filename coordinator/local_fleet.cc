@@ -8,6 +8,8 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -19,6 +21,43 @@ namespace mcsp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The fleet's log folder (LocalFleetOptions::log_dir), or nothing when there is none.
+class FleetLogs {
+ public:
+  explicit FleetLogs(const std::string& dir) : dir_(dir) {
+    if (dir_.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    index_.open(dir_ + "/fleet.txt", std::ios::trunc);
+    if (ec || !index_) {
+      throw InputError("mcsp-plan: --log-dir " + dir_ + ": cannot write there" +
+                       (ec ? ": " + ec.message() : std::string()));
+    }
+  }
+  // How to start the child with this id: its output into its log file.
+  SpawnOptions For(const std::string& id, bool stderr_only = false) const {
+    SpawnOptions o;
+    if (!dir_.empty()) {
+      o.output_file = dir_ + "/" + id + ".log";
+      o.stderr_only = stderr_only;
+    }
+    return o;
+  }
+  void Started(const std::string& role, const std::string& id, pid_t pid) {
+    if (dir_.empty()) return;
+    index_ << role << ' ' << id << " pid " << pid << " log " << dir_ << '/' << id << ".log"
+           << std::endl;
+  }
+  void Ended(const std::string& id, pid_t pid, int code) {
+    if (dir_.empty()) return;
+    index_ << id << " pid " << pid << " ended with status " << code << std::endl;
+  }
+
+ private:
+  std::string dir_;
+  std::ofstream index_;
+};
 
 }  // namespace
 
@@ -33,7 +72,8 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
   const std::string solver_uri = ChildConfiguration(o, "solver");
   const std::string coordinator_uri = ChildConfiguration(o, "coordinator");
   const std::vector<std::string> dds = {"--domain", std::to_string(o.domain), "--tag", o.tag};
-  std::map<pid_t, std::string> children;  // pid -> what it is
+  FleetLogs logs(o.log_dir);
+  std::map<pid_t, std::string> children;  // pid -> what it is (its worker id)
   auto worker_args = [&](std::vector<std::string> a) {
     a.insert(a.end(), dds.begin(), dds.end());
     if (o.verbose_workers) a.push_back("--verbose");
@@ -47,15 +87,21 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
   try {
     // The children inherit the environment: each gets its role's configuration.
     setenv("CYCLONEDDS_URI", agent_uri.c_str(), 1);
-    for (const std::string& robot : o.agent_robots)
-      children[SpawnChild(o.bin_dir + "/mcsp-agent",
-                          worker_args({"--robot", robot, "--id", add_id("agent-" + robot)}))] =
-          "agent " + robot;
+    for (const std::string& robot : o.agent_robots) {
+      const std::string id = add_id("agent-" + robot);
+      const pid_t pid = SpawnChild(o.bin_dir + "/mcsp-agent",
+                                   worker_args({"--robot", robot, "--id", id}), logs.For(id));
+      children[pid] = id;
+      logs.Started("agent", id, pid);
+    }
     setenv("CYCLONEDDS_URI", solver_uri.c_str(), 1);
-    for (int i = 0; i < o.workers; ++i)
-      children[SpawnChild(o.bin_dir + "/mcsp-solver",
-                          worker_args({"--id", add_id("solver-" + std::to_string(i + 1))}))] =
-          "solver " + std::to_string(i + 1);
+    for (int i = 0; i < o.workers; ++i) {
+      const std::string id = add_id("solver-" + std::to_string(i + 1));
+      const pid_t pid =
+          SpawnChild(o.bin_dir + "/mcsp-solver", worker_args({"--id", id}), logs.For(id));
+      children[pid] = id;
+      logs.Started("solver", id, pid);
+    }
   } catch (...) {
     for (auto& [pid, what] : children) kill(pid, SIGKILL);
     for (auto& [pid, what] : children) waitpid(pid, nullptr, 0);
@@ -68,8 +114,10 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
   ca.push_back("--accept-workers");
   ca.push_back(worker_ids);
   setenv("CYCLONEDDS_URI", coordinator_uri.c_str(), 1);
-  const pid_t coordinator = SpawnChild(o.bin_dir + "/mcsp-coordinator", ca);
+  const pid_t coordinator =
+      SpawnChild(o.bin_dir + "/mcsp-coordinator", ca, logs.For("coordinator", true));
   children[coordinator] = "coordinator";
+  logs.Started("coordinator", "coordinator", coordinator);
 
   int rc = 1;
   bool stopping = false;
@@ -79,6 +127,7 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
     if (done > 0) {
       const std::string what = children[done];
       children.erase(done);
+      logs.Ended(what, done, ExitCodeOf(status));
       if (done == coordinator) {
         rc = ExitCodeOf(status);
         break;
@@ -101,6 +150,7 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
     int status = 0;
     const pid_t done = waitpid(-1, &status, WNOHANG);
     if (done > 0) {
+      logs.Ended(children[done], done, ExitCodeOf(status));
       children.erase(done);
       continue;
     }

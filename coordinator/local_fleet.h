@@ -21,6 +21,11 @@ struct LocalFleetOptions {
   // with DIR/<its role>/security.xml added to its profile. Empty: no DDS Security.
   std::string security_dir;
   bool verbose_workers = false;
+  // One log file per child: DIR/<worker id>.log (agent-ROBOT, solver-N) with all a worker
+  // writes, DIR/coordinator.log with the coordinator's log (its stderr; the run's result lines
+  // still go to this terminal), and DIR/fleet.txt: a line per child with role, id, pid and log
+  // file, then how each ended. Created if missing. Empty: every child writes to this terminal.
+  std::string log_dir;
   std::vector<std::string> coordinator_args;  // SCENARIO and the planning options
   double stop_grace_s = 5.0;                  // SIGTERM, then SIGKILL after this
 };

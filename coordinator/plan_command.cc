@@ -81,6 +81,11 @@ std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand 
                    "deploy/security/make-security.sh DIR makes (or MCSP_SECURITY)")
         ->type_name("DIR");
     app.add_flag("--verbose-workers", a->verbose_workers, "a log line per solve from every worker");
+    app.add_option("--log-dir", a->log_dir,
+                   "one log per child in DIR (agent-ROBOT.log, solver-N.log,\n"
+                   "coordinator.log) and DIR/fleet.txt with each child's role,\n"
+                   "id, pid and end; made if missing")
+        ->type_name("DIR");
   } else {
     cli::AddDomain(app, &a->domain, "DDS domain id (default 0)");
     cli::AddTag(app, &a->tag, "Discovery/Tag: only processes with the same tag see each other");

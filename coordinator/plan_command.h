@@ -36,6 +36,9 @@ struct PlanCommandArgs {
   int expect_workers = 1;  // the coordinator starts when this many workers are matched
   int look_ahead = 8;      // look-ahead solves outstanding at once (0: none)
   bool verbose_workers = false;
+  // mcsp-plan: one log file per child of the local fleet, and fleet.txt naming them
+  // (LocalFleetOptions::log_dir); empty: the children write to this terminal.
+  std::string log_dir;
   // The worker ids the coordinator may use (--accept-workers); empty: any on the tag.
   std::vector<std::string> accept_workers;
   // mcsp-plan: a folder made by deploy/security/make-security.sh (--security, or
