@@ -74,7 +74,7 @@ class Worker {
 
   int Run() {
     channel_->Write(status_);
-    Log("ready (incarnation " + std::to_string(status_.incarnation) + ")");
+    Log(LogLevel::kInfo, "ready (incarnation " + std::to_string(status_.incarnation) + ")");
     while (!stop_->load()) {
       // Wait for traffic unless a queued request can be answered now: one waiting for a
       // scenario that has not come must not turn the loop into a busy poll.
@@ -85,7 +85,7 @@ class Worker {
       ReadRequests();
       SolveNext();
     }
-    Log("stopping");
+    Log(LogLevel::kInfo, "stopping");
     channel_->DisposeStatus(id_);
     channel_->Flush(1.0);
     return 0;
@@ -99,10 +99,12 @@ class Worker {
     std::chrono::steady_clock::time_point arrived;
   };
 
-  void Log(const std::string& s) const { EmitLogLine(options_, id_, s); }
+  void Log(LogLevel level, const std::string& s) const {
+    if (level <= options_.log_level) EmitLogLine(options_, id_, s);
+  }
   // Logs a refusal the first time its cause is seen.
   void LogOnce(const std::string& cause, const std::string& s) {
-    if (admission_.FirstTime(cause)) Log(s + " (logged once)");
+    if (admission_.FirstTime(cause)) Log(LogLevel::kWarning, s + " (logged once)");
   }
   static std::string Name(const PlanKey& plan) {
     return plan.plan_id + " (from participant " + transport::PeerName(plan.owner) + ")";
@@ -146,7 +148,7 @@ class Worker {
     const bool loaded = plans_.erase(plan) > 0;
     admission_.EndPlan(plan);
     DropQueued([&](const Queued& q) { return q.plan == plan; });
-    if (loaded) Log("plan " + plan.plan_id + " ended");
+    if (loaded) Log(LogLevel::kInfo, "plan " + plan.plan_id + " ended");
     // A plan's robot system and solver can be large: give their memory back now rather than
     // hold it for a plan that may never come (the solving heap keeps freed memory otherwise).
     // Only when something ended: a stranger's disposes of nothing must not cost a trim each.
@@ -198,15 +200,16 @@ class Worker {
           bool found = false;
           for (const RobotModel& m : system.robots()) found = found || m.name() == options_.robot;
           if (!found)
-            Log("plan " + plan.plan_id + " has no robot " + options_.robot + "; overflow only");
+            Log(LogLevel::kInfo,
+                "plan " + plan.plan_id + " has no robot " + options_.robot + "; overflow only");
         }
         ctx->solver = std::make_unique<InverseStanceSolver>(
             system, SolverOptionsFor(ctx->loaded->scenario.options));
         plans_[plan] = std::move(ctx);
-        Log("plan " + plan.plan_id + " loaded: " + r.value.source + " (from participant " +
-            transport::PeerName(plan.owner) + ")");
+        Log(LogLevel::kInfo, "plan " + plan.plan_id + " loaded: " + r.value.source +
+                                 " (from participant " + transport::PeerName(plan.owner) + ")");
       } catch (const InputError& e) {
-        Log("plan " + Name(plan) + " rejected: " + e.what());
+        Log(LogLevel::kWarning, "plan " + Name(plan) + " rejected: " + e.what());
         // Its requests are answered as rejected rather than left to wait for a scenario
         // that will never load; the memory of it is bounded like everything a peer can grow.
         if (rejected_plans_.size() >= kMaxRejectedPlans) {
@@ -316,7 +319,8 @@ class Worker {
   // Answers a request with kRejected and the reason, so that its coordinator need not wait for
   // a deadline to learn that no answer will come.
   void Reject(const SolveRequestMessage& m, const std::string& why) {
-    Log("rejected request " + std::to_string(m.request_id) + " of plan " + m.plan_id + ": " + why);
+    Log(LogLevel::kWarning,
+        "rejected request " + std::to_string(m.request_id) + " of plan " + m.plan_id + ": " + why);
     transport::SolveResultMessage out = AnswerTo(m);
     out.result.status = InverseStanceStatus::kRejected;
     out.result.message = why;
@@ -339,23 +343,25 @@ class Worker {
       out.result = InverseStanceResult{};
       out.result.status = InverseStanceStatus::kRejected;
       out.result.message = std::string("malformed query: ") + e.what();
-      Log("request " + std::to_string(m.request_id) + ": " + out.result.message);
+      Log(LogLevel::kWarning,
+          "request " + std::to_string(m.request_id) + ": " + out.result.message);
     }
     channel_->Write(out);
     ++status_.solved;
     status_.in_flight = 0;
     channel_->Write(status_);
-    if (options_.verbose) {
+    if (options_.log_level >= LogLevel::kDebug) {
       const InverseStanceQuery& q = m.query;
       std::string what = q.type == QueryType::kType1 ? "type 1"
                          : q.type == QueryType::kType2
                              ? "type 2 remove " + system.PairName(q.removed)
                              : "type 3 add " + system.PairName(q.added);
-      Log("request " + std::to_string(m.request_id) + " attempt " + std::to_string(m.attempt) +
-          " (" + what + "): " + ToString(out.result.status) + " after " +
-          std::to_string(out.result.iterations) + " iterations in " +
-          std::to_string(out.result.solve_time_s) + " s" +
-          (out.result.message.empty() ? "" : " — " + out.result.message));
+      Log(LogLevel::kDebug, "request " + std::to_string(m.request_id) + " attempt " +
+                                std::to_string(m.attempt) + " (" + what +
+                                "): " + ToString(out.result.status) + " after " +
+                                std::to_string(out.result.iterations) + " iterations in " +
+                                std::to_string(out.result.solve_time_s) + " s" +
+                                (out.result.message.empty() ? "" : " — " + out.result.message));
     }
   }
 

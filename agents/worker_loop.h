@@ -18,12 +18,17 @@
 
 namespace mcsp {
 
+// How much a worker says. kWarning: what an operator must act on (a plan or request refused, a
+// malformed sample); kInfo (default) adds its life (ready, plans loaded and ended, stopping);
+// kDebug adds a line per solve.
+enum class LogLevel { kWarning, kInfo, kDebug };
+
 struct WorkerOptions {
   transport::WorkerRole role = transport::WorkerRole::kSolver;
   std::string robot;      // an agent's robot
   std::string worker_id;  // empty: <role>[-robot]-<host>-<pid>
   transport::DomainOptions domain;
-  bool verbose = false;  // a log line per solve
+  LogLevel log_level = LogLevel::kInfo;
   // Where the log lines go (each with the role and id in front); empty: stderr.
   std::function<void(const std::string&)> log;
 };

@@ -20,8 +20,8 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
   const bool agent = role == transport::WorkerRole::kAgent;
   cli::Command cmd(
       agent ? "mcsp-agent" : "mcsp-solver",
-      agent ? "mcsp-agent --robot NAME [--id ID] [--domain D] [--tag T] [--verbose]"
-            : "mcsp-solver [--id ID] [--domain D] [--tag T] [--verbose]",
+      agent ? "mcsp-agent --robot NAME [--id ID] [--domain D] [--tag T] [--log-level LEVEL]"
+            : "mcsp-solver [--id ID] [--domain D] [--tag T] [--log-level LEVEL]",
       agent ? "  The per-robot agent: solves the single-robot components of robot NAME (and\n"
               "  overflow work) for every plan published on the domain."
             : "  A joint solver worker: solves coupled components (robots sharing contacts) and\n"
@@ -40,7 +40,15 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
       ->type_name("ID");
   cli::AddDomain(app, &o.domain.domain_id);
   cli::AddTag(app, &o.domain.tag);
-  app.add_flag("--verbose", o.verbose, "a log line per solve");
+  std::string level = "info";
+  app.add_option("--log-level", level,
+                 "warning: only what needs acting on (refused plans and requests);\n"
+                 "info (default): also ready, plans loaded and ended, stopping;\n"
+                 "debug: also a line per solve")
+      ->check(CLI::IsMember({"warning", "info", "debug"}))
+      ->type_name("LEVEL");
+  bool verbose = false;
+  app.add_flag("--verbose", verbose, "the same as --log-level debug");
   app.footer(
       "  DDS configuration: CYCLONEDDS_URI (profiles in share/mcsp/cyclonedds/).\n"
       "  Stops cleanly on SIGINT/SIGTERM (within 5 s).\n"
@@ -48,6 +56,9 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
       "  longer than 5 s (the solve in hand); 130 a second signal.");
   if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   if (agent && o.robot.empty()) return cmd.Refuse("--robot NAME is required");
+  o.log_level = verbose || level == "debug" ? LogLevel::kDebug
+                : level == "warning"        ? LogLevel::kWarning
+                                            : LogLevel::kInfo;
   if (const transport::ConfigurationCheck check = transport::CheckEnvironmentConfiguration();
       !check.accepted()) {
     std::cerr << cmd.program() << ": " << check.message << "\n";

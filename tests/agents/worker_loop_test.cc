@@ -172,6 +172,25 @@ TEST_F(WorkerLoop, SolvesItsRequestsAndSaysWhoItIs) {
   EXPECT_EQ(channel_.disposed_status, "solver-1") << "it leaves cleanly";
 }
 
+// How much a worker says, by level: warning keeps only refusals (a broken plan's), info adds
+// its life (ready, plan loaded), debug a line per solve.
+TEST_F(WorkerLoop, TheLogLevelDecidesWhatIsSaid) {
+  for (const LogLevel level : {LogLevel::kWarning, LogLevel::kInfo, LogLevel::kDebug}) {
+    log_.clear();
+    channel_ = FakeChannel();
+    options_.log_level = level;
+    Publish("p", kOwner);
+    Publish("broken", kStranger, /*broken=*/true);
+    Ask("p", 1, kOwner);
+    Run([&] { return channel_.Result("p", 1) != nullptr; });
+    const std::string all = ::testing::PrintToString(log_);
+    EXPECT_EQ(Logged("plan broken (from participant"), 1u) << all;
+    EXPECT_EQ(Logged("] ready (incarnation"), level >= LogLevel::kInfo ? 1u : 0u) << all;
+    EXPECT_EQ(Logged("plan p loaded"), level >= LogLevel::kInfo ? 1u : 0u) << all;
+    EXPECT_EQ(Logged("request 1 attempt 1 (type 1)"), level >= LogLevel::kDebug ? 1u : 0u) << all;
+  }
+}
+
 TEST_F(WorkerLoop, ARequestCountsOnlyForThePlanItsSenderPublished) {
   Publish("p", kOwner);
   Ask("p", 1, kStranger);  // the owner's plan id, from a stranger
