@@ -14,21 +14,17 @@
 #include <string>
 
 #include "agents/worker_channel.h"
+#include "core/log_level.h"
 #include "transport/fleet_participant.h"
 
 namespace mcsp {
-
-// How much a worker says. kWarning: what an operator must act on (a plan or request refused, a
-// malformed sample); kInfo (default) adds its life (ready, plans loaded and ended, stopping);
-// kDebug adds a line per solve.
-enum class LogLevel { kWarning, kInfo, kDebug };
 
 struct WorkerOptions {
   transport::WorkerRole role = transport::WorkerRole::kSolver;
   std::string robot;      // an agent's robot
   std::string worker_id;  // empty: <role>[-robot]-<host>-<pid>
   transport::DomainOptions domain;
-  LogLevel log_level = LogLevel::kInfo;
+  LogLevel log_level = LogLevel::kInfo;  // core/log_level.h
   // Where the log lines go (each with the role and id in front); empty: stderr.
   std::function<void(const std::string&)> log;
 };

@@ -40,13 +40,7 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
       ->type_name("ID");
   cli::AddDomain(app, &o.domain.domain_id);
   cli::AddTag(app, &o.domain.tag);
-  std::string level = "info";
-  app.add_option("--log-level", level,
-                 "warning: only what needs acting on (refused plans and requests);\n"
-                 "info (default): also ready, plans loaded and ended, stopping;\n"
-                 "debug: also a line per solve")
-      ->check(CLI::IsMember({"warning", "info", "debug"}))
-      ->type_name("LEVEL");
+  cli::AddLogLevel(app, &o.log_level);
   bool verbose = false;
   app.add_flag("--verbose", verbose, "the same as --log-level debug");
   app.footer(
@@ -56,9 +50,7 @@ int WorkerMain(int argc, char** argv, transport::WorkerRole role) {
       "  longer than 5 s (the solve in hand); 130 a second signal.");
   if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   if (agent && o.robot.empty()) return cmd.Refuse("--robot NAME is required");
-  o.log_level = verbose || level == "debug" ? LogLevel::kDebug
-                : level == "warning"        ? LogLevel::kWarning
-                                            : LogLevel::kInfo;
+  if (verbose) o.log_level = LogLevel::kDebug;
   if (const transport::ConfigurationCheck check = transport::CheckEnvironmentConfiguration();
       !check.accepted()) {
     std::cerr << cmd.program() << ": " << check.message << "\n";

@@ -31,4 +31,20 @@ CLI::Option* AddTag(CLI::App& app, std::string* tag, const std::string& help) {
       ->type_name("T");
 }
 
+CLI::Option* AddLogLevel(CLI::App& app, LogLevel* level) {
+  return app
+      .add_option_function<std::string>(
+          "--log-level",
+          [level](const std::string& v) {
+            *level = v == "debug"     ? LogLevel::kDebug
+                     : v == "warning" ? LogLevel::kWarning
+                                      : LogLevel::kInfo;
+          },
+          "warning: only what needs acting on (refusals, strangers, lost\n"
+          "workers); info (default): also ready, plans loaded and ended,\n"
+          "workers joining and leaving; debug: also a line per solve")
+      ->check(CLI::IsMember({"warning", "info", "debug"}))
+      ->type_name("LEVEL");
+}
+
 }  // namespace mcsp::cli

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/log_level.h"
+
 namespace mcsp::cli {
 
 // The highest domain id: the RTPS port mapping (7400 + 250 x id, plus offsets) leaves no port
@@ -23,5 +25,9 @@ CLI::Option* AddDomain(CLI::App& app, uint32_t* domain,
 CLI::Option* AddTag(
     CLI::App& app, std::string* tag,
     const std::string& help = "Discovery/Tag: only processes with the same tag see each other");
+
+// --log-level warning|info|debug into *level (core/log_level.h says what each shows); --verbose,
+// where a program has it, is debug.
+CLI::Option* AddLogLevel(CLI::App& app, LogLevel* level);
 
 }  // namespace mcsp::cli

@@ -85,7 +85,9 @@ struct DdsEvaluator::Impl {
     if (!options.log) options.log = [](const std::string&) {};
   }
 
-  void Log(const std::string& s) { options.log(s); }
+  void Log(LogLevel level, const std::string& s) {
+    if (level <= options.log_level) options.log(s);
+  }
 
   void Unassign(Request& r) {
     auto w = workers.find(r.worker);
@@ -97,7 +99,8 @@ struct DdsEvaluator::Impl {
     for (uint64_t id : std::set<uint64_t>(w.requests)) {
       auto it = requests.find(id);
       if (it == requests.end() || it->second.done) continue;
-      Log("request " + std::to_string(id) + " moves off " + w.status.worker_id + ": " + why);
+      Log(LogLevel::kInfo,
+          "request " + std::to_string(id) + " moves off " + w.status.worker_id + ": " + why);
       ++stats.reassigned;
       Unassign(it->second);
     }
@@ -106,7 +109,7 @@ struct DdsEvaluator::Impl {
 
   // Logs s the first time its cause is seen.
   void LogOnce(const std::string& cause, const std::string& s) {
-    if (logged.First(cause)) Log(s + " (logged once)");
+    if (logged.First(cause)) Log(LogLevel::kWarning, s + " (logged once)");
   }
 
   // A worker id belongs to the participant that announced it first, for as long as that
@@ -116,9 +119,9 @@ struct DdsEvaluator::Impl {
   // restarted under its id is still seen.
   void Join(const std::string& id, const transport::WorkerStatusMessage& status,
             const PeerKey& key) {
-    Log("worker " + id + " joined: " + transport::ToString(status.role) +
-        (status.robot.empty() ? "" : " for " + status.robot) + " on " + status.host + ", pid " +
-        std::to_string(status.pid));
+    Log(LogLevel::kInfo, "worker " + id + " joined: " + transport::ToString(status.role) +
+                             (status.robot.empty() ? "" : " for " + status.robot) + " on " +
+                             status.host + ", pid " + std::to_string(status.pid));
     WorkerEntry& w = workers[id];
     w.status = status;
     w.key = key;
@@ -139,7 +142,8 @@ struct DdsEvaluator::Impl {
   }
 
   void Leave(std::map<std::string, WorkerEntry>::iterator it, bool crashed) {
-    Log("worker " + it->first + (crashed ? " lost (lease expired)" : " left"));
+    Log(crashed ? LogLevel::kWarning : LogLevel::kInfo,
+        "worker " + it->first + (crashed ? " lost (lease expired)" : " left"));
     Requeue(it->second, crashed ? "worker lost" : "worker left");
     workers.erase(it);
   }
@@ -155,8 +159,8 @@ struct DdsEvaluator::Impl {
         Leave(it++, false);  // ending: its dispose came with its last status, and it is gone
         continue;
       }
-      Log("worker " + it->first + " restarted (new incarnation " +
-          std::to_string(w.claim->status.incarnation) + ", new participant)");
+      Log(LogLevel::kInfo, "worker " + it->first + " restarted (new incarnation " +
+                               std::to_string(w.claim->status.incarnation) + ", new participant)");
       Requeue(w, "worker restarted");
       w.status = w.claim->status;
       w.key = w.claim->key;
@@ -210,8 +214,8 @@ struct DdsEvaluator::Impl {
         continue;
       }
       if (w.status.incarnation != s.value.incarnation) {
-        Log("worker " + id + " restarted (new incarnation " + std::to_string(s.value.incarnation) +
-            ")");
+        Log(LogLevel::kInfo, "worker " + id + " restarted (new incarnation " +
+                                 std::to_string(s.value.incarnation) + ")");
         Requeue(w, "worker restarted");
       }
       w.status = s.value;
@@ -314,8 +318,8 @@ struct DdsEvaluator::Impl {
       const transport::ShapeCheck shape = transport::CheckResultShape(system, r.query, m.result);
       if (!shape.fits()) {
         ++stats.rejected;
-        Log("rejected the result of request " + std::to_string(m.request_id) + " from " +
-            m.worker_id + ": " + shape.message);
+        Log(LogLevel::kWarning, "rejected the result of request " + std::to_string(m.request_id) +
+                                    " from " + m.worker_id + ": " + shape.message);
         continue;
       }
       if (r.done) {
@@ -330,8 +334,9 @@ struct DdsEvaluator::Impl {
     const Clock::time_point now = channel->Now();
     for (auto& [id, r] : requests) {
       if (r.done || r.worker.empty() || now < r.deadline) continue;
-      Log("request " + std::to_string(id) + " unanswered by " + r.worker + " after " +
-          std::to_string(options.request_timeout_s) + " s: reassigning");
+      Log(LogLevel::kWarning, "request " + std::to_string(id) + " unanswered by " + r.worker +
+                                  " after " + std::to_string(options.request_timeout_s) +
+                                  " s: reassigning");
       ++stats.reassigned;
       ++stats.timed_out;
       r.timed_out.insert(r.worker);

@@ -25,6 +25,7 @@
 
 #include "coordinator/evaluator.h"
 #include "coordinator/fleet_channel.h"
+#include "core/log_level.h"
 
 namespace mcsp {
 
@@ -34,6 +35,7 @@ struct DdsEvaluatorOptions {
   double worker_wait_s = 30.0;      // how long to wait for any worker before giving up
   std::function<bool()> stop;       // polled; true aborts with EvaluationInterrupted
   std::function<void(const std::string&)> log;
+  LogLevel log_level = LogLevel::kInfo;  // what of it reaches log (core/log_level.h)
   int max_speculative = 8;     // look-ahead solves outstanding at once; 0 turns look-ahead off
   size_t cache_entries = 512;  // answers kept for queries asked again or solved ahead
   // The worker ids this plan may use; empty: any that announces itself. mcsp-plan names the

@@ -71,7 +71,8 @@ int RunLocalFleet(const LocalFleetOptions& o, const std::atomic<bool>* stop) {
   const std::string agent_uri = ChildConfiguration(o, "agent");
   const std::string solver_uri = ChildConfiguration(o, "solver");
   const std::string coordinator_uri = ChildConfiguration(o, "coordinator");
-  const std::vector<std::string> dds = {"--domain", std::to_string(o.domain), "--tag", o.tag};
+  const std::vector<std::string> dds = {"--domain",    std::to_string(o.domain), "--tag", o.tag,
+                                        "--log-level", ToString(o.log_level)};
   FleetLogs logs(o.log_dir);
   std::map<pid_t, std::string> children;  // pid -> what it is (its worker id)
   auto worker_args = [&](std::vector<std::string> a) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/log_level.h"
+
 namespace mcsp {
 
 struct LocalFleetOptions {
@@ -21,6 +23,7 @@ struct LocalFleetOptions {
   // with DIR/<its role>/security.xml added to its profile. Empty: no DDS Security.
   std::string security_dir;
   bool verbose_workers = false;
+  LogLevel log_level = LogLevel::kInfo;  // every child's --log-level
   // One log file per child: DIR/<worker id>.log (agent-ROBOT, solver-N) with all a worker
   // writes, DIR/coordinator.log with the coordinator's log (its stderr; the run's result lines
   // still go to this terminal), and DIR/fleet.txt: a line per child with role, id, pid and log

@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
     eo.worker_wait_s = args.worker_wait;
     eo.stop = [stop] { return stop->load(); };
     eo.log = log;
+    eo.log_level = args.log_level;
     eo.max_speculative = args.look_ahead;
     eo.accepted_workers.insert(args.accept_workers.begin(), args.accept_workers.end());
     mcsp::DdsFleetChannel channel(&participant);

@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
                                std::to_string(fleet.domain));
     }
     fleet.verbose_workers = args.verbose_workers;
+    fleet.log_level = args.log_level;
     fleet.log_dir = args.log_dir;
     std::vector<std::string>& ca = fleet.coordinator_args;
     ca = {args.scenario, "--planner", mcsp::ToString(args.planner)};

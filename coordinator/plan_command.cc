@@ -102,6 +102,7 @@ std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand 
         ->type_name("ID,ID...");
   }
   // Options mcsp-plan hands on to its coordinator, which both take.
+  cli::AddLogLevel(app, &a->log_level);
   cli::AddReal(app, "--request-timeout", &a->request_timeout, cli::PositiveSeconds(kMaxTimeLimitS),
                "reassign a request not answered in S s (default 60)")
       ->type_name("S");

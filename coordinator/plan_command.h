@@ -13,6 +13,7 @@
 #include "coordinator/evaluator.h"
 #include "coordinator/stance_planner.h"
 #include "coordinator/stance_tree.h"
+#include "core/log_level.h"
 #include "core/plan.h"
 #include "io/scenario_loader.h"
 
@@ -36,6 +37,7 @@ struct PlanCommandArgs {
   int expect_workers = 1;  // the coordinator starts when this many workers are matched
   int look_ahead = 8;      // look-ahead solves outstanding at once (0: none)
   bool verbose_workers = false;
+  LogLevel log_level = LogLevel::kInfo;  // the coordinator's, and mcsp-plan's children's
   // mcsp-plan: one log file per child of the local fleet, and fleet.txt naming them
   // (LocalFleetOptions::log_dir); empty: the children write to this terminal.
   std::string log_dir;

@@ -4,6 +4,7 @@
 // sleeps: each case runs in milliseconds and the same way every time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <functional>
 #include <map>
@@ -208,6 +209,43 @@ TEST_F(FleetScheduler, ALostWorkersRequestMovesAtOnce) {
   EXPECT_EQ(channel_.sent[1].worker_id, "solver-b");
   EXPECT_EQ(evaluator.stats().reassigned, 1);
   EXPECT_LT(channel_.Elapsed(), options_.request_timeout_s) << "no wait for the timeout";
+}
+
+// The coordinator's log by level: a lost worker is a warning, its joining and its request
+// moving are the pool's life (info).
+TEST_F(FleetScheduler, TheLogLevelDecidesWhatTheCoordinatorSays) {
+  for (const LogLevel level : {LogLevel::kWarning, LogLevel::kInfo}) {
+    channel_ = FakeChannel();
+    answered_ = 0;
+    std::vector<std::string> log;
+    options_.log = [&](const std::string& s) { log.push_back(s); };
+    options_.log_level = level;
+    channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1));
+    channel_.Status("solver-b", WorkerRole::kSolver, "", Key(2));
+    bool lost = false;
+    channel_.on_wait = [&] {
+      for (; answered_ < channel_.sent.size(); ++answered_) {
+        const SolveRequestMessage& r = channel_.sent[answered_];
+        if (r.worker_id == "solver-a" && !lost) {
+          lost = true;
+          channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1), 1,
+                          InstanceState::kNoWriters);
+        } else if (r.worker_id == "solver-b") {
+          channel_.Answer(r, Key(2), 2);
+        }
+      }
+    };
+    DdsEvaluator evaluator(&channel_, scenario_.system, options_);
+    evaluator.Evaluate({Query(true)});
+    auto said = [&](const std::string& what) {
+      return std::count_if(log.begin(), log.end(),
+                           [&](const std::string& s) { return s.find(what) != std::string::npos; });
+    };
+    const std::string all = ::testing::PrintToString(log);
+    EXPECT_EQ(said("worker solver-a lost"), 1) << all;
+    EXPECT_EQ(said("worker solver-b joined"), level >= LogLevel::kInfo ? 1 : 0) << all;
+    EXPECT_EQ(said("moves off solver-a"), level >= LogLevel::kInfo ? 1 : 0) << all;
+  }
 }
 
 TEST_F(FleetScheduler, ARestartedWorkerIsSentItsRequestAgain) {
