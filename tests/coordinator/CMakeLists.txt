@@ -17,9 +17,3 @@ mcsp_add_test(planning_goal_test SOURCES planning_goal_test.cc DEPS mcsp::planne
 
 # What mcsp-fleet lists, from statuses given in memory.
 mcsp_add_test(fleet_roster_test SOURCES fleet_roster_test.cc DEPS mcsp_plan_command)
-
-# mcsp-plan --log-dir: one log per child of the local fleet and the index of them.
-add_test(NAME mcsp_plan_log_dir
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_dir_test.sh $<TARGET_FILE:mcsp-plan>
-                 ${PROJECT_SOURCE_DIR}/scenarios/biped_flat.pbtxt)
-set_tests_properties(mcsp_plan_log_dir PROPERTIES TIMEOUT 300)

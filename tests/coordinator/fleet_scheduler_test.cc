@@ -127,6 +127,25 @@ class FleetScheduler : public ::testing::Test {
     };
   }
 
+  // Two solvers; solver-a's lease runs out on its first request, before it answers, and
+  // solver-b answers everything sent to it (marker 2).
+  void LoseSolverAOnItsFirstRequest() {
+    channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1));
+    channel_.Status("solver-b", WorkerRole::kSolver, "", Key(2));
+    channel_.on_wait = [this, lost = false]() mutable {
+      for (; answered_ < channel_.sent.size(); ++answered_) {
+        const SolveRequestMessage& r = channel_.sent[answered_];
+        if (r.worker_id == "solver-a" && !lost) {
+          lost = true;
+          channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1), 1,
+                          InstanceState::kNoWriters);
+        } else if (r.worker_id == "solver-b") {
+          channel_.Answer(r, Key(2), 2);
+        }
+      }
+    };
+  }
+
   Scenario scenario_;
   DdsEvaluatorOptions options_;
   FakeChannel channel_;
@@ -189,20 +208,7 @@ TEST_F(FleetScheduler, AnUnansweredRequestMovesToAnotherWorkerAtItsTimeout) {
 }
 
 TEST_F(FleetScheduler, ALostWorkersRequestMovesAtOnce) {
-  channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1));
-  channel_.Status("solver-b", WorkerRole::kSolver, "", Key(2));
-  bool lost = false;
-  channel_.on_wait = [&] {
-    for (; answered_ < channel_.sent.size(); ++answered_) {
-      const SolveRequestMessage& r = channel_.sent[answered_];
-      if (r.worker_id == "solver-a" && !lost) {
-        lost = true;  // its lease expires before it answers
-        channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1), 1, InstanceState::kNoWriters);
-      } else if (r.worker_id == "solver-b") {
-        channel_.Answer(r, Key(2), 2);
-      }
-    }
-  };
+  LoseSolverAOnItsFirstRequest();
   DdsEvaluator evaluator(&channel_, scenario_.system, options_);
   EXPECT_EQ(evaluator.Evaluate({Query(true)})[0].iterations, 2);
   ASSERT_EQ(channel_.sent.size(), 2u);
@@ -220,21 +226,7 @@ TEST_F(FleetScheduler, TheLogLevelDecidesWhatTheCoordinatorSays) {
     std::vector<std::string> log;
     options_.log = [&](const std::string& s) { log.push_back(s); };
     options_.log_level = level;
-    channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1));
-    channel_.Status("solver-b", WorkerRole::kSolver, "", Key(2));
-    bool lost = false;
-    channel_.on_wait = [&] {
-      for (; answered_ < channel_.sent.size(); ++answered_) {
-        const SolveRequestMessage& r = channel_.sent[answered_];
-        if (r.worker_id == "solver-a" && !lost) {
-          lost = true;
-          channel_.Status("solver-a", WorkerRole::kSolver, "", Key(1), 1,
-                          InstanceState::kNoWriters);
-        } else if (r.worker_id == "solver-b") {
-          channel_.Answer(r, Key(2), 2);
-        }
-      }
-    };
+    LoseSolverAOnItsFirstRequest();
     DdsEvaluator evaluator(&channel_, scenario_.system, options_);
     evaluator.Evaluate({Query(true)});
     auto said = [&](const std::string& what) {
