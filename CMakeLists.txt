@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.19)  # string(JSON) (viewer/CMakeLists.txt)
 # C is required: idlc (Cyclone DDS) emits .c files for the wire types.
 project(mcsp VERSION 0.1.0 LANGUAGES C CXX)
 

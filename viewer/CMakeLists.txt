@@ -10,6 +10,14 @@ endif()
 set(MCSP_VIEWER_ENABLED ON PARENT_SCOPE)
 set(MCSP_NODE ${MCSP_NODE} PARENT_SCOPE)
 
+# mcsp-view --version reads the viewer package's version: it must be the project's.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/package.json MCSP_VIEWER_PACKAGE)
+string(JSON MCSP_VIEWER_VERSION GET "${MCSP_VIEWER_PACKAGE}" version)
+if(NOT MCSP_VIEWER_VERSION STREQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "viewer/package.json has version ${MCSP_VIEWER_VERSION}, the project "
+                      "${PROJECT_VERSION}: make them equal (mcsp-view --version prints it)")
+endif()
+
 # build/bin/mcsp-view runs the script in the source tree, next to its node_modules and dist.
 set(MCSP_VIEW_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/bin/mcsp-view.mjs)
 configure_file(mcsp-view.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mcsp-view

@@ -19,6 +19,12 @@ const EXIT_RENDER = 1;
 const EXIT_INPUT = 2;
 const EXIT_BROWSER = 3;
 
+// The viewer's version is its package's (viewer/package.json), which CMake holds equal to the
+// project's, so that `mcsp-view --version` says what every other program says.
+function version() {
+  return JSON.parse(readFileSync(join(here, '..', 'package.json'), 'utf8')).version;
+}
+
 function usage() {
   return `usage: mcsp-view PLAN.json [--open] [--serve PORT]
        mcsp-view PLAN.json --png DIR [--steps all|N,M,...] [--size WxH] [--strip FILE]
@@ -33,6 +39,7 @@ function usage() {
   --strip FILE     also tile the rendered steps into one PNG, left to right, row by row
   --strip-cols N   tiles per row of the strip (default: up to 5, rows balanced)
   --chromium PATH  browser to render with (default $MCSP_CHROMIUM or /usr/bin/chromium)
+  -h, --help       this text;  --version  the program's version
   Exit 0: done; 1: the page could not render the plan; 2: bad input (arguments, missing or
   broken plan file); 3: no usable Chromium.`;
 }
@@ -49,6 +56,9 @@ function parseArgs(argv) {
     };
     if (s === '-h' || s === '--help') {
       console.log(usage());
+      process.exit(0);
+    } else if (s === '--version') {
+      console.log(`mcsp-view ${version()}`);
       process.exit(0);
     } else if (s === '--open') a.open = true;
     else if (s === '--serve') {
@@ -226,7 +236,7 @@ async function main() {
   } catch (e) {
     if (e instanceof InputError) {
       console.error(`mcsp-view: ${e.message}`);
-      if (!a) console.error(usage());
+      if (!a) console.error("Try 'mcsp-view --help' for more information.");
       process.exit(EXIT_INPUT);
     }
     if (e instanceof BrowserMissing) {
