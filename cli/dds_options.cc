@@ -36,14 +36,14 @@ CLI::Option* AddLogLevel(CLI::App& app, LogLevel* level) {
       .add_option_function<std::string>(
           "--log-level",
           [level](const std::string& v) {
-            *level = v == "debug"     ? LogLevel::kDebug
-                     : v == "warning" ? LogLevel::kWarning
-                                      : LogLevel::kInfo;
+            for (const LogLevel l : {LogLevel::kWarning, LogLevel::kInfo, LogLevel::kDebug})
+              if (v == ToString(l)) *level = l;
           },
           "warning: only what needs acting on (refusals, strangers, lost\n"
           "workers); info (default): also ready, plans loaded and ended,\n"
           "workers joining and leaving; debug: also a line per solve")
-      ->check(CLI::IsMember({"warning", "info", "debug"}))
+      ->check(CLI::IsMember(
+          {ToString(LogLevel::kWarning), ToString(LogLevel::kInfo), ToString(LogLevel::kDebug)}))
       ->type_name("LEVEL");
 }
 

@@ -356,18 +356,14 @@ const char* ContactTypeName(ContactType t) {
 
 using Json = nlohmann::ordered_json;  // keys in the order written: the file reads top-down
 
-// Non-finite numbers (a failed step's residue) become null, as JavaScript's JSON.stringify
-// writes them; nlohmann does the same when dumping, this keeps the intent visible.
-Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-
-Json Vec(const Vector3& v) { return Json::array({Num(v.x()), Num(v.y()), Num(v.z())}); }
+Json Vec(const Vector3& v) { return Json::array({Json(v.x()), Json(v.y()), Json(v.z())}); }
 
 // A pose as {"position": [x, y, z], "quaternion": [x, y, z, w]}, the order of the plan's
 // free-flyer bases (and of three.js).
 Json Pose(const Isometry3& X) {
   const Eigen::Quaterniond q(X.linear());
   return Json{{"position", Vec(X.translation())},
-              {"quaternion", Json::array({Num(q.x()), Num(q.y()), Num(q.z()), Num(q.w())})}};
+              {"quaternion", Json::array({Json(q.x()), Json(q.y()), Json(q.z()), Json(q.w())})}};
 }
 
 // One contact of a step: the pair by name, the placement, and where its patch lies in world at
@@ -380,11 +376,11 @@ Json ContactJson(const RobotSystem& sys, const Contact& c, const std::vector<Rob
               {"surface1", sys.surface(c.pair.s1).name},
               {"robot2", sys.robot(c.pair.r2).name()},
               {"surface2", sys.surface(c.pair.s2).name},
-              {"x", Num(c.placement.x)},
-              {"y", Num(c.placement.y)},
-              {"theta", Num(c.placement.theta)},
+              {"x", Json(c.placement.x)},
+              {"y", Json(c.placement.y)},
+              {"theta", Json(c.placement.theta)},
               {"type", ContactTypeName(patch.type)},
-              {"friction", Num(patch.friction)},
+              {"friction", Json(patch.friction)},
               {"bearer", sys.SurfaceName(patch.bearer)},
               {"points", points}};
 }
@@ -399,7 +395,7 @@ void SystemJson(const Scenario& sc, Json* j) {
     Json robot{{"name", m.name()},
                {"kind", ToString(m.kind())},
                {"root_body", m.body(0).name},
-               {"mass", Num(m.total_mass())}};
+               {"mass", Json(m.total_mass())}};
     if (!HasFreeFlyer(m.kind())) robot["base_placement"] = Pose(m.base_placement());
     const bool has_source = static_cast<size_t>(r) < sc.robot_sources.size();
     const RobotSource* source = has_source ? &sc.robot_sources[static_cast<size_t>(r)] : nullptr;
@@ -422,11 +418,11 @@ void SystemJson(const Scenario& sc, Json* j) {
                  {"name", s.name},
                  {"body", m.body(s.body).name},
                  {"type", ContactTypeName(s.type)},
-                 {"friction", Num(s.friction)}};
-    if (s.sphere_radius > 0) surface["sphere_radius"] = Num(s.sphere_radius);
+                 {"friction", Json(s.friction)}};
+    if (s.sphere_radius > 0) surface["sphere_radius"] = Json(s.sphere_radius);
     surface["frame"] = Pose(s.X_BS);
     Json polygon = Json::array();
-    for (const Eigen::Vector2d& v : s.polygon) polygon.push_back({Num(v.x()), Num(v.y())});
+    for (const Eigen::Vector2d& v : s.polygon) polygon.push_back({Json(v.x()), Json(v.y())});
     surface["polygon"] = polygon;
     surfaces.push_back(surface);
   }
@@ -481,14 +477,14 @@ Json StepJson(const RobotSystem& sys, const PlanStep& s, size_t index) {
       Json joints = Json::object();
       for (int b : m.moving_joint_bodies()) {
         const Joint& jt = m.body(b).joint;
-        joints[jt.name] = Num(q[jt.q_index]);
+        joints[jt.name] = Json(q[jt.q_index]);
       }
       configuration[m.name()] = joints;
     }
     if (HasFreeFlyer(m.kind())) {
       base[m.name()] =
           Json{{"position", Vec(q.head<3>())},
-               {"quaternion", Json::array({Num(q[3]), Num(q[4]), Num(q[5]), Num(q[6])})}};
+               {"quaternion", Json::array({Json(q[3]), Json(q[4]), Json(q[5]), Json(q[6])})}};
     }
     if (m.kind() != RobotKind::kEnvironment && m.total_mass() > 0) {
       com[m.name()] = Vec(CenterOfMass(m, poses[static_cast<size_t>(r)]));
@@ -522,15 +518,16 @@ std::string PlanToJson(const Scenario& sc, const Plan& plan) {
                     {"solves_type2", st.solves_type2},
                     {"solves_type3", st.solves_type3},
                     {"screened", st.screened},
-                    {"solve_time_s", Num(st.solve_time_s)},
-                    {"wall_time_s", Num(st.wall_time_s)}};
+                    {"solve_time_s", Json(st.solve_time_s)},
+                    {"wall_time_s", Json(st.wall_time_s)}};
   SystemJson(sc, &j);
   Json steps = Json::array();
   for (size_t i = 0; i < plan.steps.size(); ++i)
     steps.push_back(StepJson(sc.system, plan.steps[i], i));
   j["steps"] = steps;
   // Indented by one space (the viewer and scripts read it; people grep it); bytes that are not
-  // UTF-8 in a name or URDF become U+FFFD rather than an exception.
+  // UTF-8 in a name or URDF become U+FFFD rather than an exception; non-finite numbers (a failed
+  // step's residue) are written as null, as JavaScript's JSON.stringify writes them.
   return j.dump(1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
