@@ -57,6 +57,7 @@ include(GNUInstallDirs)
 
 include(cmake/mcsp_layers.cmake)
 include(cmake/mcsp_test.cmake)
+include(cmake/mcsp_stepping_stones.cmake)
 
 add_subdirectory(idl)
 add_subdirectory(core)

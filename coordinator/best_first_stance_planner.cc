@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <queue>
 
 #include "coordinator/stance_distance.h"
@@ -11,7 +13,9 @@
 #include "coordinator/stance_tree.h"
 #include "core/adjacency.h"
 #include "core/contact_component.h"
+#include "core/surface_index.h"
 #include "core/validator.h"
+#include "solver/candidate_screen.h"
 #include "solver/collision_model.h"
 #include "solver/fcl_collision_checker.h"
 #include "solver/independent_collision_checker.h"
@@ -33,6 +37,7 @@ struct BestFirstStancePlanner::Impl {
   SolverOptions solver_options;
   PlanningGoal goal;
   Adjacency adjacency;
+  SurfaceIndex surfaces;
   StanceTree tree;
 
   Impl(const Scenario& s, Evaluator* e, const SolverOptions& o)
@@ -40,7 +45,8 @@ struct BestFirstStancePlanner::Impl {
         evaluator(e),
         solver_options(o),
         goal(s),
-        adjacency(s.system.CandidatePairs(), s.persistent) {}
+        adjacency(s.system.CandidatePairs(), s.persistent),
+        surfaces(s.system) {}
 
   std::vector<int> ComponentFor(const Stance& stance, const SurfacePair& p) const {
     std::vector<int> comp = ComponentOf(sc.system, stance, p.r1);
@@ -97,9 +103,14 @@ struct BestFirstStancePlanner::Impl {
 
   // One query per removable contact (type 2) and per candidate surface pair not in contact
   // (type 3). Hopeless ones are screened where they are solved (solver/candidate_screen.h), by
-  // the agent of the robot in the fleet. changed may be null (a look-ahead for the evaluator).
+  // the agent of the robot in the fleet; but a new contact with the environment is first looked
+  // up in the surface index, and pairs beyond every reach bound are not asked at all: in a
+  // large environment they are nearly all of them, and the screen would refuse each. changed
+  // and out_of_reach may be null (a look-ahead for the evaluator); out_of_reach counts the pairs
+  // left out.
   std::vector<InverseStanceQuery> ExpansionQueries(const StanceTreeNode& node,
-                                                   std::vector<SurfacePair>* changed) const {
+                                                   std::vector<SurfacePair>* changed,
+                                                   int* out_of_reach) const {
     std::vector<InverseStanceQuery> queries;
     for (const SurfacePair& c : adjacency.RemovableContacts(node.step.stance)) {
       InverseStanceQuery q = BaseQuery(node);
@@ -109,7 +120,12 @@ struct BestFirstStancePlanner::Impl {
       queries.push_back(q);
       if (changed) changed->push_back(c);
     }
+    ReachLookup reach(*this, node);
     for (const SurfacePair& p : adjacency.AdditionClasses(node.step.stance)) {
+      if (!reach.MayReach(p)) {
+        if (out_of_reach) ++*out_of_reach;
+        continue;
+      }
       InverseStanceQuery q = BaseQuery(node);
       q.type = QueryType::kType3;
       q.added = p;
@@ -119,6 +135,34 @@ struct BestFirstStancePlanner::Impl {
     }
     return queries;
   }
+
+  // The environment partners in reach of each robot surface at one node, looked up once.
+  class ReachLookup {
+   public:
+    ReachLookup(const Impl& im, const StanceTreeNode& node) : im_(im), node_(node) {}
+    bool MayReach(const SurfacePair& p) {
+      const RobotSystem& sys = im_.sc.system;
+      const bool env1 = sys.robot(p.r1).kind() == RobotKind::kEnvironment;
+      const bool env2 = sys.robot(p.r2).kind() == RobotKind::kEnvironment;
+      if (env1 == env2) return true;
+      const int own = env1 ? p.s2 : p.s1;
+      const int partner = env1 ? p.s1 : p.s2;
+      auto it = partners_.find(own);
+      if (it == partners_.end()) {
+        it = partners_
+                 .emplace(own, EnvironmentPartnersInReach(sys, im_.surfaces, own, node_.step.stance,
+                                                          node_.step.q))
+                 .first;
+      }
+      if (!it->second) return true;
+      return std::binary_search(it->second->begin(), it->second->end(), partner);
+    }
+
+   private:
+    const Impl& im_;
+    const StanceTreeNode& node_;
+    std::map<int, std::optional<std::vector<int>>> partners_;
+  };
 };
 
 BestFirstStancePlanner::BestFirstStancePlanner(const Scenario& scenario, Evaluator* evaluator,
@@ -164,7 +208,11 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     const StanceTreeNode node = im.tree.node(id);
 
     std::vector<SurfacePair> changed;
-    const std::vector<InverseStanceQuery> queries = im.ExpansionQueries(node, &changed);
+    int out_of_reach = 0;
+    const std::vector<InverseStanceQuery> queries =
+        im.ExpansionQueries(node, &changed, &out_of_reach);
+    // Left out by the index, they are screened candidates all the same.
+    stats.screened += out_of_reach;
     // The stances these queries may produce are expanded the same way: an evaluator with idle
     // workers can start on them before this expansion is merged.
     EvaluationHints hints;
@@ -172,7 +220,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     hints.next_cost = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top().first;
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
       const StanceTreeNode child = im.Child(node, queries[i], r);
-      return FollowUp{im.goal.Cost(r.q, child.stage), im.ExpansionQueries(child, nullptr)};
+      return FollowUp{im.goal.Cost(r.q, child.stage), im.ExpansionQueries(child, nullptr, nullptr)};
     };
     const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries, hints);
     for (size_t i = 0; i < results.size() && reached < 0; ++i) {

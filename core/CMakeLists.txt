@@ -21,6 +21,7 @@ add_library(mcsp_core STATIC
   robot_system.cc
   stance.cc
   surface.cc
+  surface_index.cc
   validator.cc
 )
 add_library(mcsp::core ALIAS mcsp_core)

@@ -239,4 +239,43 @@ ScreenVerdict ScreenQuery(const RobotSystem& system, const InverseStanceQuery& q
   return {};
 }
 
+std::optional<std::vector<int>> EnvironmentPartnersInReach(const RobotSystem& system,
+                                                           const SurfaceIndex& index, int surface,
+                                                           const Stance& stance,
+                                                           const SystemConfiguration& q) {
+  const int robot = system.surface(surface).robot;
+  const RobotKind kind = system.robot(robot).kind();
+  if (kind != RobotKind::kFreeBase && kind != RobotKind::kFixedBase) return std::nullopt;
+  // Reachable: the distance between one surface's origin and the other's polygon is at most
+  // the chains' reach. Which origin depends on the pair's order; from this surface's origin
+  // to the partner's polygon or origin it is at most that reach plus this surface's radius.
+  const Vector3 o = system.ComputeSurfaceFrameAt(surface, q).o;
+  const double chain = ChainLength(system, surface);
+  const double reach =
+      (kind == RobotKind::kFreeBase ? 2.0 * chain : chain) + PatchRadius(system.surface(surface));
+  // ReachableFromAnchors, for partners ordered after this robot (an environment robot listed
+  // before it, Definition 1's order): each environment contact the robot keeps stays put, and
+  // the new contact's polygon is within the chain between the two surfaces of its origin.
+  struct Ball {
+    Vector3 centre;
+    double radius;
+  };
+  std::vector<Ball> anchors;
+  for (const Contact& c : stance.contacts()) {
+    if (c.pair.r1 != robot || system.robot(c.pair.r2).kind() != RobotKind::kEnvironment) continue;
+    anchors.push_back(
+        {system.ComputeSurfaceFrameAt(c.pair.s1, q).o, PathLength(system, c.pair.s1, surface)});
+  }
+  std::vector<int> out;
+  for (int e : index.Near(o, reach)) {
+    const Aabb& box = index.Bounds(e);
+    bool keep = true;
+    if (system.surface(e).robot < robot) {
+      for (const Ball& b : anchors) keep = keep && !(box.Distance(b.centre) > b.radius);
+    }
+    if (keep) out.push_back(e);
+  }
+  return out;
+}
+
 }  // namespace mcsp

@@ -11,10 +11,13 @@
 // solution.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/inverse_stance_query.h"
 #include "core/robot_system.h"
+#include "core/surface_index.h"
 
 namespace mcsp {
 
@@ -38,5 +41,16 @@ struct ScreenVerdict {
 };
 
 ScreenVerdict ScreenQuery(const RobotSystem& system, const InverseStanceQuery& query);
+
+// The environment surfaces that can pass ScreenQuery's reach tests as the new partner of
+// `surface` (a surface of a robot, not of the environment) in a type 3 query from `stance` at
+// warm start q: a superset of them, ascending, found through the index without looking at the
+// others; nullopt when the tests give no bound (a carried object's surface). A planner that
+// leaves out the other pairs sends only queries the screen could not refuse by reach, and gets
+// the plan it would have got.
+std::optional<std::vector<int>> EnvironmentPartnersInReach(const RobotSystem& system,
+                                                           const SurfaceIndex& index, int surface,
+                                                           const Stance& stance,
+                                                           const SystemConfiguration& q);
 
 }  // namespace mcsp

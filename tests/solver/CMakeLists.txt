@@ -4,3 +4,4 @@ mcsp_add_test(solver_test
           candidate_screen_test.cc contact_exemption_test.cc kkt_ldlt_test.cc
           ipopt_clock_test.cc
   DEPS mcsp::solver mcsp::io PkgConfig::IPOPT)
+add_dependencies(solver_test mcsp_stepping_stones)  # EnvironmentPartnersInReach on a field

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 #include "io/scenario_loader.h"
 
 namespace mcsp {
@@ -128,6 +131,88 @@ TEST_F(CandidateScreenBox, AHeldBoxReachesNoFartherThanTheCarriersChain) {
   // from the soles, less the worktop's 1.4 m radius, is beyond the chain from sole to palm.
   for (const char* robot : {"box", "hrp2"}) q.warm_start[*sc_.system.FindRobot(robot)][0] -= 6.0;
   EXPECT_EQ(ScreenQuery(sc_.system, q).reason, ScreenReason::kOutOfReach);
+}
+
+}  // namespace
+}  // namespace mcsp
+
+namespace mcsp {
+namespace {
+
+// The surface index leaves out only environment partners the screen refuses by reach, on the
+// hill of biped_terrain and on a field of 100 stepping stones (generated at build time), from
+// the start and from seeded postures and stances around it; and on the field it leaves out
+// most of them.
+void ExpectPartnersInReachAreASuperset(const std::string& file, int* left_out, int* kept) {
+  const Scenario sc = LoadScenarioFile(file).scenario;
+  const RobotSystem& sys = sc.system;
+  const SurfaceIndex index(sys);
+  const int robot = *sys.FindRobot("hrp2");
+  const std::vector<SurfacePair> candidates = sys.CandidatePairs();
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> shift(-0.8, 0.8), noise(-0.3, 0.3);
+  for (int sample = 0; sample < 12; ++sample) {
+    SystemConfiguration q = sc.start_configuration;
+    if (sample > 0) {
+      Eigen::VectorXd& x = q[static_cast<size_t>(robot)];
+      x[0] += 2.0 * shift(rng);
+      x[1] += shift(rng);
+      for (int k = 7; k < x.size(); ++k) x[k] += noise(rng);
+    }
+    std::vector<Stance> stances = {sc.start_stance};
+    for (const Contact& c : sc.start_stance.contacts())
+      stances.push_back(sc.start_stance.Without(c.pair));
+    for (const Stance& stance : stances) {
+      for (const char* sole : {"hrp2/r_sole", "hrp2/l_sole"}) {
+        const int s = *sys.FindSurface(sole);
+        const std::optional<std::vector<int>> partners =
+            EnvironmentPartnersInReach(sys, index, s, stance, q);
+        ASSERT_TRUE(partners.has_value());
+        for (const SurfacePair& p : candidates) {
+          if (p.s1 != s && p.s2 != s) continue;
+          if (stance.Contains(p)) continue;
+          const int e = p.s1 == s ? p.s2 : p.s1;
+          if (std::binary_search(partners->begin(), partners->end(), e)) {
+            ++*kept;
+            continue;
+          }
+          ++*left_out;
+          InverseStanceQuery query;
+          query.type = QueryType::kType3;
+          query.stance = stance;
+          query.warm_start = q;
+          query.component = {robot};
+          query.added = p;
+          EXPECT_EQ(ScreenQuery(sys, query).reason, ScreenReason::kOutOfReach)
+              << file << ": sample " << sample << ", " << sys.PairName(p);
+        }
+      }
+    }
+  }
+}
+
+TEST(EnvironmentPartnersInReach, LeaveOutOnlyWhatTheScreenRefuses) {
+  int left_out = 0, kept = 0;
+  ExpectPartnersInReachAreASuperset(std::string(MCSP_SOURCE_DIR) + "/scenarios/biped_terrain.pbtxt",
+                                    &left_out, &kept);
+  EXPECT_GT(left_out, 0);
+  left_out = kept = 0;
+  ExpectPartnersInReachAreASuperset(
+      std::string(MCSP_BINARY_DIR) + "/stepping_stones/stepping_stones_100.pbtxt", &left_out,
+      &kept);
+  EXPECT_GT(left_out, 4 * kept) << "left out " << left_out << ", kept " << kept;
+}
+
+TEST(EnvironmentPartnersInReach, ACarriedObjectHasNoBoundFromTheIndex) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/box_turn.pbtxt").scenario;
+  const SurfaceIndex index(sc.system);
+  EXPECT_FALSE(EnvironmentPartnersInReach(sc.system, index, *sc.system.FindSurface("box/px"),
+                                          sc.start_stance, sc.start_configuration)
+                   .has_value());
+  EXPECT_TRUE(EnvironmentPartnersInReach(sc.system, index, *sc.system.FindSurface("hrp2/r_sole"),
+                                         sc.start_stance, sc.start_configuration)
+                  .has_value());
 }
 
 }  // namespace
