@@ -14,3 +14,11 @@ target_link_libraries(mcsp-bench-plans PRIVATE mcsp_plan_command mcsp::cli)
 target_compile_definitions(mcsp-bench-plans PRIVATE MCSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(mcsp-bench-plans PRIVATE ${MCSP_WARNINGS})
 target_include_directories(mcsp-bench-plans PRIVATE ${PROJECT_SOURCE_DIR})
+
+# What the size of the environment costs the search (the stepping-stones family).
+add_executable(mcsp-bench-search search_bench.cc)
+target_link_libraries(mcsp-bench-search PRIVATE mcsp::solver mcsp::io benchmark::benchmark)
+target_compile_definitions(mcsp-bench-search PRIVATE MCSP_STONES_DIR="${MCSP_STONES_DIR}")
+target_compile_options(mcsp-bench-search PRIVATE ${MCSP_WARNINGS})
+target_include_directories(mcsp-bench-search PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(mcsp-bench-search mcsp_stepping_stones)

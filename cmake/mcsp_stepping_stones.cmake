@@ -1,9 +1,9 @@
 # The stepping-stones family (scenarios/generate_stepping_stones.py): fields of 10, 100, 1000
-# and 10000 stones in build/stepping_stones, for the search benchmark and the tests of the
+# and 4000 stones in build/stepping_stones (the loader takes at most 4096 surfaces), for the search benchmark and the tests of the
 # surface index (issue 19). Generated, not bundled: the largest is megabytes of text.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(MCSP_STONES_DIR ${PROJECT_BINARY_DIR}/stepping_stones)
-set(MCSP_STONES_SIZES 10 100 1000 10000)
+set(MCSP_STONES_SIZES 10 100 1000 4000)
 set(stones_outputs)
 foreach(n IN LISTS MCSP_STONES_SIZES)
   set(out ${MCSP_STONES_DIR}/stepping_stones_${n}.pbtxt ${MCSP_STONES_DIR}/stepping_stones_${n}.urdf)

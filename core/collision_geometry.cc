@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/convex_hull.h"
+
 namespace mcsp {
 namespace {
 
@@ -23,6 +25,20 @@ double CylinderDistance(double r, double l, const Vector3& p) {
 }
 
 }  // namespace
+
+double BoundingRadius(const CollisionGeometry& g) {
+  switch (g.shape) {
+    case CollisionGeometry::Shape::kBox:
+      return 0.5 * g.size.norm();
+    case CollisionGeometry::Shape::kCylinder:
+      return std::hypot(g.size.x(), 0.5 * g.size.y());
+    case CollisionGeometry::Shape::kSphere:
+      return g.size.x();
+    case CollisionGeometry::Shape::kConvex:
+      return g.hull ? HullRadius(*g.hull) : 0.0;
+  }
+  return 0.0;
+}
 
 double SignedDistanceToGeometry(const CollisionGeometry& g, const Vector3& p_B) {
   const Vector3 p_G = g.X_BG.inverse() * p_B;

@@ -31,4 +31,9 @@ double SignedDistanceToGeometry(const CollisionGeometry& g, const Vector3& p_B);
 // |SignedDistanceToGeometry|: how far the point is from the geometry's surface, inside or out.
 double DistanceToGeometrySurface(const CollisionGeometry& g, const Vector3& p_B);
 
+// Radius of a sphere about the geometry frame's origin that holds the whole shape: a point
+// farther than r + d from the origin is more than d from the shape (cheap bounds before exact
+// distances, on bodies of thousands of shapes).
+double BoundingRadius(const CollisionGeometry& g);
+
 }  // namespace mcsp

@@ -622,25 +622,25 @@ Geometry MakeGeometry(const CollisionGeometry& cg, const std::string& where) {
     case Shape::kBox:
       MCSP_THROW_UNLESS(cg.size.minCoeff() > 0.0, where + ": box sides must be positive");
       g.fcl_shape = std::make_shared<fcl::Boxd>(cg.size.x(), cg.size.y(), cg.size.z());
-      g.bounding_radius = 0.5 * cg.size.norm();
+      g.bounding_radius = BoundingRadius(cg);
       break;
     case Shape::kCylinder:
       MCSP_THROW_UNLESS(cg.size.x() > 0.0 && cg.size.y() > 0.0,
                         where + ": cylinder radius and length must be positive");
       g.fcl_shape = std::make_shared<fcl::Cylinderd>(cg.size.x(), cg.size.y());
-      g.bounding_radius = std::hypot(cg.size.x(), 0.5 * cg.size.y());
+      g.bounding_radius = BoundingRadius(cg);
       break;
     case Shape::kSphere:
       MCSP_THROW_UNLESS(cg.size.x() > 0.0, where + ": sphere radius must be positive");
       g.fcl_shape = std::make_shared<fcl::Sphered>(cg.size.x());
-      g.bounding_radius = cg.size.x();
+      g.bounding_radius = BoundingRadius(cg);
       break;
     case Shape::kConvex: {
       MCSP_THROW_UNLESS(cg.hull != nullptr, where + ": convex geometry without a hull");
       const std::string name = where + (cg.mesh.empty() ? "" : ", mesh '" + cg.mesh + "'");
       CheckConvexHull(*cg.hull, name);
       g.hull = cg.hull;
-      g.bounding_radius = HullRadius(*cg.hull);
+      g.bounding_radius = BoundingRadius(cg);
       auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(cg.hull->vertices.begin(),
                                                                    cg.hull->vertices.end());
       auto faces = std::make_shared<std::vector<int>>();
@@ -947,6 +947,31 @@ CollisionDistance CollisionModel::Distance(const CollisionPair& pair, const Isom
     }
   }
   return best;
+}
+
+// What LowerBound leaves below the bounding spheres' gap, against rounding.
+constexpr double kBoundSlack = 1e-9;
+
+double CollisionModel::LowerBound(const CollisionPair& pair, const Isometry3& X_WA,
+                                  const Isometry3& X_WB) const {
+  const std::vector<Geometry>& ga = impl_->Require(pair.a);
+  const std::vector<Geometry>& gb = impl_->Require(pair.b);
+  if (!X_WA.matrix().allFinite() || !X_WB.matrix().allFinite())
+    return std::numeric_limits<double>::quiet_NaN();
+  const size_t ia0 = pair.geometry_a < 0 ? 0 : static_cast<size_t>(pair.geometry_a);
+  const size_t ia1 = pair.geometry_a < 0 ? ga.size() : std::min(ga.size(), ia0 + 1);
+  const size_t ib0 = pair.geometry_b < 0 ? 0 : static_cast<size_t>(pair.geometry_b);
+  const size_t ib1 = pair.geometry_b < 0 ? gb.size() : std::min(gb.size(), ib0 + 1);
+  double bound = std::numeric_limits<double>::infinity();
+  for (size_t i = ia0; i < ia1; ++i) {
+    const Vector3 c_a = X_WA * ga[i].X_BG.translation();
+    for (size_t j = ib0; j < ib1; ++j) {
+      const Vector3 c_b = X_WB * gb[j].X_BG.translation();
+      bound = std::min(bound, (c_b - c_a).norm() - ga[i].bounding_radius - gb[j].bounding_radius);
+    }
+  }
+  // Less a nanometre: for spheres the bound is the distance, and the two round differently.
+  return bound - kBoundSlack;
 }
 
 bool CollisionModel::HasGeometry(const BodyRef& b) const { return NumGeometries(b) > 0; }

@@ -137,6 +137,10 @@ class CollisionModel {
   CollisionDistance Distance(const CollisionPair& pair, const Isometry3& X_WA,
                              const Isometry3& X_WB) const;
 
+  // At most Distance(pair, X_WA, X_WB), from bounding spheres (no FCL call): the smallest gap
+  // between the spheres of the pair's geometries. NaN for a pose that is not finite.
+  double LowerBound(const CollisionPair& pair, const Isometry3& X_WA, const Isometry3& X_WB) const;
+
   bool HasGeometry(const BodyRef& b) const;
   // Number of collision geometries of a body (0 for an unknown body).
   int NumGeometries(const BodyRef& b) const;

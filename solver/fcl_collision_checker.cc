@@ -36,24 +36,48 @@ ContactShapes ContactShapesOf(const RobotSystem& system, int surface) {
   for (const Eigen::Vector2d& v : s.polygon) centre += v;
   centre /= static_cast<double>(s.polygon.size());
   const Vector3 p_B = s.X_BS * Vector3(centre.x(), centre.y(), 0.0);
-  std::vector<double> d;
-  for (const CollisionGeometry& g : shapes) d.push_back(DistanceToGeometrySurface(g, p_B));
-  const double nearest = *std::min_element(d.begin(), d.end());
-  // Points along the outline, nine per edge.
+  // Bounding spheres first: a body of thousands of shapes (a terrain of stepping stones, each
+  // stone a surface) would otherwise cost the product of the two counts in exact distances.
+  // lower[g] is at most the distance from p_B to g's surface; exact ones are computed only
+  // where a bound cannot decide, so the answer is the one of computing every distance.
+  const size_t n = shapes.size();
+  std::vector<double> lower(n), radius(n);
+  for (size_t g = 0; g < n; ++g) {
+    radius[g] = BoundingRadius(shapes[g]);
+    lower[g] = std::max(0.0, (p_B - shapes[g].X_BG.translation()).norm() - radius[g]);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> d(n, nan);
+  auto exact = [&](size_t g) {
+    if (std::isnan(d[g])) d[g] = DistanceToGeometrySurface(shapes[g], p_B);
+    return d[g];
+  };
+  double nearest =
+      exact(static_cast<size_t>(std::min_element(lower.begin(), lower.end()) - lower.begin()));
+  for (size_t g = 0; g < n; ++g) {
+    if (lower[g] < nearest) nearest = std::min(nearest, exact(g));
+  }
+  // Points along the outline, nine per edge, and a sphere about p_B holding them.
   std::vector<Vector3> outline;
+  double outline_radius = 0.0;
   for (size_t i = 0; i < s.polygon.size(); ++i) {
     const Eigen::Vector2d& a = s.polygon[i];
     const Eigen::Vector2d& b = s.polygon[(i + 1) % s.polygon.size()];
     for (int k = 0; k < 8; ++k) {
       const Eigen::Vector2d q = a + (b - a) * (k / 8.0);
       outline.push_back(s.X_BS * Vector3(q.x(), q.y(), 0.0));
+      outline_radius = std::max(outline_radius, (outline.back() - p_B).norm());
     }
   }
-  for (size_t g = 0; g < d.size(); ++g) {
-    if (d[g] <= nearest + kCarryTolerance) {
+  for (size_t g = 0; g < n; ++g) {
+    if (lower[g] <= nearest + kCarryTolerance && exact(g) <= nearest + kCarryTolerance) {
       out.carrying.push_back(static_cast<int>(g));
       continue;
     }
+    // Every outline point is farther than kCarryTolerance from a shape whose bounding sphere
+    // is farther than that from the outline's sphere.
+    const double apart = (p_B - shapes[g].X_BG.translation()).norm() - radius[g] - outline_radius;
+    if (apart > kCarryTolerance) continue;
     const bool reaches = std::any_of(outline.begin(), outline.end(), [&](const Vector3& p) {
       return SignedDistanceToGeometry(shapes[g], p) <= kCarryTolerance;
     });
@@ -97,18 +121,28 @@ std::vector<CollisionPair> FclCollisionChecker::PairsFor(const Stance& geometry,
 }
 
 std::vector<CollisionDistance> FclCollisionChecker::Distances(
-    const SystemConfiguration& q, const std::vector<CollisionPair>& pairs) const {
+    const SystemConfiguration& q, const std::vector<CollisionPair>& pairs, double beyond) const {
   std::vector<RobotData> data;
   for (int r = 0; r < system_.num_robots(); ++r) {
     data.push_back(system_.robot(r).MakeData());
     ForwardKinematics(system_.robot(r), q[static_cast<size_t>(r)], &data.back());
   }
+  auto pose = [&](const BodyRef& b) -> const Isometry3& {
+    return data[static_cast<size_t>(b.robot)].X_WB[static_cast<size_t>(b.body)];
+  };
   std::vector<CollisionDistance> out;
   out.reserve(pairs.size());
   for (const CollisionPair& p : pairs) {
-    out.push_back(
-        model_.Distance(p, data[static_cast<size_t>(p.a.robot)].X_WB[static_cast<size_t>(p.a.body)],
-                        data[static_cast<size_t>(p.b.robot)].X_WB[static_cast<size_t>(p.b.body)]));
+    if (beyond < std::numeric_limits<double>::infinity()) {
+      const double bound = model_.LowerBound(p, pose(p.a), pose(p.b));
+      if (bound > beyond) {
+        CollisionDistance far;
+        far.distance = bound;
+        out.push_back(far);
+        continue;
+      }
+    }
+    out.push_back(model_.Distance(p, pose(p.a), pose(p.b)));
   }
   return out;
 }
@@ -116,21 +150,49 @@ std::vector<CollisionDistance> FclCollisionChecker::Distances(
 CollisionCheck FclCollisionChecker::Check(const SystemConfiguration& q, const Stance& geometry,
                                           const std::vector<int>& robots) const {
   const std::vector<CollisionPair> pairs = PairsFor(geometry, robots);
-  const std::vector<CollisionDistance> d = Distances(q, pairs);
   CollisionCheck out;
   out.min_distance = std::numeric_limits<double>::infinity();
   out.pairs_per_robot.assign(static_cast<size_t>(system_.num_robots()), 0);
   out.pairs = static_cast<int>(pairs.size());
-  for (size_t i = 0; i < d.size(); ++i) {
-    const CollisionPair& p = pairs[i];
+  for (const CollisionPair& p : pairs) {
     ++out.pairs_per_robot[static_cast<size_t>(p.a.robot)];
     if (p.b.robot != p.a.robot) ++out.pairs_per_robot[static_cast<size_t>(p.b.robot)];
+  }
+  std::vector<RobotData> data;
+  for (int r = 0; r < system_.num_robots(); ++r) {
+    data.push_back(system_.robot(r).MakeData());
+    ForwardKinematics(system_.robot(r), q[static_cast<size_t>(r)], &data.back());
+  }
+  auto pose = [&](const BodyRef& b) -> const Isometry3& {
+    return data[static_cast<size_t>(b.robot)].X_WB[static_cast<size_t>(b.body)];
+  };
+  // Nearest bounds first; a pair whose bound is above the smallest distance so far cannot be
+  // the closest, so most of a large terrain's shapes need no FCL call. NaN bounds sort first.
+  std::vector<std::pair<double, size_t>> order;
+  order.reserve(pairs.size());
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const double b = model_.LowerBound(pairs[i], pose(pairs[i].a), pose(pairs[i].b));
+    order.emplace_back(std::isnan(b) ? -std::numeric_limits<double>::infinity() : b, i);
+  }
+  std::sort(order.begin(), order.end());
+  // Ties go to the pair listed first, as a scan in list order would have it.
+  size_t closest = pairs.size();
+  for (const auto& [bound, i] : order) {
+    if (bound > out.min_distance) break;
+    const CollisionPair& p = pairs[i];
+    const double d = model_.Distance(p, pose(p.a), pose(p.b)).distance;
     // A NaN distance (a non-finite pose) is the worst answer, not one to skip.
-    if (!(d[i].distance >= out.min_distance) && !std::isnan(out.min_distance)) {
-      out.min_distance = d[i].distance;
-      out.pair = CollisionPairName(system_, p);
+    if (std::isnan(d)) {
+      out.min_distance = d;
+      closest = i;
+      break;
+    }
+    if (d < out.min_distance || (d == out.min_distance && i < closest)) {
+      out.min_distance = d;
+      closest = i;
     }
   }
+  if (closest < pairs.size()) out.pair = CollisionPairName(system_, pairs[closest]);
   return out;
 }
 

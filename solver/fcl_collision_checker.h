@@ -3,6 +3,7 @@
 // with the bodies adjacent to them), and the distances at a configuration.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,9 +39,13 @@ class FclCollisionChecker : public CollisionChecker {
   CollisionCheck Check(const SystemConfiguration& q, const Stance& geometry,
                        const std::vector<int>& robots) const override;
 
-  // Distances of the pairs at q (kinematics computed here).
-  std::vector<CollisionDistance> Distances(const SystemConfiguration& q,
-                                           const std::vector<CollisionPair>& pairs) const;
+  // Distances of the pairs at q (kinematics computed here). A pair whose bounding spheres are
+  // farther apart than `beyond` gets that gap instead (a distance known to exceed beyond, no
+  // witness points): callers that only compare with a threshold pass it, and the thousands of
+  // far shapes of a large terrain cost no FCL call.
+  std::vector<CollisionDistance> Distances(
+      const SystemConfiguration& q, const std::vector<CollisionPair>& pairs,
+      double beyond = std::numeric_limits<double>::infinity()) const;
 
  private:
   // Per surface, one side of a contact's exemption: (body, geometry), geometry -1 for all of

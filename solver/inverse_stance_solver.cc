@@ -44,7 +44,8 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
   std::vector<CollisionPair>& active_pairs = active.collision_pairs;
   if (checker_) {
     all_pairs = checker_->PairsFor(geometry, query.component);
-    const std::vector<CollisionDistance> d = checker_->Distances(query.warm_start, all_pairs);
+    const std::vector<CollisionDistance> d =
+        checker_->Distances(query.warm_start, all_pairs, options_.collision_activation);
     for (size_t i = 0; i < all_pairs.size(); ++i) {
       // A pair already penetrating at the warm start would stall the first iterations on a
       // non-smooth distance; it joins after the first round if it still collides.
@@ -79,7 +80,8 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
     if (!result.solved() || round >= options_.active_set_rounds) break;
     bool added = false;
     if (checker_) {
-      const std::vector<CollisionDistance> d = checker_->Distances(result.q, all_pairs);
+      const std::vector<CollisionDistance> d =
+          checker_->Distances(result.q, all_pairs, options_.collision_margin);
       for (size_t i = 0; i < all_pairs.size(); ++i) {
         if (d[i].distance >= options_.collision_margin - tolerances_.collision) continue;
         const bool known =

@@ -12,9 +12,10 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-# mcsp-bench-solver takes Google Benchmark's flags (--benchmark_filter=...), not ours.
+# mcsp-bench-solver and mcsp-bench-search take Google Benchmark's flags (--benchmark_filter=...),
+# not ours.
 # mcsp-view (viewer/bin/mcsp-view.mjs, Node.js) keeps the conventions without CLI11.
-exempt=" mcsp-bench-solver "
+exempt=" mcsp-bench-solver mcsp-bench-search "
 # The programs there must be: a build that lost one would otherwise pass by testing fewer.
 expected="mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver mcsp-check mcsp-validate mcsp-surfaces
           mcsp-record mcsp-replay mcsp-fleet mcsp-bench-plans"

@@ -427,6 +427,32 @@ TEST(CollisionDistance, ANonFinitePoseGivesNaNWithoutReachingFcl) {
   }
 }
 
+// The bounding-sphere bound never exceeds the distance, for single geometries and for bodies
+// of several, separated or penetrating; and it is tight enough to be of use when far apart.
+TEST(CollisionDistance, LowerBoundIsAtMostTheDistance) {
+  const std::vector<ShapeCase> shapes = RobotSizedShapes();
+  std::vector<std::vector<CollisionGeometry>> objects;
+  for (const ShapeCase& s : shapes) objects.push_back({s.geometry});
+  objects.push_back({shapes[0].geometry, shapes[2].geometry, shapes[5].geometry});
+  const CollisionModel m = ObjectsModel(objects);
+  std::mt19937 rng(11);
+  const int n = static_cast<int>(objects.size());
+  int far = 0;
+  for (int k = 0; k < 400; ++k) {
+    const int i = k % n, j = (k / n) % n;
+    const Isometry3 X_WA = At(0.3 * RandomUnit(&rng), RandomRotation(&rng));
+    const Isometry3 X_WB = At((0.05 + 0.01 * (k % 50)) * RandomUnit(&rng), RandomRotation(&rng));
+    const double d = m.Distance(P(i, j), X_WA, X_WB).distance;
+    const double bound = m.LowerBound(P(i, j), X_WA, X_WB);
+    EXPECT_LE(bound, d + 1e-12) << i << " - " << j << ", pose " << k;
+    if (bound > 0.0) ++far;
+  }
+  EXPECT_GT(far, 20);
+  Isometry3 nan = Isometry3::Identity();
+  nan.translation().x() = std::nan("");
+  EXPECT_TRUE(std::isnan(m.LowerBound(P(0, 1), nan, Isometry3::Identity())));
+}
+
 TEST(CollisionDistance, IsAPureFunctionOfItsInputs) {
   const std::vector<ShapeCase> shapes = RobotSizedShapes();
   std::vector<std::vector<CollisionGeometry>> objects;

@@ -3,12 +3,15 @@
 // collision rules (ignore, check) on top of the automatic ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/kinematics.h"
+#include "io/scenario_loader.h"
 #include "solver/collision_model.h"
 #include "solver/fcl_collision_checker.h"
 
@@ -203,6 +206,75 @@ TEST(CollisionRules, UnknownBodiesAndStaticPairsAreRefused) {
   rules.ignore.clear();
   rules.check = {{{0, 0}, {0, 0}}};
   EXPECT_THROW(system.SetCollisionRules(rules), InputError);
+}
+
+// A field of 100 stepping stones, one link of 100 boxes (generated at build time): each stone's
+// surface is carried by its own box alone (the stones are 10 cm apart), and the checker's
+// shortcuts for far shapes (bounds instead of distances past a threshold, the closest pair found
+// nearest bound first) give the answers of measuring every pair.
+class SteppingStones : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    sc_ = LoadScenarioFile(std::string(MCSP_BINARY_DIR) +
+                           "/stepping_stones/stepping_stones_100.pbtxt")
+              .scenario;
+  }
+  Scenario sc_;
+};
+
+TEST_F(SteppingStones, EachStoneCarriesItsOwnSurfaceOnly) {
+  const RobotSystem& sys = sc_.system;
+  int stones = 0;
+  for (int s = 0; s < sys.num_surfaces(); ++s) {
+    if (sys.robot(sys.surface(s).robot).kind() != RobotKind::kEnvironment) continue;
+    const ContactShapes shapes = ContactShapesOf(sys, s);
+    // Stones are listed in the same order in the URDF and the scenario.
+    EXPECT_EQ(shapes.carrying, std::vector<int>{stones}) << sys.SurfaceName(s);
+    EXPECT_TRUE(shapes.neighbours.empty()) << sys.SurfaceName(s);
+    ++stones;
+  }
+  EXPECT_EQ(stones, 100);
+}
+
+TEST_F(SteppingStones, FarPairsCostNoDistanceAndChangeNoAnswer) {
+  const RobotSystem& sys = sc_.system;
+  const CollisionModel model(sys);
+  const FclCollisionChecker checker(sys, model);
+  const int robot = *sys.FindRobot("hrp2");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-0.4, 0.4);
+  int bounded = 0, exact = 0;
+  for (int sample = 0; sample < 8; ++sample) {
+    SystemConfiguration q = sc_.start_configuration;
+    Eigen::VectorXd& x = q[static_cast<size_t>(robot)];
+    if (sample > 0) {
+      x[0] += noise(rng);
+      x[2] += 0.2 * noise(rng);
+      for (int k = 7; k < x.size(); ++k) x[k] += noise(rng);
+    }
+    const std::vector<CollisionPair> pairs = checker.PairsFor(sc_.start_stance, {});
+    const std::vector<CollisionDistance> all = checker.Distances(q, pairs);
+    const double beyond = 0.1;
+    const std::vector<CollisionDistance> cut = checker.Distances(q, pairs, beyond);
+    ASSERT_EQ(all.size(), cut.size());
+    size_t closest = 0;
+    for (size_t i = 0; i < all.size(); ++i) {
+      if (all[i].distance < all[closest].distance) closest = i;
+      if (cut[i].distance == all[i].distance && cut[i].p_WA == all[i].p_WA) {
+        ++exact;
+        continue;
+      }
+      ++bounded;
+      EXPECT_GT(cut[i].distance, beyond) << CollisionPairName(sys, pairs[i]);
+      EXPECT_LE(cut[i].distance, all[i].distance) << CollisionPairName(sys, pairs[i]);
+    }
+    const CollisionCheck check = checker.Check(q, sc_.start_stance, {});
+    EXPECT_EQ(check.min_distance, all[closest].distance) << "sample " << sample;
+    EXPECT_EQ(check.pair, CollisionPairName(sys, pairs[closest])) << "sample " << sample;
+    EXPECT_EQ(check.pairs, static_cast<int>(pairs.size()));
+  }
+  EXPECT_GT(bounded, 10 * exact);  // most pairs of the field are far from the humanoid
+  EXPECT_GT(exact, 0);
 }
 
 }  // namespace
