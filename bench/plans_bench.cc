@@ -4,6 +4,10 @@
 // paper's Table I figures (N robots, dim C, steps, tree size, time) and the ratio of times. By
 // default each plan runs through the DDS fleet: mcsp-plan --workers N, from this program's
 // folder, its statistics read from the file it writes (--stats), found or not.
+// --simulate-workers 1,2,4,... [--latency-ms L] predicts instead: the search in this process
+// through the fleet's scheduler on a virtual clock (coordinator/simulated_fleet.h), each
+// distinct query solved once here; one row per worker count with the predicted wall time, the
+// speed-up over the in-process search and the efficiency (speed-up per worker process).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +24,7 @@
 #include "coordinator/child_process.h"
 #include "coordinator/in_process_evaluator.h"
 #include "coordinator/local_fleet.h"
+#include "coordinator/simulated_fleet.h"
 #include "coordinator/stance_planner.h"
 #include "core/error.h"
 #include "core/scenario.h"
@@ -55,6 +60,8 @@ struct BenchOptions {
   double time_limit = 0.0;  // 0: the scenario's own
   std::string json_dir;     // where to write each plan's JSON (for mcsp-view --png)
   bool markdown = false;
+  std::vector<int> simulate_workers;  // joint solver workers per simulated run; empty: none
+  double latency_ms = 0.0;            // one way, request and result, in the simulation
 };
 
 std::string JsonPath(const BenchOptions& o, const mcsp::Scenario& sc) {
@@ -108,6 +115,58 @@ mcsp::Plan PlanThroughFleet(const BenchOptions& o, const std::string& path,
   std::remove(stats.c_str());
   rmdir(dir);
   return plan;
+}
+
+// Same stances, postures and changes, step for step.
+bool SamePlan(const mcsp::Plan& a, const mcsp::Plan& b) {
+  if (a.status != b.status || a.steps.size() != b.steps.size()) return false;
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    const mcsp::PlanStep& x = a.steps[i];
+    const mcsp::PlanStep& y = b.steps[i];
+    if (x.change != y.change || x.q.size() != y.q.size()) return false;
+    for (size_t r = 0; r < x.q.size(); ++r) {
+      if (x.q[r] != y.q[r]) return false;
+    }
+  }
+  return true;
+}
+
+// The in-process search and each simulated fleet, one table per scenario.
+void Simulate(const BenchOptions& o, const mcsp::Scenario& sc) {
+  const mcsp::SolverOptions options = mcsp::SolverOptionsFor(sc.options);
+  mcsp::SolveRecord record(sc.system, options);
+  mcsp::PlannerRunOptions run;
+  run.time_limit_s = o.time_limit;
+  mcsp::RecordedEvaluator serial(&record);
+  const mcsp::Plan base = mcsp::RunStancePlanner(o.planner, sc, &serial, options, run);
+  const double t1 = serial.busy_seconds();
+  const char* row = o.markdown ? "| %s | %s | %d | %d | %d | %.1f | %.2f× | %.2f | %s |\n"
+                               : "%-15s %-12s %7d %5d %6d %9.1f %7.2fx %6.2f %s\n";
+  if (o.markdown) {
+    std::printf(
+        "| scenario | fleet | workers | steps | solves | time (s) | speed-up | efficiency | "
+        "plan |\n|---|---|--:|--:|--:|--:|--:|--:|---|\n");
+  } else {
+    std::printf("%-15s %-12s %7s %5s %6s %9s %8s %6s %s\n", "scenario", "fleet", "workers", "steps",
+                "solves", "time s", "speedup", "effic.", "plan");
+  }
+  std::printf(row, sc.name.c_str(), "in-process", 1, base.stats.steps, base.stats.solves(), t1, 1.0,
+              1.0, mcsp::ToString(base.status));
+  for (int w : o.simulate_workers) {
+    std::vector<mcsp::SimulatedWorker> workers = mcsp::LocalFleetWorkers(sc.system, w);
+    const int processes = static_cast<int>(workers.size());
+    const mcsp::SimulationOutcome out = mcsp::SimulatePlan(
+        o.planner, sc, options, std::move(workers), &record, o.latency_ms / 1000.0, run);
+    const double speedup = out.wall_s > 0 ? t1 / out.wall_s : 0.0;
+    const std::string fleet = (processes > w ? std::to_string(processes - w) + " agent + " : "") +
+                              std::to_string(w) + " solver";
+    std::printf(row, sc.name.c_str(), fleet.c_str(), processes, out.plan.stats.steps,
+                out.plan.stats.solves(), out.wall_s, speedup, speedup / processes,
+                SamePlan(base, out.plan) ? "same" : "DIFFERENT");
+    std::fflush(stdout);
+  }
+  std::fprintf(stderr, "%s: %d distinct queries solved, %.1f s of solving\n", sc.name.c_str(),
+               record.solved(), record.total_seconds());
 }
 
 void PrintHeader(const BenchOptions& o) {
@@ -176,7 +235,8 @@ int main(int argc, char** argv) {
       "mcsp-bench-plans",
       "mcsp-bench-plans [SCENARIO...] [--in-process | --workers N]\n"
       "                        [--planner continuous|discrete] [--time-limit S]\n"
-      "                        [--json-dir DIR] [--markdown]",
+      "                        [--json-dir DIR] [--markdown]\n"
+      "                        [--simulate-workers N,N,... [--latency-ms L]]",
       "  Plans each scenario (default: the paper's five in scenarios/) and prints one\n"
       "  row each beside Table I of Bouyarmane & Kheddar (ICRA 2011).");
   CLI::App& app = cmd.app();
@@ -205,6 +265,26 @@ int main(int argc, char** argv) {
                  "write each plan found as DIR/<scenario>.json (mcsp-view --png)")
       ->type_name("DIR");
   app.add_flag("--markdown", o.markdown, "the table as Markdown (for the README)");
+  app.add_option_function<std::string>(
+         "--simulate-workers",
+         [&o](const std::string& v) {
+           std::string item;
+           for (size_t i = 0; i <= v.size(); ++i) {
+             if (i < v.size() && v[i] != ',') {
+               item += v[i];
+               continue;
+             }
+             o.simulate_workers.push_back(static_cast<int>(
+                 mcsp::cli::ParseInteger("--simulate-workers", item, 1, 1024, "worker counts")));
+             item.clear();
+           }
+         },
+         "predict instead: the scheduler on a virtual clock with these numbers of joint solver\n"
+         "                              workers (besides one agent per robot), e.g. 1,2,4,8")
+      ->type_name("N,N,...");
+  mcsp::cli::AddReal(app, "--latency-ms", &o.latency_ms, {0.0, 10000.0, false, false, "ms"},
+                     "simulated one-way latency of requests and results (default 0)")
+      ->type_name("L");
   app.footer("  Exit 0 done, 2 bad input or a plan that failed to run.");
   if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   try {
@@ -221,9 +301,13 @@ int main(int argc, char** argv) {
       if (ec)
         throw mcsp::InputError("mcsp-bench-plans: --json-dir " + o.json_dir + ": " + ec.message());
     }
-    PrintHeader(o);
+    if (o.simulate_workers.empty()) PrintHeader(o);
     for (const std::string& path : o.scenarios) {
       const mcsp::Scenario sc = mcsp::LoadScenarioFile(path).scenario;
+      if (!o.simulate_workers.empty()) {
+        Simulate(o, sc);
+        continue;
+      }
       const mcsp::Plan plan = o.in_process ? PlanInProcess(o, sc) : PlanThroughFleet(o, path, sc);
       PrintRow(o, sc, plan);
     }

@@ -16,6 +16,7 @@ target_link_libraries(mcsp_planner PUBLIC mcsp::core mcsp::solver)
 target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 
 add_library(mcsp_plan_command STATIC plan_command.cc child_process.cc dds_evaluator.cc local_fleet.cc
+            simulated_fleet.cc
             query_fingerprint.cc fleet_roster.cc)
 target_link_libraries(mcsp_plan_command PUBLIC mcsp::planner mcsp::io mcsp::transport
                       PRIVATE mcsp::cli)  # the command line of mcsp-plan and mcsp-coordinator

@@ -17,3 +17,6 @@ mcsp_add_test(planning_goal_test SOURCES planning_goal_test.cc DEPS mcsp::planne
 
 # What mcsp-fleet lists, from statuses given in memory.
 mcsp_add_test(fleet_roster_test SOURCES fleet_roster_test.cc DEPS mcsp_plan_command)
+
+# The fleet on a virtual clock (mcsp-bench-plans --simulate-workers).
+mcsp_add_test(simulated_fleet_test SOURCES simulated_fleet_test.cc DEPS mcsp_plan_command mcsp::io)
