@@ -141,13 +141,13 @@ void Simulate(const BenchOptions& o, const mcsp::Scenario& sc) {
   const mcsp::Plan base = mcsp::RunStancePlanner(o.planner, sc, &serial, options, run);
   const double t1 = serial.busy_seconds();
   const char* row = o.markdown ? "| %s | %s | %d | %d | %d | %.1f | %.2f× | %.2f | %s |\n"
-                               : "%-15s %-12s %7d %5d %6d %9.1f %7.2fx %6.2f %s\n";
+                               : "%-15s %-21s %7d %5d %6d %9.1f %7.2fx %6.2f %s\n";
   if (o.markdown) {
     std::printf(
         "| scenario | fleet | workers | steps | solves | time (s) | speed-up | efficiency | "
         "plan |\n|---|---|--:|--:|--:|--:|--:|--:|---|\n");
   } else {
-    std::printf("%-15s %-12s %7s %5s %6s %9s %8s %6s %s\n", "scenario", "fleet", "workers", "steps",
+    std::printf("%-15s %-21s %7s %5s %6s %9s %8s %6s %s\n", "scenario", "fleet", "workers", "steps",
                 "solves", "time s", "speedup", "effic.", "plan");
   }
   std::printf(row, sc.name.c_str(), "in-process", 1, base.stats.steps, base.stats.solves(), t1, 1.0,
@@ -155,11 +155,17 @@ void Simulate(const BenchOptions& o, const mcsp::Scenario& sc) {
   for (int w : o.simulate_workers) {
     std::vector<mcsp::SimulatedWorker> workers = mcsp::LocalFleetWorkers(sc.system, w);
     const int processes = static_cast<int>(workers.size());
+    if (processes == 0) {
+      throw mcsp::InputError("mcsp-bench-plans: --simulate-workers 0 for " + sc.name +
+                             ": no robot has an agent, so no worker would be left");
+    }
     const mcsp::SimulationOutcome out = mcsp::SimulatePlan(
         o.planner, sc, options, std::move(workers), &record, o.latency_ms / 1000.0, run);
     const double speedup = out.wall_s > 0 ? t1 / out.wall_s : 0.0;
-    const std::string fleet = (processes > w ? std::to_string(processes - w) + " agent + " : "") +
-                              std::to_string(w) + " solver";
+    const int agents = processes - w;
+    const std::string fleet =
+        (agents > 0 ? std::to_string(agents) + (agents > 1 ? " agents + " : " agent + ") : "") +
+        (w > 0 ? std::to_string(w) + (w > 1 ? " solvers" : " solver") : "no solver");
     std::printf(row, sc.name.c_str(), fleet.c_str(), processes, out.plan.stats.steps,
                 out.plan.stats.solves(), out.wall_s, speedup, speedup / processes,
                 SamePlan(base, out.plan) ? "same" : "DIFFERENT");
@@ -275,12 +281,12 @@ int main(int argc, char** argv) {
                continue;
              }
              o.simulate_workers.push_back(static_cast<int>(
-                 mcsp::cli::ParseInteger("--simulate-workers", item, 1, 1024, "worker counts")));
+                 mcsp::cli::ParseInteger("--simulate-workers", item, 0, 1024, "worker counts")));
              item.clear();
            }
          },
          "predict instead: the scheduler on a virtual clock with these numbers of joint solver\n"
-         "                              workers (besides one agent per robot), e.g. 1,2,4,8")
+         "                              workers (besides one agent per robot), e.g. 0,1,2,4,8")
       ->type_name("N,N,...");
   mcsp::cli::AddReal(app, "--latency-ms", &o.latency_ms, {0.0, 10000.0, false, false, "ms"},
                      "simulated one-way latency of requests and results (default 0)")
