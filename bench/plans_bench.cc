@@ -62,6 +62,7 @@ struct BenchOptions {
   bool markdown = false;
   std::vector<int> simulate_workers;  // joint solver workers per simulated run; empty: none
   double latency_ms = 0.0;            // one way, request and result, in the simulation
+  int look_ahead_stances = 0;         // DdsEvaluatorOptions::queued_look_ahead
 };
 
 std::string JsonPath(const BenchOptions& o, const mcsp::Scenario& sc) {
@@ -159,8 +160,11 @@ void Simulate(const BenchOptions& o, const mcsp::Scenario& sc) {
       throw mcsp::InputError("mcsp-bench-plans: --simulate-workers 0 for " + sc.name +
                              ": no robot has an agent, so no worker would be left");
     }
-    const mcsp::SimulationOutcome out = mcsp::SimulatePlan(
-        o.planner, sc, options, std::move(workers), &record, o.latency_ms / 1000.0, run);
+    mcsp::SimulationOptions sim;
+    sim.latency_s = o.latency_ms / 1000.0;
+    sim.scheduler.queued_look_ahead = o.look_ahead_stances;
+    const mcsp::SimulationOutcome out =
+        mcsp::SimulatePlan(o.planner, sc, options, std::move(workers), &record, sim, run);
     const double speedup = out.wall_s > 0 ? t1 / out.wall_s : 0.0;
     const int agents = processes - w;
     const std::string fleet =
@@ -242,7 +246,8 @@ int main(int argc, char** argv) {
       "mcsp-bench-plans [SCENARIO...] [--in-process | --workers N]\n"
       "                        [--planner continuous|discrete] [--time-limit S]\n"
       "                        [--json-dir DIR] [--markdown]\n"
-      "                        [--simulate-workers N,N,... [--latency-ms L]]",
+      "                        [--simulate-workers N,N,... [--latency-ms L]\n"
+      "                        [--look-ahead-stances K]]",
       "  Plans each scenario (default: the paper's five in scenarios/) and prints one\n"
       "  row each beside Table I of Bouyarmane & Kheddar (ICRA 2011).");
   CLI::App& app = cmd.app();
@@ -291,6 +296,9 @@ int main(int argc, char** argv) {
   mcsp::cli::AddReal(app, "--latency-ms", &o.latency_ms, {0.0, 10000.0, false, false, "ms"},
                      "simulated one-way latency of requests and results (default 0)")
       ->type_name("L");
+  mcsp::cli::AddInteger(app, "--look-ahead-stances", &o.look_ahead_stances, 0, 64,
+                        "simulated scheduler: mcsp-plan --look-ahead-stances K (default 0)")
+      ->type_name("K");
   app.footer("  Exit 0 done, 2 bad input or a plan that failed to run.");
   if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   try {

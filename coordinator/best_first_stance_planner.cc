@@ -29,6 +29,9 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+// How far down the queue an evaluator may look ahead (EvaluationHints::queued).
+constexpr size_t kMaxQueuedLookAhead = 64;
+
 }  // namespace
 
 struct BestFirstStancePlanner::Impl {
@@ -221,6 +224,23 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
       const StanceTreeNode child = im.Child(node, queries[i], r);
       return FollowUp{im.goal.Cost(r.q, child.stage), im.ExpansionQueries(child, nullptr, nullptr)};
+    };
+    // The queue's next stances in the order they would be expanded, taken from a copy when
+    // first asked for (the queue itself is untouched).
+    std::vector<Entry> upcoming;
+    bool listed = false;
+    hints.queued = [&im, &queue, &upcoming, &listed](size_t k) -> std::optional<FollowUp> {
+      if (!listed) {
+        auto rest = queue;
+        while (!rest.empty() && upcoming.size() < kMaxQueuedLookAhead) {
+          upcoming.push_back(rest.top());
+          rest.pop();
+        }
+        listed = true;
+      }
+      if (k >= upcoming.size()) return std::nullopt;
+      const StanceTreeNode& n = im.tree.node(upcoming[k].second);
+      return FollowUp{upcoming[k].first, im.ExpansionQueries(n, nullptr, nullptr)};
     };
     const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries, hints);
     for (size_t i = 0; i < results.size() && reached < 0; ++i) {

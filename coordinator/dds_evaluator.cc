@@ -48,8 +48,9 @@ struct Request {
   uint64_t id = 0;
   InverseStanceQuery query;
   std::string fingerprint;
-  long batch_index = -1;  // its place in the expansion being evaluated; -1: look-ahead only
-  double priority = 0.0;  // look-ahead: the queue cost of the stance it would expand
+  long batch_index = -1;    // its place in the expansion being evaluated; -1: look-ahead only
+  double priority = 0.0;    // look-ahead: the queue cost of the stance it would expand
+  bool from_queue = false;  // look-ahead for a queued stance, not for a child of this expansion
   uint32_t attempt = 0;
   std::string worker;               // current assignment; empty when unassigned
   std::set<PeerKey> sent_to;        // every participant it went to: any may answer
@@ -229,11 +230,12 @@ struct DdsEvaluator::Impl {
     PromoteClaims();
   }
 
-  // Forgets look-ahead requests no worker has started.
-  void DropUnstartedLookAhead() {
+  // Forgets look-ahead requests no worker has started (for a child's guess overtaken by a
+  // cheaper child, only those of children: the queue is what it was).
+  void DropUnstartedLookAhead(bool queued_too = true) {
     for (auto it = requests.begin(); it != requests.end();) {
       const Request& r = it->second;
-      if (!r.done && r.batch_index < 0 && r.worker.empty()) {
+      if (!r.done && r.batch_index < 0 && r.worker.empty() && (queued_too || !r.from_queue)) {
         by_fingerprint.erase(r.fingerprint);
         it = requests.erase(it);
       } else {
@@ -253,9 +255,10 @@ struct DdsEvaluator::Impl {
     // look ahead for it alone, and drop what has not started for a dearer one.
     if (!(f.cost < hints->next_cost) || !(f.cost < batch_best_cost)) return;
     batch_best_cost = f.cost;
-    DropUnstartedLookAhead();
+    DropUnstartedLookAhead(false);
     int outstanding = 0;
-    for (const auto& [id, r] : requests) outstanding += !r.done && r.batch_index < 0 ? 1 : 0;
+    for (const auto& [id, r] : requests)
+      outstanding += !r.done && r.batch_index < 0 && !r.from_queue ? 1 : 0;
     for (InverseStanceQuery& q : f.queries) {
       if (outstanding >= options.max_speculative) return;
       std::string fp = QueryFingerprint(q);
@@ -269,6 +272,31 @@ struct DdsEvaluator::Impl {
       ++outstanding;
       by_fingerprint[fp] = r.id;
       requests.emplace(r.id, std::move(r));
+    }
+  }
+
+  // Look-ahead down the queue: the expansions of the next stances, for the workers this
+  // expansion and its cheapest child leave idle; by queue cost, so after that child's. Like the
+  // child's look-ahead, only with two workers or more.
+  void SpeculateQueued() {
+    if (options.queued_look_ahead <= 0 || !hints || !hints->queued) return;
+    if (workers.size() < 2) return;
+    for (size_t k = 0; k < static_cast<size_t>(options.queued_look_ahead); ++k) {
+      std::optional<FollowUp> f = hints->queued(k);
+      if (!f) return;
+      for (InverseStanceQuery& q : f->queries) {
+        std::string fp = QueryFingerprint(q);
+        if (by_fingerprint.count(fp) > 0) continue;
+        Request r;
+        r.id = next_request_id++;
+        r.query = std::move(q);
+        r.fingerprint = fp;
+        r.priority = f->cost;
+        r.from_queue = true;
+        ++stats.speculative;
+        by_fingerprint[fp] = r.id;
+        requests.emplace(r.id, std::move(r));
+      }
     }
   }
 
@@ -470,6 +498,7 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
   // Look-ahead not yet started belongs to guesses this expansion has overtaken.
   m.DropUnstartedLookAhead();
   for (size_t i : known) m.Speculate(i, m.results[i]);
+  m.SpeculateQueued();
   Clock::time_point no_worker_since = m.channel->Now();
   while (m.remaining > 0) {
     if (m.options.stop && m.options.stop()) throw EvaluationInterrupted("interrupted");

@@ -6,7 +6,8 @@
 // when it is not answered within the request timeout. The first valid result per request id
 // wins; results are returned in query order, so the search is the same as in-process.
 // Workers left idle by a small expansion solve ahead: the follow-up queries of each result as
-// it arrives (EvaluationHints), at lower priority than the expansion's own. Their answers are
+// it arrives (EvaluationHints), at lower priority than the expansion's own, then the
+// expansions of the next stances in the queue, in queue order. Their answers are
 // kept by query fingerprint; when the planner asks one of them, it is answered from there, or
 // waits for the solve already under way. The plan does not change: a result depends on its
 // query alone.
@@ -36,8 +37,11 @@ struct DdsEvaluatorOptions {
   std::function<bool()> stop;       // polled; true aborts with EvaluationInterrupted
   std::function<void(const std::string&)> log;
   LogLevel log_level = LogLevel::kInfo;  // what of it reaches log (core/log_level.h)
-  int max_speculative = 8;     // look-ahead solves outstanding at once; 0 turns look-ahead off
-  size_t cache_entries = 512;  // answers kept for queries asked again or solved ahead
+  int max_speculative = 8;  // look-ahead solves outstanding at once; 0 turns look-ahead off
+  // Queued stances (EvaluationHints::queued) whose expansions idle workers solve ahead, after
+  // the cheapest child's follow-ups; 0: none.
+  int queued_look_ahead = 0;
+  size_t cache_entries = 4096;  // answers kept for queries asked again or solved ahead
   // The worker ids this plan may use; empty: any that announces itself. mcsp-plan names the
   // workers it started, so a stranger on the tag is never handed a request.
   std::set<std::string> accepted_workers;

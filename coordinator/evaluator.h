@@ -27,6 +27,12 @@ struct FollowUp {
 struct EvaluationHints {
   std::function<FollowUp(size_t index, const InverseStanceResult& result)> follow_up;
   double next_cost = 0.0;  // the queue's best cost before this expansion's results
+  // The stances waiting in the queue, cheapest first (ties: the older): queued(k) is the k-th
+  // one's queue cost and the queries its expansion would send, none past the end. Unless this
+  // expansion yields a cheaper stance they are expanded next, in this order, so a fleet with
+  // more workers than the expansion needs solves them ahead; the search still takes every
+  // answer in its own order (issue 19: speculative expansion of the k best stances).
+  std::function<std::optional<FollowUp>(size_t k)> queued;
   // The run's time limit: queries not answered by then come back as kTimeLimit, so that one
   // expansion cannot overrun the limit by its whole batch.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();

@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
     ca.insert(ca.end(), {"--request-timeout", std::to_string(args.request_timeout)});
     ca.insert(ca.end(), {"--worker-wait", std::to_string(args.worker_wait)});
     ca.insert(ca.end(), {"--look-ahead", std::to_string(args.look_ahead)});
+    ca.insert(ca.end(), {"--look-ahead-stances", std::to_string(args.look_ahead_stances)});
     if (args.quiet) ca.push_back("--quiet");
     mcsp::transport::StopSignalOptions so;
     so.shutdown_bound_s = 15;  // longer than the children's own bound: they go first

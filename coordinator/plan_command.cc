@@ -113,6 +113,10 @@ std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand 
                   "idle workers solve up to N follow-up queries ahead (default 8,\n"
                   "0: none); the plan is the same either way")
       ->type_name("N");
+  cli::AddInteger(app, "--look-ahead-stances", &a->look_ahead_stances, 0, 64,
+                  "idle workers also solve the expansions of the next K queued stances\n"
+                  "(default 0); pays in large fleets (README); the plan is the same")
+      ->type_name("K");
   app.add_option_function<std::string>(
          "--planner",
          [a](const std::string& v) {

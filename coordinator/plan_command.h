@@ -34,8 +34,9 @@ struct PlanCommandArgs {
   std::string profile;  // CYCLONEDDS_URI for the local fleet; empty: deploy/cyclonedds/loopback.xml
   double request_timeout = 60.0;
   double worker_wait = 30.0;
-  int expect_workers = 1;  // the coordinator starts when this many workers are matched
-  int look_ahead = 8;      // look-ahead solves outstanding at once (0: none)
+  int expect_workers = 1;      // the coordinator starts when this many workers are matched
+  int look_ahead = 8;          // look-ahead solves outstanding at once (0: none)
+  int look_ahead_stances = 0;  // queued stances whose expansions idle workers solve ahead
   bool verbose_workers = false;
   LogLevel log_level = LogLevel::kInfo;  // the coordinator's, and mcsp-plan's children's
   // mcsp-plan: one log file per child of the local fleet, and fleet.txt naming them

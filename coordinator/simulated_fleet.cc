@@ -199,11 +199,14 @@ void SimulatedFleetChannel::Wait(double timeout_s) {
 SimulationOutcome SimulatePlan(PlannerKind kind, const Scenario& scenario,
                                const SolverOptions& solver_options,
                                std::vector<SimulatedWorker> workers, SolveOracle* record,
-                               double latency_s, const PlannerRunOptions& run) {
+                               const SimulationOptions& simulation, const PlannerRunOptions& run) {
   const int count = static_cast<int>(workers.size());
-  SimulatedFleetChannel channel(std::move(workers), record, latency_s);
-  DdsEvaluatorOptions options;
+  SimulatedFleetChannel channel(std::move(workers), record, simulation.latency_s);
+  DdsEvaluatorOptions options = simulation.scheduler;
   options.plan_id = "simulated";
+  options.stop = nullptr;
+  options.log = nullptr;
+  options.accepted_workers.clear();
   // Simulated workers neither fail nor stall: no request is ever reassigned.
   options.request_timeout_s = 1e9;
   DdsEvaluator evaluator(&channel, scenario.system, options);

@@ -2,8 +2,9 @@
 // workers answer each request after the time its solve takes, so that the wall time of a plan
 // on 1 to 64 workers can be predicted on a machine with two cores (issue 19). The answers are
 // real: a SolveRecord solves each distinct query once in this process and keeps its result and
-// its solve time (tests give a SolveOracle with chosen times), so a sweep over worker counts solves each query once, and every count plans
-// with the same results as the fleet would (results depend on the query alone).
+// its solve time (tests give a SolveOracle with chosen times), so a sweep over worker counts solves
+// each query once, and every count plans with the same results as the fleet would (results depend
+// on the query alone).
 //
 // What it models: every worker solves one request at a time (capacity 1, as mcsp-agent and
 // mcsp-solver do), a request reaches its worker and a result the coordinator `latency_s` after
@@ -137,10 +138,17 @@ struct SimulationOutcome {
   FleetStatistics fleet;
 };
 
+struct SimulationOptions {
+  double latency_s = 0.0;  // one way, requests and results
+  // The scheduler's options (look-ahead, cache); its plan id, timeouts and log are the
+  // simulation's own.
+  DdsEvaluatorOptions scheduler;
+};
+
 // Plans the scenario through the scheduler over simulated workers.
 SimulationOutcome SimulatePlan(PlannerKind kind, const Scenario& scenario,
                                const SolverOptions& solver_options,
                                std::vector<SimulatedWorker> workers, SolveOracle* record,
-                               double latency_s, const PlannerRunOptions& run);
+                               const SimulationOptions& simulation, const PlannerRunOptions& run);
 
 }  // namespace mcsp

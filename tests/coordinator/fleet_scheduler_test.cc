@@ -418,5 +418,52 @@ TEST_F(FleetScheduler, TheRunsDeadlineAnswersWhatIsStillOutAsATimeLimit) {
   EXPECT_LT(channel_.Elapsed(), 3.0);
 }
 
+// Look-ahead down the queue (queued_look_ahead): the next stances' expansions go to workers the
+// expansion leaves idle, after its own requests, in queue order; a later expansion that asks
+// them is answered from there; without the option nothing is solved ahead.
+TEST_F(FleetScheduler, IdleWorkersSolveTheQueuedStancesExpansionsInQueueOrder) {
+  for (int stances : {0, 2}) {
+    FakeChannel channel;
+    options_.queued_look_ahead = stances;
+    channel.Status("solver-a", WorkerRole::kSolver, "", Key(1));
+    channel.Status("solver-b", WorkerRole::kSolver, "", Key(2));
+    channel.Status("solver-c", WorkerRole::kSolver, "", Key(3));
+    size_t answered = 0;
+    channel.on_wait = [&] {
+      for (; answered < channel.sent.size(); ++answered) {
+        const SolveRequestMessage& r = channel.sent[answered];
+        channel.Answer(r, Key(static_cast<uint8_t>(r.worker_id.back() - 'a' + 1)), 1);
+      }
+    };
+    int listed = 0;
+    EvaluationHints hints;
+    hints.next_cost = 1.0;
+    hints.queued = [&](size_t k) -> std::optional<FollowUp> {
+      ++listed;
+      if (k >= 3) return std::nullopt;
+      return FollowUp{1.0 + static_cast<double>(k), {Query(true, 20 + 2.0 * k)}};
+    };
+    DdsEvaluator evaluator(&channel, scenario_.system, options_);
+    ASSERT_TRUE(evaluator.WaitForWorkers(3, 1.0));
+    evaluator.Evaluate({Query(true, 0)}, hints);
+    if (stances == 0) {
+      EXPECT_EQ(listed, 0);
+      EXPECT_EQ(channel.sent.size(), 1u);
+      continue;
+    }
+    // The expansion's own query first, then the first two queued stances' (the third is past
+    // the option's two), one idle worker each.
+    ASSERT_EQ(channel.sent.size(), 3u);
+    EXPECT_EQ(channel.sent[0].query.weights.joint, 1.0);
+    EXPECT_EQ(channel.sent[1].query.weights.joint, 21.0);
+    EXPECT_EQ(channel.sent[2].query.weights.joint, 23.0);
+    EXPECT_EQ(evaluator.stats().speculative, 2);
+    // The next expansion is the first queued stance's: answered without a new request.
+    evaluator.Evaluate({Query(true, 20)}, EvaluationHints{});
+    EXPECT_EQ(evaluator.stats().speculative_hits, 1);
+    EXPECT_EQ(channel.sent.size(), 3u);
+  }
+}
+
 }  // namespace
 }  // namespace mcsp

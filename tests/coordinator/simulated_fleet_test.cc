@@ -105,10 +105,12 @@ TEST(SimulatePlan, EveryWorkerCountPlansWhatTheInProcessSearchPlans) {
   ASSERT_EQ(base.status, PlanStatus::kSolved);
   const double t1 = serial.busy_seconds();
   EXPECT_GT(t1, 0.0);
-  for (int solvers : {1, 2, 4}) {
+  for (int solvers : {1, 2, 4, 8}) {
+    SimulationOptions sim;
+    sim.scheduler.queued_look_ahead = solvers == 8 ? 4 : 0;  // and with look-ahead down the queue
     const SimulationOutcome out =
         SimulatePlan(PlannerKind::kContinuous, sc, options, LocalFleetWorkers(sc.system, solvers),
-                     &record, 0.0, {});
+                     &record, sim, {});
     ASSERT_EQ(out.plan.steps.size(), base.steps.size()) << solvers;
     for (size_t i = 0; i < base.steps.size(); ++i) {
       EXPECT_EQ(out.plan.steps[i].change, base.steps[i].change);
