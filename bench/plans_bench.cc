@@ -63,6 +63,7 @@ struct BenchOptions {
   std::vector<int> simulate_workers;  // joint solver workers per simulated run; empty: none
   double latency_ms = 0.0;            // one way, request and result, in the simulation
   int look_ahead_stances = 0;         // DdsEvaluatorOptions::queued_look_ahead
+  int look_ahead_depth = 1;           // DdsEvaluatorOptions::look_ahead_depth
 };
 
 std::string JsonPath(const BenchOptions& o, const mcsp::Scenario& sc) {
@@ -163,6 +164,7 @@ void Simulate(const BenchOptions& o, const mcsp::Scenario& sc) {
     mcsp::SimulationOptions sim;
     sim.latency_s = o.latency_ms / 1000.0;
     sim.scheduler.queued_look_ahead = o.look_ahead_stances;
+    sim.scheduler.look_ahead_depth = o.look_ahead_depth;
     const mcsp::SimulationOutcome out =
         mcsp::SimulatePlan(o.planner, sc, options, std::move(workers), &record, sim, run);
     const double speedup = out.wall_s > 0 ? t1 / out.wall_s : 0.0;
@@ -247,7 +249,7 @@ int main(int argc, char** argv) {
       "                        [--planner continuous|discrete] [--time-limit S]\n"
       "                        [--json-dir DIR] [--markdown]\n"
       "                        [--simulate-workers N,N,... [--latency-ms L]\n"
-      "                        [--look-ahead-stances K]]",
+      "                        [--look-ahead-stances K] [--look-ahead-depth D]]",
       "  Plans each scenario (default: the paper's five in scenarios/) and prints one\n"
       "  row each beside Table I of Bouyarmane & Kheddar (ICRA 2011).");
   CLI::App& app = cmd.app();
@@ -299,6 +301,9 @@ int main(int argc, char** argv) {
   mcsp::cli::AddInteger(app, "--look-ahead-stances", &o.look_ahead_stances, 0, 64,
                         "simulated scheduler: mcsp-plan --look-ahead-stances K (default 0)")
       ->type_name("K");
+  mcsp::cli::AddInteger(app, "--look-ahead-depth", &o.look_ahead_depth, 1, 16,
+                        "simulated scheduler: mcsp-plan --look-ahead-depth D (default 1)")
+      ->type_name("D");
   app.footer("  Exit 0 done, 2 bad input or a plan that failed to run.");
   if (const std::optional<int> exit = cmd.Parse(argc, argv)) return *exit;
   try {

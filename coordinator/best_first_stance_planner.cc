@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <queue>
 
@@ -42,6 +43,7 @@ struct BestFirstStancePlanner::Impl {
   Adjacency adjacency;
   SurfaceIndex surfaces;
   StanceTree tree;
+  std::shared_ptr<const int> alive = std::make_shared<const int>(0);  // see FollowUpOf
 
   Impl(const Scenario& s, Evaluator* e, const SolverOptions& o)
       : sc(s),
@@ -92,6 +94,24 @@ struct BestFirstStancePlanner::Impl {
     child.step.q = r.q;
     child.stage = goal.Advance(r.q, node.stage);
     return child;
+  }
+
+  // What the evaluator may ask of an answer to `query` from `node`: the stance it leads to, its
+  // cost and expansion, and the same again for that expansion's answers (FollowUp::next). The
+  // node is copied in: the guesses outlive the expansion that made them.
+  FollowUp FollowUpOf(const StanceTreeNode& node, const InverseStanceQuery& query,
+                      const InverseStanceResult& r) const {
+    StanceTreeNode child = Child(node, query, r);
+    FollowUp f{goal.Cost(r.q, child.stage), ExpansionQueries(child, nullptr, nullptr), {}};
+    auto asked = std::make_shared<const std::vector<InverseStanceQuery>>(f.queries);
+    // An evaluator may keep a guess past this planner's life: then it gets no more.
+    std::weak_ptr<const int> live = alive;
+    f.next = [this, live, child = std::move(child), asked](size_t i,
+                                                           const InverseStanceResult& rr) {
+      if (live.expired()) return FollowUp{};
+      return FollowUpOf(child, (*asked)[i], rr);
+    };
+    return f;
   }
 
   InverseStanceQuery BaseQuery(const StanceTreeNode& n) const {
@@ -222,8 +242,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
     hints.deadline = limits.Deadline(start);
     hints.next_cost = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top().first;
     hints.follow_up = [&im, &node, &queries](size_t i, const InverseStanceResult& r) {
-      const StanceTreeNode child = im.Child(node, queries[i], r);
-      return FollowUp{im.goal.Cost(r.q, child.stage), im.ExpansionQueries(child, nullptr, nullptr)};
+      return im.FollowUpOf(node, queries[i], r);
     };
     // The queue's next stances in the order they would be expanded, taken from a copy when
     // first asked for (the queue itself is untouched).
@@ -240,7 +259,7 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
       }
       if (k >= upcoming.size()) return std::nullopt;
       const StanceTreeNode& n = im.tree.node(upcoming[k].second);
-      return FollowUp{upcoming[k].first, im.ExpansionQueries(n, nullptr, nullptr)};
+      return FollowUp{upcoming[k].first, im.ExpansionQueries(n, nullptr, nullptr), {}};
     };
     const std::vector<InverseStanceResult> results = im.evaluator->Evaluate(queries, hints);
     for (size_t i = 0; i < results.size() && reached < 0; ++i) {

@@ -51,6 +51,11 @@ struct Request {
   long batch_index = -1;    // its place in the expansion being evaluated; -1: look-ahead only
   double priority = 0.0;    // look-ahead: the queue cost of the stance it would expand
   bool from_queue = false;  // look-ahead for a queued stance, not for a child of this expansion
+  // A child's look-ahead: how deep along the guessed path (1: a child of the expansion), and
+  // the follow-ups of its own answer (FollowUp::next, with its index there).
+  int depth = 0;
+  std::shared_ptr<const std::function<FollowUp(size_t, const InverseStanceResult&)>> next;
+  size_t next_index = 0;
   uint32_t attempt = 0;
   std::string worker;               // current assignment; empty when unassigned
   std::set<PeerKey> sent_to;        // every participant it went to: any may answer
@@ -77,7 +82,8 @@ struct DdsEvaluator::Impl {
 
   // The expansion being evaluated.
   const EvaluationHints* hints = nullptr;
-  double batch_best_cost = 0.0;  // the cheapest follow-up stance of this expansion so far
+  double batch_best_cost = 0.0;            // the cheapest follow-up stance of this expansion so far
+  std::map<int, double> deeper_best_cost;  // the same for each depth of deeper guesses
   std::vector<InverseStanceResult> results;
   size_t remaining = 0;
 
@@ -259,8 +265,19 @@ struct DdsEvaluator::Impl {
     int outstanding = 0;
     for (const auto& [id, r] : requests)
       outstanding += !r.done && r.batch_index < 0 && !r.from_queue ? 1 : 0;
-    for (InverseStanceQuery& q : f.queries) {
-      if (outstanding >= options.max_speculative) return;
+    AddGuesses(std::move(f), 1, outstanding);
+  }
+
+  // The requests of a guessed stance's expansion, up to the look-ahead limit.
+  void AddGuesses(FollowUp f, int depth, int outstanding) {
+    auto next =
+        f.next
+            ? std::make_shared<const std::function<FollowUp(size_t, const InverseStanceResult&)>>(
+                  std::move(f.next))
+            : nullptr;
+    for (size_t i = 0; i < f.queries.size(); ++i) {
+      InverseStanceQuery& q = f.queries[i];
+      if (outstanding >= options.max_speculative * std::max(1, options.look_ahead_depth)) return;
       std::string fp = QueryFingerprint(q);
       if (by_fingerprint.count(fp) > 0) continue;
       Request r;
@@ -268,11 +285,31 @@ struct DdsEvaluator::Impl {
       r.query = std::move(q);
       r.fingerprint = fp;
       r.priority = f.cost;
+      r.depth = depth;
+      r.next = next;
+      r.next_index = i;
       ++stats.speculative;
       ++outstanding;
       by_fingerprint[fp] = r.id;
       requests.emplace(r.id, std::move(r));
     }
+  }
+
+  // A guess answered: if it is the cheapest stance at its depth so far, and cheaper than the
+  // queue, the search would likely expand it after its parent; guess its expansion too.
+  void SpeculateDeeper(const Request& r, const InverseStanceResult& result) {
+    if (r.depth <= 0 || r.depth >= options.look_ahead_depth || !r.next || !hints) return;
+    if (!result.solved() || workers.size() < 2) return;
+    FollowUp f = (*r.next)(r.next_index, result);
+    double& best =
+        deeper_best_cost.try_emplace(r.depth + 1, std::numeric_limits<double>::infinity())
+            .first->second;
+    if (f.queries.empty() || !(f.cost < hints->next_cost) || !(f.cost < best)) return;
+    best = f.cost;
+    int outstanding = 0;
+    for (const auto& [id, q] : requests)
+      outstanding += !q.done && q.batch_index < 0 && !q.from_queue ? 1 : 0;
+    AddGuesses(std::move(f), r.depth + 1, outstanding);
   }
 
   // Look-ahead down the queue: the expansions of the next stances, for the workers this
@@ -310,6 +347,8 @@ struct DdsEvaluator::Impl {
       results[static_cast<size_t>(r.batch_index)] = result;
       --remaining;
       Speculate(static_cast<size_t>(r.batch_index), result);
+    } else {
+      SpeculateDeeper(r, result);
     }
   }
 
@@ -413,8 +452,8 @@ struct DdsEvaluator::Impl {
     w.requests.insert(r.id);
   }
 
-  // The expansion's own requests first, in candidate order; then look-ahead, the cheapest
-  // stance's first (ties: oldest first).
+  // The expansion's own requests first, in candidate order; then look-ahead, shallowest guess
+  // and cheapest stance first (ties: oldest first).
   void Assign() {
     for (auto& [id, r] : requests) {
       if (r.done || !r.worker.empty() || r.batch_index < 0) continue;
@@ -423,8 +462,12 @@ struct DdsEvaluator::Impl {
     std::vector<Request*> ahead;
     for (auto& [id, r] : requests)
       if (!r.done && r.worker.empty() && r.batch_index < 0) ahead.push_back(&r);
-    std::stable_sort(ahead.begin(), ahead.end(),
-                     [](const Request* a, const Request* b) { return a->priority < b->priority; });
+    // A deeper guess rests on a shallower one being right: by depth first (the queue's
+    // stances with the expansion's children), then by cost.
+    auto level = [](const Request* r) { return std::max(1, r->depth); };
+    std::stable_sort(ahead.begin(), ahead.end(), [&](const Request* a, const Request* b) {
+      return level(a) != level(b) ? level(a) < level(b) : a->priority < b->priority;
+    });
     for (Request* r : ahead)
       if (WorkerEntry* w = Choose(*r)) Send(*r, *w);
   }
@@ -468,6 +511,7 @@ std::vector<InverseStanceResult> DdsEvaluator::Evaluate(
   Impl& m = *impl_;
   m.hints = &hints;
   m.batch_best_cost = std::numeric_limits<double>::infinity();
+  m.deeper_best_cost.clear();
   m.results.assign(queries.size(), InverseStanceResult{});
   m.remaining = queries.size();
   m.stats.requests += static_cast<int>(queries.size());

@@ -41,6 +41,9 @@ struct DdsEvaluatorOptions {
   // Queued stances (EvaluationHints::queued) whose expansions idle workers solve ahead, after
   // the cheapest child's follow-ups; 0: none.
   int queued_look_ahead = 0;
+  // How far along the likely path look-ahead guesses: 1, the cheapest child's expansion; 2,
+  // also the cheapest stance that guess yields (FollowUp::next); and so on.
+  int look_ahead_depth = 1;
   size_t cache_entries = 4096;  // answers kept for queries asked again or solved ahead
   // The worker ids this plan may use; empty: any that announces itself. mcsp-plan names the
   // workers it started, so a stranger on the tag is never handed a request.

@@ -23,6 +23,10 @@ namespace mcsp {
 struct FollowUp {
   double cost = 0.0;
   std::vector<InverseStanceQuery> queries;
+  // The follow-ups of an answer to queries[i], as EvaluationHints::follow_up gives those of the
+  // expansion's own answers: an evaluator may guess further along the path the search is
+  // likely to take (empty: no deeper guesses).
+  std::function<FollowUp(size_t index, const InverseStanceResult& result)> next;
 };
 struct EvaluationHints {
   std::function<FollowUp(size_t index, const InverseStanceResult& result)> follow_up;

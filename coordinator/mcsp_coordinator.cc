@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     eo.log_level = args.log_level;
     eo.max_speculative = args.look_ahead;
     eo.queued_look_ahead = args.look_ahead_stances;
+    eo.look_ahead_depth = args.look_ahead_depth;
     eo.accepted_workers.insert(args.accept_workers.begin(), args.accept_workers.end());
     mcsp::DdsFleetChannel channel(&participant);
     mcsp::DdsEvaluator evaluator(&channel, sc.system, eo);

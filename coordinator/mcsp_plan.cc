@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
     ca.insert(ca.end(), {"--worker-wait", std::to_string(args.worker_wait)});
     ca.insert(ca.end(), {"--look-ahead", std::to_string(args.look_ahead)});
     ca.insert(ca.end(), {"--look-ahead-stances", std::to_string(args.look_ahead_stances)});
+    ca.insert(ca.end(), {"--look-ahead-depth", std::to_string(args.look_ahead_depth)});
     if (args.quiet) ca.push_back("--quiet");
     mcsp::transport::StopSignalOptions so;
     so.shutdown_bound_s = 15;  // longer than the children's own bound: they go first

@@ -117,6 +117,10 @@ std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand 
                   "idle workers also solve the expansions of the next K queued stances\n"
                   "(default 0); pays in large fleets (README); the plan is the same")
       ->type_name("K");
+  cli::AddInteger(app, "--look-ahead-depth", &a->look_ahead_depth, 1, 16,
+                  "guess D stances along the likely path (default 1: the cheapest\n"
+                  "child's expansion); the plan is the same")
+      ->type_name("D");
   app.add_option_function<std::string>(
          "--planner",
          [a](const std::string& v) {

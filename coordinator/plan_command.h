@@ -37,6 +37,7 @@ struct PlanCommandArgs {
   int expect_workers = 1;      // the coordinator starts when this many workers are matched
   int look_ahead = 8;          // look-ahead solves outstanding at once (0: none)
   int look_ahead_stances = 0;  // queued stances whose expansions idle workers solve ahead
+  int look_ahead_depth = 1;    // how far along the likely path look-ahead guesses
   bool verbose_workers = false;
   LogLevel log_level = LogLevel::kInfo;  // the coordinator's, and mcsp-plan's children's
   // mcsp-plan: one log file per child of the local fleet, and fleet.txt naming them

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -462,6 +463,61 @@ TEST_F(FleetScheduler, IdleWorkersSolveTheQueuedStancesExpansionsInQueueOrder) {
     evaluator.Evaluate({Query(true, 20)}, EvaluationHints{});
     EXPECT_EQ(evaluator.stats().speculative_hits, 1);
     EXPECT_EQ(channel.sent.size(), 3u);
+  }
+}
+
+// Deeper guesses (look_ahead_depth): the answer to a guess of the cheapest child's expansion
+// leads to a guess of the stance it yields (FollowUp::next); depth 1 stops at the child.
+TEST_F(FleetScheduler, AGuessedAnswerLeadsToAGuessOneStanceFurther) {
+  for (int depth : {1, 2}) {
+    FakeChannel channel;
+    options_.max_speculative = 8;
+    options_.look_ahead_depth = depth;
+    channel.Status("solver-a", WorkerRole::kSolver, "", Key(1));
+    channel.Status("solver-b", WorkerRole::kSolver, "", Key(2));
+    size_t answered = 0;
+    channel.on_wait = [&] {
+      for (; answered < channel.sent.size(); ++answered) {
+        const SolveRequestMessage& r = channel.sent[answered];
+        channel.Answer(r, r.worker_id == "solver-a" ? Key(1) : Key(2), 1);
+        channel.results.back().value.result.status = InverseStanceStatus::kSolved;
+        channel.results.back().value.result.q = scenario_.start_configuration;
+      }
+    };
+    int deeper = 0;
+    EvaluationHints hints;
+    hints.next_cost = 1.0;
+    hints.follow_up = [&](size_t, const InverseStanceResult&) {
+      FollowUp f;
+      f.cost = 0.5;
+      f.queries = {Query(true, 10)};
+      f.next = [&](size_t, const InverseStanceResult&) {
+        ++deeper;
+        return FollowUp{0.4, {Query(true, 30)}, {}};
+      };
+      return f;
+    };
+    DdsEvaluator evaluator(&channel, scenario_.system, options_);
+    ASSERT_TRUE(evaluator.WaitForWorkers(2, 1.0));
+    evaluator.Evaluate({Query(true, 0)}, hints);
+    // The child's guess is under way; it is answered while the next expansion (whose own
+    // answers lead nowhere cheaper) runs, and leads one stance further only with depth 2.
+    EvaluationHints later;
+    later.next_cost = 1.0;
+    later.follow_up = [](size_t, const InverseStanceResult&) {
+      return FollowUp{std::numeric_limits<double>::infinity(), {}, {}};
+    };
+    evaluator.Evaluate({Query(true, 1)}, later);
+    std::vector<double> sent;
+    for (const SolveRequestMessage& r : channel.sent) sent.push_back(r.query.weights.joint);
+    if (depth == 1) {
+      EXPECT_EQ(deeper, 0);
+      EXPECT_EQ(std::count(sent.begin(), sent.end(), 31.0), 0);
+    } else {
+      EXPECT_EQ(deeper, 1);
+      EXPECT_EQ(std::count(sent.begin(), sent.end(), 31.0), 1) << "the grandchild's guess";
+    }
+    EXPECT_EQ(std::count(sent.begin(), sent.end(), 11.0), 1) << "the child's guess, once";
   }
 }
 
