@@ -262,22 +262,34 @@ struct DdsEvaluator::Impl {
     if (!(f.cost < hints->next_cost) || !(f.cost < batch_best_cost)) return;
     batch_best_cost = f.cost;
     DropUnstartedLookAhead(false);
+    AddGuesses(std::move(f), Guess{GuessOrigin::kChild, 1, ChildGuessesLeft()});
+  }
+
+  // How many more guesses along the likely path the look-ahead limit allows now.
+  int ChildGuessesLeft() const {
     int outstanding = 0;
     for (const auto& [id, r] : requests)
       outstanding += !r.done && r.batch_index < 0 && !r.from_queue ? 1 : 0;
-    AddGuesses(std::move(f), 1, outstanding);
+    return options.max_speculative * std::max(1, options.look_ahead_depth) - outstanding;
   }
 
-  // The requests of a guessed stance's expansion, up to the look-ahead limit.
-  void AddGuesses(FollowUp f, int depth, int outstanding) {
+  enum class GuessOrigin { kChild, kQueue };
+  struct Guess {
+    GuessOrigin origin;
+    int depth;  // along the likely path; 0 for a queued stance
+    int limit;  // requests it may add
+  };
+  // The requests of a guessed stance's expansion, up to the guess's limit.
+  void AddGuesses(FollowUp f, const Guess& guess) {
     auto next =
         f.next
             ? std::make_shared<const std::function<FollowUp(size_t, const InverseStanceResult&)>>(
                   std::move(f.next))
             : nullptr;
+    int added = 0;
     for (size_t i = 0; i < f.queries.size(); ++i) {
       InverseStanceQuery& q = f.queries[i];
-      if (outstanding >= options.max_speculative * std::max(1, options.look_ahead_depth)) return;
+      if (added >= guess.limit) return;
       std::string fp = QueryFingerprint(q);
       if (by_fingerprint.count(fp) > 0) continue;
       Request r;
@@ -285,11 +297,12 @@ struct DdsEvaluator::Impl {
       r.query = std::move(q);
       r.fingerprint = fp;
       r.priority = f.cost;
-      r.depth = depth;
+      r.from_queue = guess.origin == GuessOrigin::kQueue;
+      r.depth = guess.depth;
       r.next = next;
       r.next_index = i;
       ++stats.speculative;
-      ++outstanding;
+      ++added;
       by_fingerprint[fp] = r.id;
       requests.emplace(r.id, std::move(r));
     }
@@ -306,10 +319,7 @@ struct DdsEvaluator::Impl {
             .first->second;
     if (f.queries.empty() || !(f.cost < hints->next_cost) || !(f.cost < best)) return;
     best = f.cost;
-    int outstanding = 0;
-    for (const auto& [id, q] : requests)
-      outstanding += !q.done && q.batch_index < 0 && !q.from_queue ? 1 : 0;
-    AddGuesses(std::move(f), r.depth + 1, outstanding);
+    AddGuesses(std::move(f), Guess{GuessOrigin::kChild, r.depth + 1, ChildGuessesLeft()});
   }
 
   // Look-ahead down the queue: the expansions of the next stances, for the workers this
@@ -321,19 +331,7 @@ struct DdsEvaluator::Impl {
     for (size_t k = 0; k < static_cast<size_t>(options.queued_look_ahead); ++k) {
       std::optional<FollowUp> f = hints->queued(k);
       if (!f) return;
-      for (InverseStanceQuery& q : f->queries) {
-        std::string fp = QueryFingerprint(q);
-        if (by_fingerprint.count(fp) > 0) continue;
-        Request r;
-        r.id = next_request_id++;
-        r.query = std::move(q);
-        r.fingerprint = fp;
-        r.priority = f->cost;
-        r.from_queue = true;
-        ++stats.speculative;
-        by_fingerprint[fp] = r.id;
-        requests.emplace(r.id, std::move(r));
-      }
+      AddGuesses(std::move(*f), Guess{GuessOrigin::kQueue, 0, std::numeric_limits<int>::max()});
     }
   }
 

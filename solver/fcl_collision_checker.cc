@@ -25,6 +25,23 @@ std::vector<std::pair<int, int>> ExemptShapesOf(const RobotSystem& system, int s
   return out;
 }
 
+// Every body's world pose at q, by (robot, body).
+class BodyPoses {
+ public:
+  BodyPoses(const RobotSystem& system, const SystemConfiguration& q) {
+    for (int r = 0; r < system.num_robots(); ++r) {
+      data_.push_back(system.robot(r).MakeData());
+      ForwardKinematics(system.robot(r), q[static_cast<size_t>(r)], &data_.back());
+    }
+  }
+  const Isometry3& operator()(const BodyRef& b) const {
+    return data_[static_cast<size_t>(b.robot)].X_WB[static_cast<size_t>(b.body)];
+  }
+
+ private:
+  std::vector<RobotData> data_;
+};
+
 }  // namespace
 
 ContactShapes ContactShapesOf(const RobotSystem& system, int surface) {
@@ -122,14 +139,7 @@ std::vector<CollisionPair> FclCollisionChecker::PairsFor(const Stance& geometry,
 
 std::vector<CollisionDistance> FclCollisionChecker::Distances(
     const SystemConfiguration& q, const std::vector<CollisionPair>& pairs, double beyond) const {
-  std::vector<RobotData> data;
-  for (int r = 0; r < system_.num_robots(); ++r) {
-    data.push_back(system_.robot(r).MakeData());
-    ForwardKinematics(system_.robot(r), q[static_cast<size_t>(r)], &data.back());
-  }
-  auto pose = [&](const BodyRef& b) -> const Isometry3& {
-    return data[static_cast<size_t>(b.robot)].X_WB[static_cast<size_t>(b.body)];
-  };
+  const BodyPoses pose(system_, q);
   std::vector<CollisionDistance> out;
   out.reserve(pairs.size());
   for (const CollisionPair& p : pairs) {
@@ -158,14 +168,7 @@ CollisionCheck FclCollisionChecker::Check(const SystemConfiguration& q, const St
     ++out.pairs_per_robot[static_cast<size_t>(p.a.robot)];
     if (p.b.robot != p.a.robot) ++out.pairs_per_robot[static_cast<size_t>(p.b.robot)];
   }
-  std::vector<RobotData> data;
-  for (int r = 0; r < system_.num_robots(); ++r) {
-    data.push_back(system_.robot(r).MakeData());
-    ForwardKinematics(system_.robot(r), q[static_cast<size_t>(r)], &data.back());
-  }
-  auto pose = [&](const BodyRef& b) -> const Isometry3& {
-    return data[static_cast<size_t>(b.robot)].X_WB[static_cast<size_t>(b.body)];
-  };
+  const BodyPoses pose(system_, q);
   // Nearest bounds first; a pair whose bound is above the smallest distance so far cannot be
   // the closest, so most of a large terrain's shapes need no FCL call. NaN bounds sort first.
   std::vector<std::pair<double, size_t>> order;
