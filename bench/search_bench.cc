@@ -62,28 +62,11 @@ void BM_ExpansionCandidates(benchmark::State& state) {
   int candidates = 0, made = 0, worth = 0;
   for (auto _ : state) {
     candidates = made = worth = 0;
-    std::map<int, std::optional<std::vector<int>>> partners;
+    ReachLookup reach(sys, index, stance, sc.start_configuration);
     for (const SurfacePair& p : adjacency.AdditionClasses(stance)) {
       ++candidates;
-      if (indexed) {
-        // The planner's rule (coordinator/best_first_stance_planner.cc): a robot surface and
-        // an environment surface meet only if the index keeps the pair.
-        const bool env1 = sys.robot(p.r1).kind() == RobotKind::kEnvironment;
-        const bool env2 = sys.robot(p.r2).kind() == RobotKind::kEnvironment;
-        if (env1 != env2) {
-          const int own = env1 ? p.s2 : p.s1;
-          auto it = partners.find(own);
-          if (it == partners.end()) {
-            it = partners
-                     .emplace(own, EnvironmentPartnersInReach(sys, index, own, stance,
-                                                              sc.start_configuration))
-                     .first;
-          }
-          const int other = env1 ? p.s1 : p.s2;
-          if (it->second && !std::binary_search(it->second->begin(), it->second->end(), other))
-            continue;
-        }
-      }
+      // The planner's rule (coordinator/best_first_stance_planner.cc).
+      if (indexed && !reach.MayReach(p)) continue;
       ++made;
       const InverseStanceQuery q = Addition(sc, p);
       if (ScreenQuery(sys, q).worth_solving()) ++worth;

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <queue>
@@ -143,7 +142,7 @@ struct BestFirstStancePlanner::Impl {
       queries.push_back(q);
       if (changed) changed->push_back(c);
     }
-    ReachLookup reach(*this, node);
+    ReachLookup reach(sc.system, surfaces, node.step.stance, node.step.q);
     for (const SurfacePair& p : adjacency.AdditionClasses(node.step.stance)) {
       if (!reach.MayReach(p)) {
         if (out_of_reach) ++*out_of_reach;
@@ -158,34 +157,6 @@ struct BestFirstStancePlanner::Impl {
     }
     return queries;
   }
-
-  // The environment partners in reach of each robot surface at one node, looked up once.
-  class ReachLookup {
-   public:
-    ReachLookup(const Impl& im, const StanceTreeNode& node) : im_(im), node_(node) {}
-    bool MayReach(const SurfacePair& p) {
-      const RobotSystem& sys = im_.sc.system;
-      const bool env1 = sys.robot(p.r1).kind() == RobotKind::kEnvironment;
-      const bool env2 = sys.robot(p.r2).kind() == RobotKind::kEnvironment;
-      if (env1 == env2) return true;
-      const int own = env1 ? p.s2 : p.s1;
-      const int partner = env1 ? p.s1 : p.s2;
-      auto it = partners_.find(own);
-      if (it == partners_.end()) {
-        it = partners_
-                 .emplace(own, EnvironmentPartnersInReach(sys, im_.surfaces, own, node_.step.stance,
-                                                          node_.step.q))
-                 .first;
-      }
-      if (!it->second) return true;
-      return std::binary_search(it->second->begin(), it->second->end(), partner);
-    }
-
-   private:
-    const Impl& im_;
-    const StanceTreeNode& node_;
-    std::map<int, std::optional<std::vector<int>>> partners_;
-  };
 };
 
 BestFirstStancePlanner::BestFirstStancePlanner(const Scenario& scenario, Evaluator* evaluator,

@@ -145,7 +145,7 @@ void SimulatedFleetChannel::Run(double until) {
         d.result.value.attempt = w.current.request.attempt;
         d.result.value.worker_id = w.spec.id;
         d.result.value.incarnation = 1;
-        d.result.value.result = record_->Solve(w.current.request.query).result;
+        d.result.value.result = w.answer->result;
         d.result.publisher = w.key;
         deliveries_.push_back(std::move(d));
         w.busy = false;
@@ -156,10 +156,10 @@ void SimulatedFleetChannel::Run(double until) {
         if (begin > until) continue;
         w.current = std::move(w.queue.front());
         w.queue.pop_front();
-        const double seconds = record_->Solve(w.current.request.query).seconds;
+        w.answer = &record_->Solve(w.current.request.query);
         w.busy = true;
-        w.free_at = begin + seconds;
-        w.busy_s += seconds;
+        w.free_at = begin + w.answer->seconds;
+        w.busy_s += w.answer->seconds;
         progressed = true;
       }
     }

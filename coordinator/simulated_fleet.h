@@ -36,7 +36,8 @@ struct TimedResult {
 class SolveOracle {
  public:
   virtual ~SolveOracle() = default;
-  // The same answer for the same query, every time it is asked.
+  // The same answer for the same query, every time it is asked; the reference stays valid as
+  // long as the oracle does (a worker keeps it while it "solves").
   virtual const TimedResult& Solve(const InverseStanceQuery& query) = 0;
 };
 
@@ -109,7 +110,8 @@ class SimulatedFleetChannel : public FleetChannel {
     std::deque<Job> queue;
     bool busy = false;
     Job current;
-    double free_at = 0.0;  // when the current solve ends, or ended
+    const TimedResult* answer = nullptr;  // the current job's, looked up when it started
+    double free_at = 0.0;                 // when the current solve ends, or ended
     double busy_s = 0.0;
   };
   struct Delivery {

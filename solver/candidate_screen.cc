@@ -278,4 +278,18 @@ std::optional<std::vector<int>> EnvironmentPartnersInReach(const RobotSystem& sy
   return out;
 }
 
+bool ReachLookup::MayReach(const SurfacePair& p) {
+  const bool env1 = system_.robot(p.r1).kind() == RobotKind::kEnvironment;
+  const bool env2 = system_.robot(p.r2).kind() == RobotKind::kEnvironment;
+  if (env1 == env2) return true;
+  const int own = env1 ? p.s2 : p.s1;
+  const int partner = env1 ? p.s1 : p.s2;
+  auto it = partners_.find(own);
+  if (it == partners_.end())
+    it =
+        partners_.emplace(own, EnvironmentPartnersInReach(system_, index_, own, stance_, q_)).first;
+  if (!it->second) return true;
+  return std::binary_search(it->second->begin(), it->second->end(), partner);
+}
+
 }  // namespace mcsp

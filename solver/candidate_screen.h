@@ -11,6 +11,7 @@
 // solution.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,5 +53,22 @@ std::optional<std::vector<int>> EnvironmentPartnersInReach(const RobotSystem& sy
                                                            const SurfaceIndex& index, int surface,
                                                            const Stance& stance,
                                                            const SystemConfiguration& q);
+
+// The same question pair by pair, for one stance and warm start: each robot surface's partners
+// are looked up once. Pairs of two robots, or of two environment surfaces, always may reach.
+class ReachLookup {
+ public:
+  ReachLookup(const RobotSystem& system, const SurfaceIndex& index, const Stance& stance,
+              const SystemConfiguration& q)
+      : system_(system), index_(index), stance_(stance), q_(q) {}
+  bool MayReach(const SurfacePair& pair);
+
+ private:
+  const RobotSystem& system_;
+  const SurfaceIndex& index_;
+  const Stance& stance_;
+  const SystemConfiguration& q_;
+  std::map<int, std::optional<std::vector<int>>> partners_;  // by robot surface
+};
 
 }  // namespace mcsp

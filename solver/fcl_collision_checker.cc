@@ -58,10 +58,11 @@ ContactShapes ContactShapesOf(const RobotSystem& system, int surface) {
   // lower[g] is at most the distance from p_B to g's surface; exact ones are computed only
   // where a bound cannot decide, so the answer is the one of computing every distance.
   const size_t n = shapes.size();
-  std::vector<double> lower(n), radius(n);
+  std::vector<double> lower(n), radius(n), centre_distance(n);
   for (size_t g = 0; g < n; ++g) {
     radius[g] = BoundingRadius(shapes[g]);
-    lower[g] = std::max(0.0, (p_B - shapes[g].X_BG.translation()).norm() - radius[g]);
+    centre_distance[g] = (p_B - shapes[g].X_BG.translation()).norm();
+    lower[g] = std::max(0.0, centre_distance[g] - radius[g]);
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> d(n, nan);
@@ -93,8 +94,7 @@ ContactShapes ContactShapesOf(const RobotSystem& system, int surface) {
     }
     // Every outline point is farther than kCarryTolerance from a shape whose bounding sphere
     // is farther than that from the outline's sphere.
-    const double apart = (p_B - shapes[g].X_BG.translation()).norm() - radius[g] - outline_radius;
-    if (apart > kCarryTolerance) continue;
+    if (centre_distance[g] - radius[g] - outline_radius > kCarryTolerance) continue;
     const bool reaches = std::any_of(outline.begin(), outline.end(), [&](const Vector3& p) {
       return SignedDistanceToGeometry(shapes[g], p) <= kCarryTolerance;
     });
