@@ -47,6 +47,12 @@ std::string QueryFingerprint(const InverseStanceQuery& q) {
        {q.weights.joint, q.weights.base_position, q.weights.base_orientation,
         q.weights.surface_position, q.weights.surface_pull_limit, q.weights.surface_pull_reach})
     Put(&out, v);
+  Put(&out, q.clearance.has_value());
+  if (q.clearance) {
+    PutPair(&out, q.clearance->pair);
+    const Placement& p = q.clearance->placement;
+    for (double v : {p.x, p.y, p.theta, q.clearance->gap}) Put(&out, v);
+  }
   return out;
 }
 

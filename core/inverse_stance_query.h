@@ -1,6 +1,7 @@
 // The paper's FindBestConfig queries (section III-B) as data: what to solve, and what came out.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,15 @@ enum class QueryType {
   kType3,  // F_sigma ∩ Q_{sigma ∪ {c}}: the new contact closed (placement free), no force on it
 };
 
+// A surface pair held apart without force: the surfaces parallel and facing as in contact at
+// `placement`, the bearer-side surface s1 `gap` m in front of s2 along s2's outward normal.
+// Quasi-static motion lifts a contact off and sets it down through these (issue 22).
+struct ContactClearance {
+  SurfacePair pair;
+  Placement placement;
+  double gap = 0.0;
+};
+
 struct InverseStanceQuery {
   QueryType type = QueryType::kType1;
   Stance stance;        // sigma
@@ -31,6 +41,8 @@ struct InverseStanceQuery {
   SystemConfiguration warm_start;  // the parent configuration, every robot
   SystemConfiguration goal;        // q_goal: a goal configuration or a guide milestone
   CostWeights weights;
+  // Type 1 only: a pair not in the stance held at a clearance (geometry, no force).
+  std::optional<ContactClearance> clearance;
 };
 
 enum class InverseStanceStatus {

@@ -6,8 +6,12 @@
 namespace mcsp {
 
 ContactConstraint::ContactConstraint(const RobotSystem& system, const NlpLayout& layout,
-                                     const Contact& contact, bool placement_is_variable)
-    : system_(system), contact_(contact), variable_placement_(placement_is_variable) {
+                                     const Contact& contact,
+                                     const ContactConstraintOptions& options)
+    : system_(system),
+      contact_(contact),
+      variable_placement_(options.placement_is_variable),
+      gap_(options.gap) {
   AppendRobotColumns(layout, system, contact.pair.r1, &cols_);
   if (contact.pair.r2 != contact.pair.r1)
     AppendRobotColumns(layout, system, contact.pair.r2, &cols_);
@@ -66,7 +70,7 @@ void ContactConstraint::Evaluate(const NlpPoint& at, Eigen::Ref<Eigen::VectorXd>
   const double c = std::cos(p.theta), s = std::sin(p.theta);
   const Vector3 u = c * f2.x + s * f2.y;
   const Vector3 t = s * f2.x - c * f2.y;
-  g.head<3>() = f1.o - f2.o - p.x * f2.x - p.y * f2.y;
+  g.head<3>() = f1.o - f2.o - p.x * f2.x - p.y * f2.y + gap_ * f2.z;
   g[3] = f1.z.dot(f2.x);
   g[4] = f1.z.dot(f2.y);
   g[5] = f1.x.dot(t);
@@ -107,13 +111,13 @@ void ContactConstraint::Jacobian(const NlpPoint& at, Eigen::Ref<Eigen::MatrixXd>
   a1.row(7) = f1.x.cross(u).transpose();
   const Eigen::Matrix<double, 8, 3> a2 = -a1;  // b x a = -(a x b)
   add_side(contact_.pair.r1, a, w1.p_B, 1.0, Vector3::Zero(), a1);
-  // -(o2 + x x2 + y y2) moves with body 2: -v_o2 + [x x2 + y y2]x w2.
-  add_side(contact_.pair.r2, b, w2.p_B, -1.0, p.x * f2.x + p.y * f2.y, a2);
+  // -(o2 + x x2 + y y2 - g z2) moves with body 2: -v_o2 + [x x2 + y y2 - g z2]x w2.
+  add_side(contact_.pair.r2, b, w2.p_B, -1.0, p.x * f2.x + p.y * f2.y - gap_ * f2.z, a2);
   if (variable_placement_) {
     // Columns x, y, theta: through the effective placement, and through the frames of a
     // curved side (zero derivatives for planar sides).
     Eigen::Matrix<double, 8, 3> d = Eigen::Matrix<double, 8, 3>::Zero();
-    d.topRows<3>() = w1.d_o - w2.d_o;
+    d.topRows<3>() = w1.d_o - w2.d_o + gap_ * w2.d_z;
     if (!sides.curved) {
       d.block<3, 1>(0, 0) -= f2.x;
       d.block<3, 1>(0, 1) -= f2.y;

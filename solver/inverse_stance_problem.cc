@@ -122,9 +122,29 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
       break;
     }
   }
+  std::vector<Contact> linked = geometry_.contacts();
+  if (query.clearance) {
+    const ContactClearance& h = *query.clearance;
+    const SurfacePair& a = h.pair;
+    MCSP_THROW_UNLESS(query.type == QueryType::kType1,
+                      "a held clearance belongs to a type 1 query (quasi-static motion)");
+    MCSP_THROW_UNLESS(
+        a.s1 >= 0 && a.s1 < system.num_surfaces() && a.s2 >= 0 && a.s2 < system.num_surfaces(),
+        "clearance: surface index out of range");
+    MCSP_THROW_UNLESS(system.MakePair(a.s1, a.s2) == a,
+                      "clearance: pair is not in canonical order (RobotSystem::MakePair)");
+    MCSP_THROW_UNLESS(!query.stance.Contains(a), "clearance: the pair is in contact");
+    MCSP_THROW_UNLESS(std::isfinite(h.placement.x) && std::isfinite(h.placement.y) &&
+                          std::isfinite(h.placement.theta),
+                      "clearance: placement is not finite");
+    // Beyond a metre a lifted surface is no longer near where it was.
+    MCSP_THROW_UNLESS(std::isfinite(h.gap) && h.gap >= 0.0 && h.gap <= 1.0,
+                      "clearance: gap must be within [0, 1] m");
+    linked.push_back(Contact{a, h.placement});
+  }
   auto in_component = [&](int r) { return component.count(r) > 0; };
   auto is_env = [&](int r) { return system.robot(r).kind() == RobotKind::kEnvironment; };
-  for (const Contact& c : geometry_.contacts()) {
+  for (const Contact& c : linked) {
     const bool a = in_component(c.pair.r1), b = in_component(c.pair.r2);
     if (a != b && !(a ? is_env(c.pair.r2) : is_env(c.pair.r1))) {
       throw InputError("contact " + system.PairName(c.pair) +
@@ -178,7 +198,16 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
   for (const Contact& c : geometry_.contacts()) {
     if (!in_component(c.pair.r1) && !in_component(c.pair.r2)) continue;
     const bool added = query.type == QueryType::kType3 && c.pair == query.added;
-    terms_.push_back(std::make_unique<ContactConstraint>(system, layout_, c, added));
+    ContactConstraintOptions contact_options;
+    contact_options.placement_is_variable = added;
+    terms_.push_back(std::make_unique<ContactConstraint>(system, layout_, c, contact_options));
+  }
+  if (query.clearance) {
+    const ContactClearance& h = *query.clearance;
+    ContactConstraintOptions held;
+    held.gap = h.gap;
+    terms_.push_back(
+        std::make_unique<ContactConstraint>(system, layout_, Contact{h.pair, h.placement}, held));
   }
   if (query.type == QueryType::kType3) {
     terms_.push_back(std::make_unique<PolygonInclusionConstraint>(system, layout_, query.added));

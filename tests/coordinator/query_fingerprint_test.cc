@@ -12,11 +12,13 @@ namespace {
 // A field added to the query (or to what it holds) changes these sizes, and this file stops
 // compiling: add the field to QueryFingerprint and a perturbation of it below, then the size
 // here. Without it, two queries differing only in the new field would share one cached answer.
-static_assert(sizeof(InverseStanceQuery) == 208, "a query field QueryFingerprint may not know");
+static_assert(sizeof(InverseStanceQuery) == 264, "a query field QueryFingerprint may not know");
 static_assert(sizeof(CostWeights) == 6 * sizeof(double), "a weight QueryFingerprint may not know");
 static_assert(sizeof(Contact) == sizeof(SurfacePair) + sizeof(Placement), "a contact field");
 static_assert(sizeof(SurfacePair) == 4 * sizeof(int), "a surface pair field");
 static_assert(sizeof(Placement) == 3 * sizeof(double), "a placement field");
+static_assert(sizeof(ContactClearance) == sizeof(SurfacePair) + sizeof(Placement) + sizeof(double),
+              "a clearance field");
 
 InverseStanceQuery SomeQuery() {
   InverseStanceQuery q;
@@ -63,6 +65,19 @@ TEST(QueryFingerprint, EqualQueriesAgreeAndAnyDifferenceShows) {
   d = q;
   d.stance = Stance(std::vector<Contact>{Contact{{1, 2, 0, 1}, {0.1, 0.2, 0.3}}});
   EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  d = q;
+  d.clearance = ContactClearance{{1, 3, 0, 0}, {0.1, 0.2, 0.3}, 0.03};
+  EXPECT_NE(QueryFingerprint(q), QueryFingerprint(d));
+  InverseStanceQuery e = d;
+  EXPECT_EQ(QueryFingerprint(d), QueryFingerprint(e));
+  e.clearance->gap = std::nextafter(0.03, 1.0);
+  EXPECT_NE(QueryFingerprint(d), QueryFingerprint(e));
+  e = d;
+  e.clearance->placement.theta = 0.4;
+  EXPECT_NE(QueryFingerprint(d), QueryFingerprint(e));
+  e = d;
+  e.clearance->pair = {1, 4, 0, 0};
+  EXPECT_NE(QueryFingerprint(d), QueryFingerprint(e));
   // Every weight, each alone.
   double CostWeights::*const weights[] = {&CostWeights::joint,
                                           &CostWeights::base_position,

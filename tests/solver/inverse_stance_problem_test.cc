@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "core/contact_component.h"
@@ -336,6 +337,54 @@ TEST(InverseStanceProblem, RejectsMalformedQueries) {
   EXPECT_THROW(InverseStanceProblem(sc.system, q, SolverOptions(), nullptr, {}), InputError);
 }
 
+// A foot held 3 cm above where it stood: the contact rows with a gap, against differences.
+TEST(InverseStanceProblem, ClearanceRowsMatchFiniteDifferences) {
+  const Scenario sc = LoadBiped();
+  InverseStanceQuery q = BaseQuery(sc);
+  const Contact foot = sc.start_stance.contacts()[0];
+  q.stance = sc.start_stance.Without(foot.pair);
+  q.clearance = ContactClearance{foot.pair, foot.placement, 0.03};
+  InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
+  int contact_terms = 0;
+  for (int r = 0; r < p.num_constraints(); ++r) contact_terms += p.RowName(r) == "contact";
+  EXPECT_EQ(contact_terms, 16) << "the standing foot's rows and the lifted foot's";
+  std::mt19937 rng(6);
+  CheckDerivatives(&p, RandomPoint(p, &rng));
+}
+
+TEST(InverseStanceProblem, RejectsMalformedClearances) {
+  const Scenario sc = LoadBiped();
+  const Contact foot = sc.start_stance.contacts()[0];
+  InverseStanceQuery q = BaseQuery(sc);
+  q.stance = sc.start_stance.Without(foot.pair);
+  q.clearance = ContactClearance{foot.pair, foot.placement, 0.03};
+  EXPECT_NO_THROW(InverseStanceProblem(sc.system, q, SolverOptions(), nullptr, {}));
+  InverseStanceQuery bad = q;
+  bad.clearance->gap = -0.01;
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad = q;
+  bad.clearance->gap = std::nan("");
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad = q;
+  bad.clearance->placement.x = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad = q;
+  bad.stance = sc.start_stance;  // the pair is in contact
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad = q;
+  std::swap(bad.clearance->pair.s1, bad.clearance->pair.s2);
+  std::swap(bad.clearance->pair.r1, bad.clearance->pair.r2);
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad = q;
+  bad.clearance->pair.s1 = sc.system.num_surfaces();
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad = q;
+  bad.type = QueryType::kType2;
+  bad.removed = sc.start_stance.contacts()[1].pair;
+  bad.stance = sc.start_stance.Without(foot.pair);
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+}
+
 }  // namespace
 }  // namespace mcsp
 
@@ -361,6 +410,20 @@ TEST(InverseStanceProblem, Type3OnCurvedPatchDerivativesMatchFiniteDifferences) 
   Eigen::VectorXd x = RandomPoint(p, &rng);
   x.segment<3>(p.layout().placement_offset) << 0.012, -0.008, 0.4;
   CheckDerivatives(&p, x);
+}
+
+// A fingertip held 1 cm off its curved ball patch: both sides move (the ball is free), so the
+// gap's turn with the ball enters the rows.
+TEST(InverseStanceProblem, ClearanceOnAMovingCurvedPatchMatchesFiniteDifferences) {
+  const Scenario sc =
+      LoadScenarioFile(std::string(MCSP_SOURCE_DIR) + "/scenarios/dexterous_ball.pbtxt").scenario;
+  InverseStanceQuery q = StartQuery(sc);
+  const Contact first = sc.start_stance.contacts()[0];
+  q.stance = sc.start_stance.Without(first.pair);
+  q.clearance = ContactClearance{first.pair, Placement{0.004, -0.003, 0.2}, 0.01};
+  InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
+  std::mt19937 rng(7);
+  CheckDerivatives(&p, RandomPoint(p, &rng));
 }
 
 }  // namespace
