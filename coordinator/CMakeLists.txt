@@ -5,6 +5,7 @@ add_library(mcsp_planner STATIC
   best_first_stance_planner.cc
   discrete_stance_planner.cc
   in_process_evaluator.cc
+  plan_motion.cc
   planning_goal.cc
   stance_tree.cc
   stance_distance.cc

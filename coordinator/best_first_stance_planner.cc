@@ -315,16 +315,7 @@ ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
     in.collision_margin = std::max(0.0, collision_margin);
     const ValidationReport rep = Validate(system, in);
     for (const std::string& f : rep.failures) fail(i, f);
-    all.max_contact_residual = std::max(all.max_contact_residual, rep.max_contact_residual);
-    all.max_inclusion_violation =
-        std::max(all.max_inclusion_violation, rep.max_inclusion_violation);
-    all.max_equilibrium_residual =
-        std::max(all.max_equilibrium_residual, rep.max_equilibrium_residual);
-    all.max_friction_violation = std::max(all.max_friction_violation, rep.max_friction_violation);
-    all.max_joint_limit_violation =
-        std::max(all.max_joint_limit_violation, rep.max_joint_limit_violation);
-    all.max_torque_violation = std::max(all.max_torque_violation, rep.max_torque_violation);
-    all.min_distance = std::min(all.min_distance, rep.min_distance);
+    MergeWorst(rep, &all);
     all.collision_pairs = std::min(all.collision_pairs, rep.collision_pairs);
     if (i == 0) continue;
     // Definition 4: sigma_i is sigma_{i-1} with one contact added or removed, and the

@@ -14,7 +14,9 @@ add_library(mcsp_core STATIC
   input_file.cc
   inverse_stance_query.cc
   kinematics.cc
+  motion_validator.cc
   plan.cc
+  quasi_static_motion.cc
   reach.cc
   robot_kind.cc
   robot_model.cc

@@ -20,4 +20,18 @@ const char* ToString(PlanStatus s) {
   return "?";
 }
 
+const char* ToString(MotionPhase phase) {
+  switch (phase) {
+    case MotionPhase::kStep:
+      return "step";
+    case MotionPhase::kLiftOff:
+      return "lift_off";
+    case MotionPhase::kTransfer:
+      return "transfer";
+    case MotionPhase::kApproach:
+      return "approach";
+  }
+  return "?";
+}
+
 }  // namespace mcsp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/contact_patch.h"
+#include "core/inverse_stance_query.h"
 #include "core/robot_system.h"
 #include "core/stance.h"
 
@@ -20,6 +21,35 @@ struct PlanStep {
   std::vector<ContactForce> forces;  // aligned with force_stance
   SystemConfiguration q;             // q'_i
   std::string change;                // "start", "add ..." or "remove ..."
+};
+
+// Quasi-static motion between consecutive steps (issue 22, core/quasi_static_motion.h).
+enum class MotionPhase {
+  kStep,      // a plan step's own posture (the transition's first and last samples)
+  kLiftOff,   // the released contact rising along its partner's normal
+  kTransfer,  // between lift-off and approach
+  kApproach,  // the added contact descending onto its surface
+};
+const char* ToString(MotionPhase phase);
+
+struct MotionSample {
+  MotionPhase phase = MotionPhase::kTransfer;
+  double time_s = 0.0;  // from the plan's start
+  SystemConfiguration q;
+  Stance geometry;      // contacts closed at q
+  Stance force_stance;  // contacts carrying force at q
+  std::vector<ContactForce> forces;
+  std::optional<ContactClearance> clearance;  // lift-off and approach: the moving pair's gap
+};
+
+struct TransitionMotion {
+  int from_step = 0, to_step = 1;
+  InverseStanceStatus status = InverseStanceStatus::kSolved;
+  std::string message;                // why it failed, naming the sample
+  std::vector<MotionSample> samples;  // from the step `from` posture to the step `to` posture
+  int solves = 0;
+  double solve_time_s = 0.0;
+  bool solved() const { return status == InverseStanceStatus::kSolved; }
 };
 
 enum class PlanStatus {
@@ -64,6 +94,9 @@ struct Plan {
   PlanStatistics stats;
   double best_cost = 0.0;
   std::string message;
+  // One per pair of consecutive steps when the motion was asked for (mcsp-motion, mcsp-plan
+  // --motion); empty otherwise.
+  std::vector<TransitionMotion> motion;
 };
 
 }  // namespace mcsp

@@ -247,4 +247,17 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
   return rep;
 }
 
+void MergeWorst(const ValidationReport& r, ValidationReport* worst) {
+  worst->max_contact_residual = std::max(worst->max_contact_residual, r.max_contact_residual);
+  worst->max_inclusion_violation =
+      std::max(worst->max_inclusion_violation, r.max_inclusion_violation);
+  worst->max_equilibrium_residual =
+      std::max(worst->max_equilibrium_residual, r.max_equilibrium_residual);
+  worst->max_friction_violation = std::max(worst->max_friction_violation, r.max_friction_violation);
+  worst->max_joint_limit_violation =
+      std::max(worst->max_joint_limit_violation, r.max_joint_limit_violation);
+  worst->max_torque_violation = std::max(worst->max_torque_violation, r.max_torque_violation);
+  worst->min_distance = std::min(worst->min_distance, r.min_distance);
+}
+
 }  // namespace mcsp

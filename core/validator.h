@@ -79,6 +79,10 @@ std::vector<Eigen::VectorXd> ContactGeneralizedForces(
     const RobotSystem& system, const SystemConfiguration& q, const Stance& forces,
     const std::vector<ContactForce>& contact_forces);
 
+// Folds r's worst values into *worst (its failures and counts left alone): the report of many
+// postures holds the worst of each kind.
+void MergeWorst(const ValidationReport& r, ValidationReport* worst);
+
 ValidationReport Validate(const RobotSystem& system, const ValidationInput& input,
                           const ValidationTolerances& tol = ValidationTolerances());
 

@@ -19,6 +19,7 @@ add_library(mcsp_solver STATIC
   polygon_inclusion_constraint.cc
   posture_cost.cc
   static_equilibrium_constraint.cc
+  transition_motion.cc
   unit_quaternion_constraint.cc
 )
 add_library(mcsp::solver ALIAS mcsp_solver)

@@ -20,3 +20,5 @@ mcsp_add_test(fleet_roster_test SOURCES fleet_roster_test.cc DEPS mcsp_plan_comm
 
 # The fleet on a virtual clock (mcsp-bench-plans --simulate-workers).
 mcsp_add_test(simulated_fleet_test SOURCES simulated_fleet_test.cc DEPS mcsp_plan_command mcsp::io)
+
+mcsp_add_test(plan_motion_test SOURCES plan_motion_test.cc DEPS mcsp::planner mcsp::io)

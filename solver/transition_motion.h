@@ -1,0 +1,75 @@
+// The quasi-static motion of one transition (core/quasi_static_motion.h), built by projecting
+// postures onto the transition's stance with type 1 queries: the released contact lifted off
+// along its partner's normal up to the clearance, the added contact's approach the same way
+// backwards from the next step's posture, the way between them interpolated and each sample
+// projected, then every interval longer than the step bounds bisected.
+//
+// The builder only says what to solve and takes the answers: whoever holds an Evaluator solves
+// the queries (in-process or over the fleet), and the queries of many transitions can be solved
+// together. Each round's queries are independent of each other, and each depends only on the
+// answers before it, so the motion is the same whoever solved it, in whatever order.
+#pragma once
+
+#include <vector>
+
+#include "core/inverse_stance_query.h"
+#include "core/quasi_static_motion.h"
+
+namespace mcsp {
+
+class TransitionMotionBuilder {
+ public:
+  // options must have passed CheckMotionOptions.
+  TransitionMotionBuilder(const RobotSystem& system, TransitionProblem problem,
+                          const MotionOptions& options);
+
+  // The queries to solve now; empty once done().
+  const std::vector<InverseStanceQuery>& pending() const { return pending_; }
+  // The answers to pending(), in its order.
+  void Take(const std::vector<InverseStanceResult>& results);
+  bool done() const { return stage_ == Stage::kDone; }
+  // The motion (times from 0 at its first sample; AssignTimes gives plan times).
+  const TransitionMotion& motion() const { return motion_; }
+  const TransitionProblem& problem() const { return problem_; }
+
+ private:
+  enum class Stage { kEnds, kTransfer, kRefine, kDone };
+  // A sample of the path and how often the interval after it has been halved.
+  struct Node {
+    MotionSample sample;
+    int bisections = 0;
+  };
+  void Plan();
+  void PlanEnds();
+  void PlanTransfer();
+  void PlanRefinement();
+  void Finish();
+  void Fail(InverseStanceStatus status, const std::string& message);
+  InverseStanceQuery Projection(const SystemConfiguration& warm, const SystemConfiguration& goal,
+                                const std::optional<ContactClearance>& clearance) const;
+  MotionSample SampleOf(const InverseStanceResult& r, MotionPhase phase,
+                        const std::optional<ContactClearance>& clearance) const;
+  double Gap(const MotionSample& s, MotionPhase phase) const;
+
+  const RobotSystem& system_;
+  TransitionProblem problem_;
+  MotionOptions options_;
+  Stage stage_ = Stage::kEnds;
+  int lift_steps_ = 0;              // lift-off (and approach) samples, the last at the clearance
+  std::vector<MotionSample> lift_;  // from the step `from` up
+  std::vector<MotionSample> land_;  // from the step `to` up (the approach, reversed)
+  std::vector<Node> path_;          // once the ends are known: from ... to
+  bool transfer_round_ = false;     // pending_ holds the transfer's samples
+  // What each pending query is: its phase and clearance, and (refinement) the path index after
+  // which it goes.
+  struct Ask {
+    MotionPhase phase;
+    std::optional<ContactClearance> clearance;
+    size_t after = 0;
+  };
+  std::vector<Ask> asks_;
+  std::vector<InverseStanceQuery> pending_;
+  TransitionMotion motion_;
+};
+
+}  // namespace mcsp
