@@ -39,7 +39,7 @@ set_target_properties(mcsp_proto PROPERTIES EXPORT_NAME proto)
 install(TARGETS mcsp_proto EXPORT mcspTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 
-install(TARGETS mcsp-plan mcsp-coordinator mcsp-agent mcsp-solver mcsp-check mcsp-validate
+install(TARGETS mcsp-plan mcsp-motion mcsp-coordinator mcsp-agent mcsp-solver mcsp-check mcsp-validate
                 mcsp-surfaces mcsp-record mcsp-replay mcsp-fleet
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 

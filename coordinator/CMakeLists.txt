@@ -17,6 +17,7 @@ target_link_libraries(mcsp_planner PUBLIC mcsp::core mcsp::solver)
 target_compile_options(mcsp_planner PRIVATE ${MCSP_WARNINGS})
 
 add_library(mcsp_plan_command STATIC plan_command.cc child_process.cc dds_evaluator.cc local_fleet.cc
+            local_fleet_command.cc
             simulated_fleet.cc
             query_fingerprint.cc fleet_roster.cc)
 target_link_libraries(mcsp_plan_command PUBLIC mcsp::planner mcsp::io mcsp::transport
@@ -26,6 +27,10 @@ target_compile_options(mcsp_plan_command PRIVATE ${MCSP_WARNINGS})
 add_executable(mcsp-plan mcsp_plan.cc)
 target_link_libraries(mcsp-plan PRIVATE mcsp_plan_command)
 target_compile_options(mcsp-plan PRIVATE ${MCSP_WARNINGS})
+
+add_executable(mcsp-motion mcsp_motion.cc)
+target_link_libraries(mcsp-motion PRIVATE mcsp_plan_command)
+target_compile_options(mcsp-motion PRIVATE ${MCSP_WARNINGS})
 
 add_executable(mcsp-coordinator mcsp_coordinator.cc)
 target_link_libraries(mcsp-coordinator PRIVATE mcsp_plan_command)

@@ -8,6 +8,7 @@
 
 #include "cli/command.h"
 #include "coordinator/best_first_stance_planner.h"
+#include "coordinator/plan_motion.h"
 #include "core/error.h"
 #include "io/plan_io.h"
 #include "io/scenario_loader.h"
@@ -18,7 +19,9 @@ int main(int argc, char** argv) {
   mcsp::cli::Command cmd(
       "mcsp-validate", "mcsp-validate SCENARIO PLAN.pb|PLAN.pbtxt",
       "  Checks every step of the plan: contact residuals, polygon inclusion, static\n"
-      "  equilibrium, friction, joint limits, torques, collisions, adjacency.");
+      "  equilibrium, friction, joint limits, torques, collisions, adjacency; and, when\n"
+      "  the plan holds its motion (mcsp-motion), every motion sample alike, the clearance\n"
+      "  of lift-off and approach, and the step bounds between samples.");
   cmd.app().add_option("SCENARIO", scenario_path, "the scenario file")->required()->type_name("");
   cmd.app()
       .add_option("PLAN", plan_path, "the plan file, binary (.pb) or text (.pbtxt)")
@@ -55,8 +58,28 @@ int main(int argc, char** argv) {
     std::printf("collision pairs       %d checked at each step, at least\n",
                 plan.steps.empty() ? 0 : r.collision_pairs);
     for (const std::string& f : r.failures) std::printf("FAIL %s\n", f.c_str());
-    std::printf("%s\n", r.ok ? "valid" : "INVALID");
-    return r.ok ? 0 : 1;
+    bool ok = r.ok;
+    if (!plan.motion.empty()) {
+      // The motion between the steps (mcsp-motion), held to the bounds it was sampled with.
+      const mcsp::MotionValidationReport m = mcsp::ValidatePlanMotion(
+          sc.system, plan, plan.motion_options, mcsp::SolverOptions().collision_margin);
+      std::printf("motion                %zu transitions, %d samples\n", plan.motion.size(),
+                  m.samples);
+      std::printf("motion contacts       %.3e, equilibrium %.3e, friction %.3e, torque %.3e\n",
+                  m.worst.max_contact_residual, m.worst.max_equilibrium_residual,
+                  m.worst.max_friction_violation, m.worst.max_torque_violation);
+      std::printf("motion clearance      %.3e (tolerance %.1e)\n", m.max_clearance_residual,
+                  tol.contact);
+      std::printf("motion largest step   %.4f rad (bound %.4f), %.4f m (bound %.4f)\n",
+                  m.largest_step.joint, plan.motion_options.max_joint_step, m.largest_step.body,
+                  plan.motion_options.max_body_step);
+      std::printf("motion min distance   %.4f m (margin %.3f)\n", m.worst.min_distance,
+                  mcsp::SolverOptions().collision_margin);
+      for (const std::string& f : m.failures) std::printf("FAIL motion %s\n", f.c_str());
+      ok = ok && m.ok;
+    }
+    std::printf("%s\n", ok ? "valid" : "INVALID");
+    return ok ? 0 : 1;
   } catch (const mcsp::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -1,10 +1,13 @@
 #include "coordinator/plan_command.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
 #include "cli/command.h"
 #include "cli/dds_options.h"
+#include "coordinator/plan_motion.h"
 #include "core/error.h"
 #include "core/scenario.h"
 #include "io/plan_io.h"
@@ -52,16 +55,55 @@ const char* kCoordinatorDescription =
     "  workers of the DDS domain (started separately, on any host).\n"
     "  DDS configuration: CYCLONEDDS_URI (profiles in share/mcsp/cyclonedds/).";
 
+const char* kMotionSynopsis =
+    "mcsp-motion SCENARIO PLAN [--in-process | --workers N [--tag T] [--domain D]]\n"
+    "                 [--out MOTION.pb|MOTION.pbtxt] [--json MOTION.json]\n"
+    "                 [--clearance M] [--time-limit S] [--quiet]";
+const char* kMotionDescription =
+    "  Solves the quasi-static motion between every two consecutive steps of PLAN: each\n"
+    "  sample in static equilibrium on the stance both steps share, within joint and torque\n"
+    "  limits, collision-free, the moving contact lifted off and set down along the normal.\n"
+    "  Transitions are independent: the fleet (as mcsp-plan starts it) solves them together.";
+
 }  // namespace
 
 std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand command,
                                  PlanCommandArgs* a) {
-  const bool plan = command == PlanCommand::kPlan;
-  cli::Command cmd(plan ? "mcsp-plan" : "mcsp-coordinator",
-                   plan ? kPlanSynopsis : kCoordinatorSynopsis,
-                   plan ? kPlanDescription : kCoordinatorDescription);
+  const bool motion = command == PlanCommand::kMotion;
+  // mcsp-plan and mcsp-motion start a local fleet; mcsp-coordinator joins one.
+  const bool plan = command == PlanCommand::kPlan || motion;
+  cli::Command cmd(motion ? "mcsp-motion"
+                   : plan ? "mcsp-plan"
+                          : "mcsp-coordinator",
+                   motion ? kMotionSynopsis
+                   : plan ? kPlanSynopsis
+                          : kCoordinatorSynopsis,
+                   motion ? kMotionDescription
+                   : plan ? kPlanDescription
+                          : kCoordinatorDescription);
   CLI::App& app = cmd.app();
   app.add_option("SCENARIO", a->scenario, "the scenario file (.pbtxt)")->required()->type_name("");
+  if (motion) {
+    app.add_option("PLAN", a->motion_of, "the plan file (.pb or .pbtxt) whose motion to solve")
+        ->required()
+        ->type_name("");
+  } else {
+    app.add_flag("--motion", a->motion,
+                 "also solve the quasi-static motion between the steps (as mcsp-motion)");
+  }
+  if (command == PlanCommand::kCoordinator) {
+    app.add_option("--motion-of", a->motion_of,
+                   "solve the motion of this plan file instead of planning")
+        ->type_name("PLAN");
+  }
+  cli::RealRange metres;
+  metres.max = 1.0;
+  metres.min_excluded = true;
+  metres.what = "metres";
+  cli::AddReal(app, "--clearance", &a->clearance, metres,
+               "m a moving contact rises off its surface (default: the scenario's\n"
+               "motion { clearance }, 0.03)")
+      ->type_name("M");
   if (plan) {
     app.add_flag("--in-process", a->in_process, "solve in this process instead, no DDS");
     cli::AddInteger(app, "--workers", &a->workers, 0, 64,
@@ -109,48 +151,53 @@ std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand 
   cli::AddReal(app, "--worker-wait", &a->worker_wait, cli::PositiveSeconds(kMaxTimeLimitS),
                "give up when no worker is there for S s (default 30)")
       ->type_name("S");
-  cli::AddInteger(app, "--look-ahead", &a->look_ahead, 0, 1000,
-                  "idle workers solve up to N follow-up queries ahead (default 8,\n"
-                  "0: none); the plan is the same either way")
-      ->type_name("N");
-  cli::AddInteger(app, "--look-ahead-stances", &a->look_ahead_stances, 0, 64,
-                  "idle workers also solve the expansions of the next K queued stances\n"
-                  "(default 0); pays in large fleets (README); the plan is the same")
-      ->type_name("K");
-  cli::AddInteger(app, "--look-ahead-depth", &a->look_ahead_depth, 1, 16,
-                  "guess D stances along the likely path (default 1: the cheapest\n"
-                  "child's expansion); the plan is the same")
-      ->type_name("D");
-  app.add_option_function<std::string>(
-         "--planner",
-         [a](const std::string& v) {
-           try {
-             a->planner = ParsePlannerKind(v, "--planner");
-           } catch (const InputError& e) {
-             throw CLI::ValidationError(e.what());
-           }
-         },
-         "continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)")
-      ->type_name("P");
+  if (!motion) {
+    cli::AddInteger(app, "--look-ahead", &a->look_ahead, 0, 1000,
+                    "idle workers solve up to N follow-up queries ahead (default 8,\n"
+                    "0: none); the plan is the same either way")
+        ->type_name("N");
+    cli::AddInteger(app, "--look-ahead-stances", &a->look_ahead_stances, 0, 64,
+                    "idle workers also solve the expansions of the next K queued stances\n"
+                    "(default 0); pays in large fleets (README); the plan is the same")
+        ->type_name("K");
+    cli::AddInteger(app, "--look-ahead-depth", &a->look_ahead_depth, 1, 16,
+                    "guess D stances along the likely path (default 1: the cheapest\n"
+                    "child's expansion); the plan is the same")
+        ->type_name("D");
+    app.add_option_function<std::string>(
+           "--planner",
+           [a](const std::string& v) {
+             try {
+               a->planner = ParsePlannerKind(v, "--planner");
+             } catch (const InputError& e) {
+               throw CLI::ValidationError(e.what());
+             }
+           },
+           "continuous (Algorithm 2, default) or discrete (Algorithm 1 baseline)")
+        ->type_name("P");
+    app.add_option("--stats", a->stats, "write the run's status and statistics, found or not")
+        ->type_name("FILE.pbtxt");
+    cli::AddInteger(app, "--max-expansions", &a->max_expansions, 1, 1 << 30,
+                    "override the scenario's expansion limit")
+        ->type_name("N");
+  }
   app.add_option("--out", a->out, "write the plan, binary (.pb) or text (.pbtxt)")
       ->type_name("FILE");
   app.add_option("--json", a->json,
                  "write the plan as JSON (viewer, scripts); when none is found, the\n"
                  "path to the stance closest to the goal, with its status")
       ->type_name("FILE");
-  app.add_option("--stats", a->stats, "write the run's status and statistics, found or not")
-      ->type_name("FILE.pbtxt");
   // The upper bound too (core/scenario.h): "inf" would be no limit said by accident.
   cli::AddReal(app, "--time-limit", &a->time_limit, cli::PositiveSeconds(kMaxTimeLimitS),
-               "override the scenario's time limit")
+               motion ? "give the motion at most S s (default: no limit)"
+                      : "override the scenario's time limit")
       ->type_name("S");
-  cli::AddInteger(app, "--max-expansions", &a->max_expansions, 1, 1 << 30,
-                  "override the scenario's expansion limit")
-      ->type_name("N");
   app.add_flag("--quiet", a->quiet, "no progress line on stderr");
   app.footer(
-      "  Exit 0: plan found and validated; 1: no plan within the limits; 2: bad input;\n"
-      "  3: fleet failure (no workers, DDS error); 130: interrupted.");
+      motion ? "  Exit 0: every transition's motion found and validated; 1: not all; 2: bad\n"
+               "  input; 3: fleet failure (no workers, DDS error); 130: interrupted."
+             : "  Exit 0: plan found and validated; 1: no plan within the limits; 2: bad input;\n"
+               "  3: fleet failure (no workers, DDS error); 130: interrupted.");
   if (const std::optional<int> exit = cmd.Parse(argc, argv)) return exit;
   if (!a->out.empty() && !EndsWith(a->out, ".pb") && !EndsWith(a->out, ".pbtxt"))
     return cmd.Refuse("--out " + a->out + ": plan files end in .pb (binary) or .pbtxt (text)");
@@ -164,6 +211,60 @@ std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand 
   }
   return std::nullopt;
 }
+
+namespace {
+
+// The plan's motion through the evaluator, reported and validated; 0 when every transition has
+// a motion that validates, else 1. The motion stays in the plan either way.
+int SolveMotion(const PlanCommandArgs& args, const Scenario& sc, double collision_margin,
+                Evaluator* evaluator, Plan* plan) {
+  MotionOptions options = sc.motion;
+  if (args.clearance > 0.0) options.clearance = args.clearance;
+  CheckMotionOptions(options, collision_margin);
+  MotionRunOptions run;
+  if (args.time_limit > 0.0) {
+    run.deadline = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(args.time_limit));
+  }
+  const size_t transitions = plan->steps.size() - 1;
+  if (!args.quiet) {
+    run.on_round = [transitions](int round, int queries, int done) {
+      std::fprintf(stderr, "\rmotion round %d: %d solves, %d of %zu transitions done   ", round,
+                   queries, done, transitions);
+    };
+  }
+  MotionRunStatistics st;
+  plan->motion = SolvePlanMotion(sc.system, *plan, evaluator, options, run, &st);
+  plan->motion_options = options;
+  if (!args.quiet) std::fprintf(stderr, "\n");
+  int samples = 0;
+  double duration = 0.0;
+  for (const TransitionMotion& m : plan->motion) {
+    samples += static_cast<int>(m.samples.size());
+    if (!m.samples.empty()) duration = std::max(duration, m.samples.back().time_s);
+  }
+  std::printf(
+      "%s motion: %zu transitions, %d without a motion, %d samples, %.1f s long; %d solves in "
+      "%d rounds, solve time %.2f s, wall time %.2f s\n",
+      sc.name.c_str(), transitions, st.failed, samples, duration, st.solves, st.rounds,
+      st.solve_time_s, st.wall_time_s);
+  for (const TransitionMotion& m : plan->motion) {
+    if (!m.solved()) {
+      std::printf("transition %d-%d: %s: %s\n", m.from_step, m.to_step, ToString(m.status),
+                  m.message.c_str());
+    }
+  }
+  const MotionValidationReport r = ValidatePlanMotion(sc.system, *plan, options, collision_margin);
+  for (const std::string& f : r.failures) std::printf("motion FAIL %s\n", f.c_str());
+  std::printf("motion %s: largest step %.4f rad, %.4f m; minimum distance %.4f m\n",
+              r.ok ? "valid" : "INVALID", r.largest_step.joint, r.largest_step.body,
+              r.worst.min_distance);
+  std::fflush(stdout);
+  return r.ok ? 0 : 1;
+}
+
+}  // namespace
 
 int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* evaluator,
                    const std::function<void(const PlanProgress&)>& on_progress, Plan* plan_out) {
@@ -182,18 +283,29 @@ int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* e
     }
     if (on_progress) on_progress(p);
   };
-  Plan plan = RunStancePlanner(args.planner, sc, evaluator, solver_options, run);
-  plan.stats.fleet = evaluator->fleet_statistics();
-  if (!quiet) std::fprintf(stderr, "\n");
-  const PlanStatistics& st = plan.stats;
-  std::printf(
-      "%s: %s, %d steps, tree %d, %d expansions, %d solves (type 1/2/3: %d/%d/%d), "
-      "%d screened, solve time %.2f s, wall time %.2f s\n",
-      sc.name.c_str(), ToString(plan.status), st.steps, st.tree_size, st.expansions, st.solves(),
-      st.solves_type1, st.solves_type2, st.solves_type3, st.screened, st.solve_time_s,
-      st.wall_time_s);
-  if (!plan.message.empty()) std::printf("%s\n", plan.message.c_str());
-  std::fflush(stdout);
+  Plan plan;
+  if (!args.motion_of.empty()) {
+    plan = ReadPlanFile(args.motion_of, sc);
+    MCSP_THROW_UNLESS(plan.status == PlanStatus::kSolved && !plan.steps.empty(),
+                      args.motion_of + ": status: not a plan found (its motion needs one)");
+    plan.motion.clear();
+  } else {
+    plan = RunStancePlanner(args.planner, sc, evaluator, solver_options, run);
+    plan.stats.fleet = evaluator->fleet_statistics();
+    if (!quiet) std::fprintf(stderr, "\n");
+    const PlanStatistics& st = plan.stats;
+    std::printf(
+        "%s: %s, %d steps, tree %d, %d expansions, %d solves (type 1/2/3: %d/%d/%d), "
+        "%d screened, solve time %.2f s, wall time %.2f s\n",
+        sc.name.c_str(), ToString(plan.status), st.steps, st.tree_size, st.expansions, st.solves(),
+        st.solves_type1, st.solves_type2, st.solves_type3, st.screened, st.solve_time_s,
+        st.wall_time_s);
+    if (!plan.message.empty()) std::printf("%s\n", plan.message.c_str());
+    std::fflush(stdout);
+  }
+  int rc = plan.status == PlanStatus::kSolved ? 0 : 1;
+  if (rc == 0 && (args.motion || !args.motion_of.empty()))
+    rc = SolveMotion(args, sc, solver_options.collision_margin, evaluator, &plan);
   if (plan_out) *plan_out = plan;
   if (!args.stats.empty()) WriteRunStatistics(args.stats, sc, plan);
   // The JSON of a run that found nothing is the path to the stance closest to the goal, its
@@ -201,7 +313,7 @@ int RunPlanCommand(const PlanCommandArgs& args, const Scenario& sc, Evaluator* e
   if (!args.json.empty() && !plan.steps.empty()) WriteTextFile(args.json, PlanToJson(sc, plan));
   if (plan.status != PlanStatus::kSolved) return 1;
   if (!args.out.empty()) WritePlanFile(args.out, sc, plan);
-  return 0;
+  return rc;
 }
 
 }  // namespace mcsp

@@ -48,9 +48,16 @@ struct PlanCommandArgs {
   // mcsp-plan: a folder made by deploy/security/make-security.sh (--security, or
   // MCSP_SECURITY): every child runs DDS Security with its role's identity from it.
   std::string security;
+  // Quasi-static motion (issue 22): --motion solves it after planning; motion_of (mcsp-motion's
+  // PLAN, --motion-of) reads that plan instead of planning. Overrides of the scenario's
+  // motion block: clearance in m, 0 = the scenario's.
+  bool motion = false;
+  std::string motion_of;
+  double clearance = 0.0;
 };
 
-enum class PlanCommand { kPlan, kCoordinator };
+// mcsp-plan, mcsp-coordinator, and mcsp-motion (mcsp-plan's fleet, for a plan's motion).
+enum class PlanCommand { kPlan, kCoordinator, kMotion };
 
 // Parses argv into *args (the conventions of cli/command.h). Empty: run on. Otherwise the exit
 // status to end with: 0 after --help or --version, 2 after a bad or missing argument (or, for
@@ -58,7 +65,9 @@ enum class PlanCommand { kPlan, kCoordinator };
 std::optional<int> ParsePlanArgs(int argc, const char* const* argv, PlanCommand command,
                                  PlanCommandArgs* args);
 
-// Plans, prints, writes. on_progress (may be empty) sees every expansion as well.
+// Plans (or reads args.motion_of), solves the motion when asked, prints, writes. on_progress
+// (may be empty) sees every expansion as well. With a motion: exit 0 only when every
+// transition has one and it validates; the files are written either way.
 int RunPlanCommand(const PlanCommandArgs& args, const Scenario& scenario, Evaluator* evaluator,
                    const std::function<void(const PlanProgress&)>& on_progress,
                    Plan* plan_out = nullptr);

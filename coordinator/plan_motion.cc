@@ -17,6 +17,7 @@ std::vector<TransitionMotion> SolvePlanMotion(const RobotSystem& system, const P
                                               const MotionRunOptions& run,
                                               MotionRunStatistics* stats) {
   const auto start = std::chrono::steady_clock::now();
+  CheckMotionOptions(options, 0.0);  // the builders divide by the bounds
   std::vector<TransitionMotionBuilder> builders;
   for (TransitionProblem& t : TransitionsOf(system, plan))
     builders.emplace_back(system, std::move(t), options);

@@ -97,6 +97,7 @@ struct Plan {
   // One per pair of consecutive steps when the motion was asked for (mcsp-motion, mcsp-plan
   // --motion); empty otherwise.
   std::vector<TransitionMotion> motion;
+  MotionOptions motion_options;  // what the motion was sampled with (its bounds are checked)
 };
 
 }  // namespace mcsp

@@ -19,30 +19,6 @@
 
 namespace mcsp {
 
-struct MotionOptions {
-  double clearance = 0.03;       // m a moving contact rises off its surface before it travels
-  double max_joint_step = 0.05;  // rad (m for a prismatic joint) between consecutive samples
-  double max_body_step = 0.02;   // m any body origin moves between consecutive samples
-  int max_samples = 400;         // per transition, the refinement's bound
-  int max_bisections = 6;        // of one interval between two samples
-  // Timing: each interval lasts as long as the slowest coordinate needs at these speeds (a
-  // joint's URDF velocity limit when it has a finite, positive one).
-  double joint_speed = 1.0;  // rad/s (m/s), joints without a velocity limit
-  double base_speed = 0.2;   // m/s of a free-flyer's root
-  double base_turn = 0.5;    // rad/s of a free-flyer's root
-  // Where each projection is pulled: the interpolated posture, joints and free-flyer roots.
-  CostWeights weights = DefaultMotionWeights();
-  static CostWeights DefaultMotionWeights() {
-    CostWeights w;
-    w.joint = 1.0;
-    w.base_position = 100.0;  // 1 cm of root weighs as 0.1 rad of joint
-    w.base_orientation = 10.0;
-    w.surface_position = 0.0;
-    w.surface_pull_reach = 0.0;
-    return w;
-  }
-};
-
 // Throws InputError naming the field unless every option is finite and in range (the clearance
 // must exceed the collision margin the samples are held to).
 void CheckMotionOptions(const MotionOptions& options, double collision_margin);

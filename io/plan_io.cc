@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/kinematics.h"
+#include "core/quasi_static_motion.h"
 #include "io/protobuf_input.h"
 #include "io/scenario_loader.h"
 #include "io/urdf_loader.h"
@@ -130,6 +131,29 @@ std::vector<Vector3> VertexPoints(const RobotSystem& sys, const Contact& c,
   return VertexPoints(sys, MakeContactPatch(sys, c), PosesAt(sys, q));
 }
 
+void FillForces(const RobotSystem& sys, const Stance& force_stance,
+                const std::vector<ContactForce>& forces, const SystemConfiguration& q,
+                google::protobuf::RepeatedPtrField<proto::ContactForces>* out) {
+  for (size_t k = 0; k < force_stance.size(); ++k) {
+    const Contact& c = force_stance.contacts()[k];
+    const ContactForce& f = forces[k];
+    proto::ContactForces* cf = out->Add();
+    cf->set_surface1(sys.SurfaceName(c.pair.s1));
+    cf->set_surface2(sys.SurfaceName(c.pair.s2));
+    if (f.vertex_forces.empty()) {
+      SetVec(f.wrench.head<3>(), cf->mutable_wrench_force());
+      SetVec(f.wrench.tail<3>(), cf->mutable_wrench_torque());
+    } else {
+      const std::vector<Vector3> pts = VertexPoints(sys, c, q);
+      for (size_t v = 0; v < f.vertex_forces.size(); ++v) {
+        proto::PointForce* pf = cf->add_point_force();
+        SetVec(pts[v], pf->mutable_point());
+        SetVec(f.vertex_forces[v], pf->mutable_force());
+      }
+    }
+  }
+}
+
 proto::Plan ToProto(const Scenario& sc, const Plan& plan) {
   const RobotSystem& sys = sc.system;
   proto::Plan out;
@@ -140,25 +164,45 @@ proto::Plan ToProto(const Scenario& sc, const Plan& plan) {
     proto::PlanStep* ps = out.add_step();
     for (const Contact& c : step.stance.contacts()) FillContact(sys, c, ps->add_contact());
     FillConfiguration(sys, step.q, ps->mutable_configuration());
-    for (size_t k = 0; k < step.force_stance.size(); ++k) {
-      const Contact& c = step.force_stance.contacts()[k];
-      const ContactForce& f = step.forces[k];
-      proto::ContactForces* cf = ps->add_force();
-      cf->set_surface1(sys.SurfaceName(c.pair.s1));
-      cf->set_surface2(sys.SurfaceName(c.pair.s2));
-      if (f.vertex_forces.empty()) {
-        SetVec(f.wrench.head<3>(), cf->mutable_wrench_force());
-        SetVec(f.wrench.tail<3>(), cf->mutable_wrench_torque());
-      } else {
-        const std::vector<Vector3> pts = VertexPoints(sys, c, step.q);
-        for (size_t v = 0; v < f.vertex_forces.size(); ++v) {
-          proto::PointForce* pf = cf->add_point_force();
-          SetVec(pts[v], pf->mutable_point());
-          SetVec(f.vertex_forces[v], pf->mutable_force());
-        }
+    FillForces(sys, step.force_stance, step.forces, step.q, ps->mutable_force());
+    ps->set_change(step.change);
+  }
+  if (!plan.motion.empty()) {
+    const MotionOptions& o = plan.motion_options;
+    proto::Motion* po = out.mutable_motion_options();
+    po->set_clearance(o.clearance);
+    po->set_max_joint_step(o.max_joint_step);
+    po->set_max_body_step(o.max_body_step);
+    po->set_max_samples(o.max_samples);
+    po->set_joint_speed(o.joint_speed);
+    po->set_base_speed(o.base_speed);
+    po->set_base_turn(o.base_turn);
+  }
+  for (const TransitionMotion& m : plan.motion) {
+    proto::TransitionMotion* pm = out.add_motion();
+    pm->set_from_step(m.from_step);
+    pm->set_to_step(m.to_step);
+    pm->set_status(ToString(m.status));
+    if (!m.message.empty()) pm->set_message(m.message);
+    pm->set_solves(m.solves);
+    pm->set_solve_time_s(m.solve_time_s);
+    for (const MotionSample& sample : m.samples) {
+      proto::MotionSample* ps = pm->add_sample();
+      ps->set_phase(ToString(sample.phase));
+      ps->set_time_s(sample.time_s);
+      FillConfiguration(sys, sample.q, ps->mutable_configuration());
+      FillForces(sys, sample.force_stance, sample.forces, sample.q, ps->mutable_force());
+      if (sample.clearance) {
+        const ContactClearance& h = *sample.clearance;
+        proto::Clearance* pc = ps->mutable_clearance();
+        pc->set_surface1(sys.SurfaceName(h.pair.s1));
+        pc->set_surface2(sys.SurfaceName(h.pair.s2));
+        pc->set_x(h.placement.x);
+        pc->set_y(h.placement.y);
+        pc->set_theta(h.placement.theta);
+        pc->set_gap(h.gap);
       }
     }
-    ps->set_change(step.change);
   }
   proto::PlanStatistics* st = out.mutable_stats();
   st->set_steps(plan.stats.steps);
@@ -246,6 +290,149 @@ Plan ReadRunStatistics(const std::string& path) {
   return plan;
 }
 
+namespace {
+
+SystemConfiguration ReadConfiguration(
+    const RobotSystem& sys, const google::protobuf::RepeatedPtrField<proto::RobotConfiguration>& in,
+    const SystemConfiguration& base, const std::string& path, const std::string& where) {
+  SystemConfiguration out = base;
+  for (const proto::RobotConfiguration& rc : in) {
+    const auto r = sys.FindRobot(rc.robot());
+    MCSP_THROW_UNLESS(r.has_value(), path + ": " + where + ": unknown robot '" + rc.robot() + "'");
+    const RobotModel& m = sys.robot(*r);
+    Eigen::VectorXd& q = out[static_cast<size_t>(*r)];
+    if (rc.has_base()) {
+      MCSP_THROW_UNLESS(HasFreeFlyer(m.kind()),
+                        path + ": " + where + ": robot '" + rc.robot() + "' has no free base");
+      q.head<3>() = GetVec(rc.base().position());
+      q[3] = rc.base().quaternion().x();
+      q[4] = rc.base().quaternion().y();
+      q[5] = rc.base().quaternion().z();
+      q[6] = rc.base().quaternion().w();
+    }
+    for (const proto::JointValue& j : rc.joint()) {
+      const auto b = m.FindJoint(j.name());
+      MCSP_THROW_UNLESS(
+          b.has_value() && m.body(*b).joint.q_index >= 0,
+          path + ": " + where + ": robot '" + rc.robot() + "' has no joint '" + j.name() + "'");
+      q[m.body(*b).joint.q_index] = j.value();
+    }
+  }
+  return out;
+}
+
+SurfacePair ReadPair(const RobotSystem& sys, const std::string& s1, const std::string& s2,
+                     const std::string& path, const std::string& where, bool* swapped) {
+  auto surface = [&](const std::string& name) {
+    const auto s = sys.FindSurface(name);
+    MCSP_THROW_UNLESS(s.has_value(), path + ": " + where + ": unknown surface '" + name + "'");
+    return *s;
+  };
+  return sys.MakePair(surface(s1), surface(s2), swapped);
+}
+
+// The force-bearing stance of a posture, contact by contact with the placements of the closed
+// contacts `geometry`, and its forces in stance order.
+void ReadForces(const RobotSystem& sys,
+                const google::protobuf::RepeatedPtrField<proto::ContactForces>& in,
+                const Stance& geometry, const std::string& path, const std::string& where,
+                Stance* force_stance, std::vector<ContactForce>* forces) {
+  std::vector<std::pair<SurfacePair, ContactForce>> read;
+  for (const proto::ContactForces& cf : in) {
+    bool swapped = false;
+    const SurfacePair p = ReadPair(sys, cf.surface1(), cf.surface2(), path, where, &swapped);
+    ContactForce f;
+    for (const proto::PointForce& pf : cf.point_force())
+      f.vertex_forces.push_back(GetVec(pf.force()));
+    if (cf.point_force_size() == 0)
+      f.wrench << GetVec(cf.wrench_force()), GetVec(cf.wrench_torque());
+    const Contact* closed = geometry.Find(p);
+    *force_stance = force_stance->With(Contact{p, closed ? closed->placement : Placement{}});
+    read.emplace_back(p, f);
+  }
+  // Read in file order; the stance keeps its own order.
+  forces->assign(force_stance->size(), ContactForce());
+  for (size_t k = 0; k < force_stance->size(); ++k) {
+    for (const auto& [p, f] : read) {
+      if (p == force_stance->contacts()[k].pair) (*forces)[k] = f;
+    }
+  }
+}
+
+InverseStanceStatus ReadSolveStatus(const std::string& name, const std::string& path,
+                                    const std::string& where) {
+  for (InverseStanceStatus s :
+       {InverseStanceStatus::kSolved, InverseStanceStatus::kInfeasible,
+        InverseStanceStatus::kIterationLimit, InverseStanceStatus::kTimeLimit,
+        InverseStanceStatus::kNumericalTrouble, InverseStanceStatus::kInvalid,
+        InverseStanceStatus::kScreened, InverseStanceStatus::kRejected}) {
+    if (name == ToString(s)) return s;
+  }
+  throw InputError(path + ": " + where + ": status: unknown status '" + name + "'");
+}
+
+MotionPhase ReadPhase(const std::string& name, const std::string& path, const std::string& where) {
+  for (MotionPhase p : {MotionPhase::kStep, MotionPhase::kLiftOff, MotionPhase::kTransfer,
+                        MotionPhase::kApproach}) {
+    if (name == ToString(p)) return p;
+  }
+  throw InputError(path + ": " + where + ": phase: unknown phase '" + name + "'");
+}
+
+// The motion of a plan whose steps are read: each sample's closed contacts are its
+// transition's stance (a step sample: the step's own), as the planner wrote them.
+std::vector<TransitionMotion> ReadMotion(
+    const RobotSystem& sys, const google::protobuf::RepeatedPtrField<proto::TransitionMotion>& in,
+    const std::vector<PlanStep>& steps, const std::string& path) {
+  std::vector<TransitionMotion> out;
+  for (int i = 0; i < in.size(); ++i) {
+    const proto::TransitionMotion& pm = in.Get(i);
+    const std::string where = "motion[" + std::to_string(i) + "]";
+    const int from = pm.from_step();
+    MCSP_THROW_UNLESS(
+        from >= 0 && static_cast<size_t>(from) + 1 < steps.size() && pm.to_step() == from + 1,
+        path + ": " + where + ": from_step/to_step: not two consecutive steps of " + "the plan (" +
+            std::to_string(from) + ", " + std::to_string(pm.to_step()) + ")");
+    TransitionMotion m;
+    m.from_step = from;
+    m.to_step = from + 1;
+    m.status = ReadSolveStatus(pm.status(), path, where);
+    m.message = pm.message();
+    m.solves = pm.solves();
+    m.solve_time_s = pm.solve_time_s();
+    const PlanStep& a = steps[static_cast<size_t>(from)];
+    const PlanStep& b = steps[static_cast<size_t>(from) + 1];
+    for (int k = 0; k < pm.sample_size(); ++k) {
+      const proto::MotionSample& ps = pm.sample(k);
+      const std::string at = where + ".sample[" + std::to_string(k) + "]";
+      MotionSample sample;
+      sample.phase = ReadPhase(ps.phase(), path, at);
+      sample.time_s = ps.time_s();
+      sample.q = ReadConfiguration(sys, ps.configuration(), a.q, path, at);
+      const bool last = k + 1 == pm.sample_size();
+      sample.geometry = sample.phase != MotionPhase::kStep ? a.stance
+                        : last                             ? b.geometry
+                                                           : a.geometry;
+      ReadForces(sys, ps.force(), sample.geometry, path, at, &sample.force_stance, &sample.forces);
+      if (ps.has_clearance()) {
+        const proto::Clearance& pc = ps.clearance();
+        bool swapped = false;
+        ContactClearance h;
+        h.pair = ReadPair(sys, pc.surface1(), pc.surface2(), path, at + ".clearance", &swapped);
+        const Placement pl{pc.x(), pc.y(), pc.theta()};
+        h.placement = swapped ? SwappedPlacement(pl) : pl;
+        h.gap = pc.gap();
+        sample.clearance = h;
+      }
+      m.samples.push_back(std::move(sample));
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+}  // namespace
+
 Plan ReadPlanFile(const std::string& path, const Scenario& sc) {
   return ParsePlan(ReadInputFile(path, kMaxTextFileBytes, "plan"), path, sc);
 }
@@ -261,11 +448,6 @@ Plan ParsePlan(const std::string& bytes, const std::string& path, const Scenario
   Plan plan;
   plan.planner = msg.planner();
   plan.status = msg.status() == proto::PLAN_SOLVED ? PlanStatus::kSolved : PlanStatus::kInvalid;
-  auto surface = [&](const std::string& name, const std::string& where) {
-    const auto s = sys.FindSurface(name);
-    MCSP_THROW_UNLESS(s.has_value(), path + ": " + where + ": unknown surface '" + name + "'");
-    return *s;
-  };
   for (int i = 0; i < msg.step_size(); ++i) {
     const proto::PlanStep& ps = msg.step(i);
     const std::string where = "step[" + std::to_string(i) + "]";
@@ -273,65 +455,13 @@ Plan ParsePlan(const std::string& bytes, const std::string& path, const Scenario
     std::vector<Contact> contacts;
     for (const proto::Contact& c : ps.contact()) {
       bool swapped = false;
-      const SurfacePair p =
-          sys.MakePair(surface(c.surface1(), where), surface(c.surface2(), where), &swapped);
+      const SurfacePair p = ReadPair(sys, c.surface1(), c.surface2(), path, where, &swapped);
       const Placement pl{c.x(), c.y(), c.theta()};
       contacts.push_back(Contact{p, swapped ? SwappedPlacement(pl) : pl});
     }
     step.stance = Stance(contacts);
-    step.q = sc.start_configuration;
-    for (const proto::RobotConfiguration& rc : ps.configuration()) {
-      const auto r = sys.FindRobot(rc.robot());
-      MCSP_THROW_UNLESS(r.has_value(),
-                        path + ": " + where + ": unknown robot '" + rc.robot() + "'");
-      const RobotModel& m = sys.robot(*r);
-      Eigen::VectorXd& q = step.q[static_cast<size_t>(*r)];
-      if (rc.has_base()) {
-        MCSP_THROW_UNLESS(HasFreeFlyer(m.kind()),
-                          path + ": " + where + ": robot '" + rc.robot() + "' has no free base");
-        q.head<3>() = GetVec(rc.base().position());
-        q[3] = rc.base().quaternion().x();
-        q[4] = rc.base().quaternion().y();
-        q[5] = rc.base().quaternion().z();
-        q[6] = rc.base().quaternion().w();
-      }
-      for (const proto::JointValue& j : rc.joint()) {
-        const auto b = m.FindJoint(j.name());
-        MCSP_THROW_UNLESS(
-            b.has_value() && m.body(*b).joint.q_index >= 0,
-            path + ": " + where + ": robot '" + rc.robot() + "' has no joint '" + j.name() + "'");
-        q[m.body(*b).joint.q_index] = j.value();
-      }
-    }
-    for (const proto::ContactForces& cf : ps.force()) {
-      bool swapped = false;
-      const SurfacePair p =
-          sys.MakePair(surface(cf.surface1(), where), surface(cf.surface2(), where), &swapped);
-      ContactForce f;
-      for (const proto::PointForce& pf : cf.point_force())
-        f.vertex_forces.push_back(GetVec(pf.force()));
-      if (cf.point_force_size() == 0)
-        f.wrench << GetVec(cf.wrench_force()), GetVec(cf.wrench_torque());
-      contacts.clear();
-      // Force-bearing stance, rebuilt contact by contact with the step's placements.
-      const Contact* in_stance = step.stance.Find(p);
-      step.force_stance =
-          step.force_stance.With(Contact{p, in_stance ? in_stance->placement : Placement{}});
-      step.forces.push_back(f);
-    }
-    // Forces were appended in file order; put them in stance order.
-    std::vector<ContactForce> ordered(step.forces.size());
-    for (size_t k = 0; k < step.force_stance.size(); ++k) {
-      const SurfacePair& p = step.force_stance.contacts()[k].pair;
-      for (int j = 0; j < ps.force_size(); ++j) {
-        bool sw = false;
-        if (sys.MakePair(surface(ps.force(j).surface1(), where),
-                         surface(ps.force(j).surface2(), where), &sw) == p) {
-          ordered[k] = step.forces[static_cast<size_t>(j)];
-        }
-      }
-    }
-    step.forces = ordered;
+    step.q = ReadConfiguration(sys, ps.configuration(), sc.start_configuration, path, where);
+    ReadForces(sys, ps.force(), step.stance, path, where, &step.force_stance, &step.forces);
     step.change = ps.change();
     plan.steps.push_back(step);
   }
@@ -343,6 +473,23 @@ Plan ParsePlan(const std::string& bytes, const std::string& path, const Scenario
       for (const Contact& c : plan.steps[i - 1].stance.contacts()) {
         if (!s.geometry.Contains(c.pair)) s.geometry = s.geometry.With(c);
       }
+    }
+  }
+  plan.motion = ReadMotion(sys, msg.motion(), plan.steps, path);
+  if (msg.has_motion_options()) {
+    const proto::Motion& po = msg.motion_options();
+    MotionOptions& o = plan.motion_options;
+    o.clearance = po.clearance();
+    o.max_joint_step = po.max_joint_step();
+    o.max_body_step = po.max_body_step();
+    o.max_samples = po.max_samples();
+    o.joint_speed = po.joint_speed();
+    o.base_speed = po.base_speed();
+    o.base_turn = po.base_turn();
+    try {
+      CheckMotionOptions(o, 0.0);
+    } catch (const InputError& e) {
+      throw InputError(path + ": motion_options: " + e.what());
     }
   }
   return plan;
@@ -455,16 +602,10 @@ Json ForceJson(const RobotSystem& sys, const Contact& c, const ContactForce& f,
   return out;
 }
 
-Json StepJson(const RobotSystem& sys, const PlanStep& s, size_t index) {
-  const std::vector<RobotData> poses = PosesAt(sys, s.q);
-  Json contacts = Json::array();
-  for (const Contact& c : s.stance.contacts()) contacts.push_back(ContactJson(sys, c, poses));
-  // Contacts still closed at the transition configuration but gone from sigma_i: the one a
-  // "remove" step lifts (sigma_{i-1} ∪ sigma_i minus sigma_i).
-  Json released = Json::array();
-  for (const Contact& c : s.geometry.contacts()) {
-    if (!s.stance.Contains(c.pair)) released.push_back(ContactJson(sys, c, poses));
-  }
+// Joint values by robot, free-flyer poses, and world centres of mass (which the viewer
+// projects onto the support polygon) of one posture.
+Json PostureJson(const RobotSystem& sys, const SystemConfiguration& q_all,
+                 const std::vector<RobotData>& poses) {
   Json configuration = Json::object();
   Json base = Json::object();
   // Centres of mass in world of every robot with mass: the viewer projects them onto the
@@ -472,7 +613,7 @@ Json StepJson(const RobotSystem& sys, const PlanStep& s, size_t index) {
   Json com = Json::object();
   for (int r = 0; r < sys.num_robots(); ++r) {
     const RobotModel& m = sys.robot(r);
-    const Eigen::VectorXd& q = s.q[static_cast<size_t>(r)];
+    const Eigen::VectorXd& q = q_all[static_cast<size_t>(r)];
     if (m.num_joint_dofs() > 0) {
       Json joints = Json::object();
       for (int b : m.moving_joint_bodies()) {
@@ -490,14 +631,51 @@ Json StepJson(const RobotSystem& sys, const PlanStep& s, size_t index) {
       com[m.name()] = Vec(CenterOfMass(m, poses[static_cast<size_t>(r)]));
     }
   }
+  return Json{{"configuration", configuration}, {"base", base}, {"com", com}};
+}
+
+Json StepJson(const RobotSystem& sys, const PlanStep& s, size_t index) {
+  const std::vector<RobotData> poses = PosesAt(sys, s.q);
+  Json contacts = Json::array();
+  for (const Contact& c : s.stance.contacts()) contacts.push_back(ContactJson(sys, c, poses));
+  // Contacts still closed at the transition configuration but gone from sigma_i: the one a
+  // "remove" step lifts (sigma_{i-1} ∪ sigma_i minus sigma_i).
+  Json released = Json::array();
+  for (const Contact& c : s.geometry.contacts()) {
+    if (!s.stance.Contains(c.pair)) released.push_back(ContactJson(sys, c, poses));
+  }
+  Json posture = PostureJson(sys, s.q, poses);
   Json forces = Json::array();
   for (size_t k = 0; k < s.force_stance.size(); ++k) {
     forces.push_back(ForceJson(sys, s.force_stance.contacts()[k], s.forces[k], poses, index));
   }
-  return Json{{"change", s.change},   {"contacts", contacts},
-              {"released", released}, {"configuration", configuration},
-              {"base", base},         {"com", com},
+  return Json{{"change", s.change},      {"contacts", contacts},
+              {"released", released},    {"configuration", posture["configuration"]},
+              {"base", posture["base"]}, {"com", posture["com"]},
               {"forces", forces}};
+}
+
+// One motion sample: its time and phase, the posture as a step has it, the forces, and the
+// moving pair's clearance.
+Json SampleJson(const RobotSystem& sys, const MotionSample& m, size_t transition) {
+  const std::vector<RobotData> poses = PosesAt(sys, m.q);
+  Json posture = PostureJson(sys, m.q, poses);
+  Json forces = Json::array();
+  for (size_t k = 0; k < m.force_stance.size(); ++k) {
+    forces.push_back(ForceJson(sys, m.force_stance.contacts()[k], m.forces[k], poses, transition));
+  }
+  Json out{{"time", Json(m.time_s)},
+           {"phase", ToString(m.phase)},
+           {"configuration", posture["configuration"]},
+           {"base", posture["base"]},
+           {"com", posture["com"]},
+           {"forces", forces}};
+  if (m.clearance) {
+    out["clearance"] = Json{{"surface1", sys.SurfaceName(m.clearance->pair.s1)},
+                            {"surface2", sys.SurfaceName(m.clearance->pair.s2)},
+                            {"gap", Json(m.clearance->gap)}};
+  }
+  return out;
 }
 
 }  // namespace
@@ -525,6 +703,21 @@ std::string PlanToJson(const Scenario& sc, const Plan& plan) {
   for (size_t i = 0; i < plan.steps.size(); ++i)
     steps.push_back(StepJson(sc.system, plan.steps[i], i));
   j["steps"] = steps;
+  if (!plan.motion.empty()) {
+    Json motion = Json::array();
+    for (size_t i = 0; i < plan.motion.size(); ++i) {
+      const TransitionMotion& m = plan.motion[i];
+      Json samples = Json::array();
+      for (const MotionSample& sample : m.samples)
+        samples.push_back(SampleJson(sc.system, sample, i));
+      Json t{{"from_step", m.from_step}, {"to_step", m.to_step}, {"status", ToString(m.status)}};
+      if (!m.message.empty()) t["message"] = m.message;
+      t["solves"] = m.solves;
+      t["samples"] = samples;
+      motion.push_back(t);
+    }
+    j["motion"] = motion;
+  }
   // Indented by one space (the viewer and scripts read it; people grep it); bytes that are not
   // UTF-8 in a name or URDF become U+FFFD rather than an exception; non-finite numbers (a failed
   // step's residue) are written as null, as JavaScript's JSON.stringify writes them.

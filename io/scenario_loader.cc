@@ -183,6 +183,7 @@ class Builder {
     CheckNoDuplicatePairs(out.scenario.persistent, "persistent_contact");
     out.scenario.goal = BuildGoal();
     out.scenario.options = Options();
+    out.scenario.motion = Motion();
     out.notes = std::move(notes_);
     return out;
   }
@@ -724,6 +725,28 @@ class Builder {
     o.weights.surface_position = non_negative("surface_position", w.surface_position());
     o.weights.surface_pull_limit = non_negative("surface_pull_limit", w.surface_pull_limit());
     o.weights.surface_pull_reach = non_negative("surface_pull_reach", w.surface_pull_reach());
+    return o;
+  }
+
+  MotionOptions Motion() const {
+    const proto::Motion& p = msg_.motion();
+    const Site site = root_.Nested("motion");
+    auto bounded = [&](const char* field, double v, double upper) {
+      if (!(v > 0.0 && v <= upper))
+        throw site.Error(field, -1, "must lie in (0, " + Num(upper) + "], got " + Num(v));
+      return v;
+    };
+    MotionOptions o;
+    o.clearance = bounded("clearance", p.clearance(), 1.0);
+    o.max_joint_step = bounded("max_joint_step", p.max_joint_step(), 1.0);
+    o.max_body_step = bounded("max_body_step", p.max_body_step(), 1.0);
+    if (p.max_samples() < 2 || p.max_samples() > 100000)
+      throw site.Error("max_samples", -1,
+                       "must lie in [2, 100000], got " + std::to_string(p.max_samples()));
+    o.max_samples = p.max_samples();
+    o.joint_speed = bounded("joint_speed", p.joint_speed(), 1e3);
+    o.base_speed = bounded("base_speed", p.base_speed(), 1e3);
+    o.base_turn = bounded("base_turn", p.base_turn(), 1e3);
     return o;
   }
 

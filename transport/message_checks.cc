@@ -79,6 +79,7 @@ ShapeCheck CheckQueryShape(const RobotSystem& system, const InverseStanceQuery& 
   if (e.fits() && query.type == QueryType::kType3) e = CheckPair(system, query.added, "added");
   for (const SurfacePair& p : query.persistent)
     if (e.fits()) e = CheckPair(system, p, "persistent");
+  if (e.fits() && query.clearance) e = CheckPair(system, query.clearance->pair, "clearance");
   if (!e.fits()) return e;
   if (query.component.empty()) return Defect(ShapeStatus::kEmptyComponent, "component: empty");
   for (int r : query.component)

@@ -222,6 +222,11 @@ void ToWire(const SolveRequestMessage& m, mcsp_wire_SolveRequest* w) {
                 q.weights.surface_position,
                 q.weights.surface_pull_limit,
                 q.weights.surface_pull_reach};
+  mcsp_wire_Clearance* h = Resize(&w->clearance, q.clearance ? 1 : 0);
+  if (q.clearance) {
+    const ContactClearance& c = *q.clearance;
+    h[0] = {PairToWire(c.pair), c.placement.x, c.placement.y, c.placement.theta, c.gap};
+  }
 }
 
 SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
@@ -248,6 +253,15 @@ SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
   q.weights.surface_position = Finite(w.weights.surface_position, "weights");
   q.weights.surface_pull_limit = Finite(w.weights.surface_pull_limit, "weights");
   q.weights.surface_pull_reach = Finite(w.weights.surface_pull_reach, "weights");
+  if (w.clearance._length > 1)
+    throw WireError("clearance: " + std::to_string(w.clearance._length) + " given, at most one");
+  if (w.clearance._length == 1) {
+    const mcsp_wire_Clearance& h = w.clearance._buffer[0];
+    q.clearance = ContactClearance{
+        PairFromWire(h.pair),
+        {Finite(h.x, "clearance"), Finite(h.y, "clearance"), Finite(h.theta, "clearance")},
+        Finite(h.gap, "clearance")};
+  }
   return m;
 }
 

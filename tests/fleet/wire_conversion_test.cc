@@ -201,6 +201,18 @@ TEST(WireConversion, RequestRoundTrip) {
   EXPECT_EQ(b.query.weights.base_orientation, 0.125);
   EXPECT_EQ(b.query.weights.surface_pull_limit, 0.375);
   EXPECT_EQ(b.query.weights.surface_pull_reach, 0.3125);
+  EXPECT_FALSE(b.query.clearance.has_value());
+  // A motion sample's query: the moving pair held at a gap.
+  m.query.type = QueryType::kType1;
+  m.query.clearance = ContactClearance{{2, 7, 1, 2}, {0.125, -0.25, 0.5}, 0.03};
+  const SolveRequestMessage c =
+      RoundTrip<SolveRequestMessage, mcsp_wire_SolveRequest>(m, &mcsp_wire_SolveRequest_desc);
+  ASSERT_TRUE(c.query.clearance.has_value());
+  EXPECT_EQ(c.query.clearance->pair, m.query.clearance->pair);
+  EXPECT_EQ(c.query.clearance->placement.x, 0.125);
+  EXPECT_EQ(c.query.clearance->placement.y, -0.25);
+  EXPECT_EQ(c.query.clearance->placement.theta, 0.5);
+  EXPECT_EQ(c.query.clearance->gap, 0.03);
 }
 
 TEST(WireConversion, ResultRoundTrip) {
@@ -322,6 +334,21 @@ TEST(WireConversion, MalformedSamplesAreRefusedWithAReason) {
     ToWire(d, w.get());
     w.get()->stance._buffer[1].pair = w.get()->stance._buffer[0].pair;
     EXPECT_THROW(FromWire(*w), WireError);
+  }
+  {
+    // A clearance with a NaN gap, and two clearances.
+    SolveRequestMessage d = m;
+    d.query.warm_start = SomeConfiguration();
+    d.query.clearance = ContactClearance{{2, 7, 1, 2}, {0.0, 0.0, 0.0}, 0.03};
+    WireSample<mcsp_wire_SolveRequest> w(&mcsp_wire_SolveRequest_desc);
+    ToWire(d, w.get());
+    w.get()->clearance._buffer[0].gap = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(FromWire(*w), WireError);
+    w.get()->clearance._buffer[0].gap = 0.03;
+    EXPECT_NO_THROW(FromWire(*w));
+    w.get()->clearance._length = 2;  // the buffer holds one: the length is what is checked
+    EXPECT_THROW(FromWire(*w), WireError);
+    w.get()->clearance._length = 1;
   }
 }
 
