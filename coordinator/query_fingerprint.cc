@@ -53,6 +53,11 @@ std::string QueryFingerprint(const InverseStanceQuery& q) {
     const Placement& p = q.clearance->placement;
     for (double v : {p.x, p.y, p.theta, q.clearance->gap}) Put(&out, v);
   }
+  Put(&out, q.surface_targets.size());
+  for (const SurfaceTarget& t : q.surface_targets) {
+    Put(&out, t.surface);
+    for (int i = 0; i < 3; ++i) Put(&out, t.point_W[i]);
+  }
   return out;
 }
 

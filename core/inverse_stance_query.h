@@ -27,6 +27,14 @@ struct ContactClearance {
   double gap = 0.0;
 };
 
+// A surface's origin pulled toward a world point (weights.surface_position): where quasi-static
+// motion wants a moving contact surface to travel, over the terrain rather than through it.
+struct SurfaceTarget {
+  int surface = -1;
+  Vector3 point_W = Vector3::Zero();
+};
+inline constexpr size_t kMaxSurfaceTargets = 8;
+
 struct InverseStanceQuery {
   QueryType type = QueryType::kType1;
   Stance stance;        // sigma
@@ -43,6 +51,8 @@ struct InverseStanceQuery {
   CostWeights weights;
   // Type 1 only: a pair not in the stance held at a clearance (geometry, no force).
   std::optional<ContactClearance> clearance;
+  // Type 1 only: at most kMaxSurfaceTargets surface targets.
+  std::vector<SurfaceTarget> surface_targets;
 };
 
 enum class InverseStanceStatus {

@@ -94,8 +94,15 @@ MotionValidationReport ValidateMotion(const RobotSystem& system, const MotionVal
       if (!moves && s.q[static_cast<size_t>(r)] != t.from.q[static_cast<size_t>(r)])
         fail.Add(k, s, "robot " + system.robot(r).name() + " moves outside the transition");
     }
+    // A lift-off or approach sample's moving pair is exempt from collisions as in contact:
+    // the clearance holds its surfaces parallel and apart (checked below).
+    Stance exempt = s.geometry;
+    if (s.clearance && !exempt.Contains(s.clearance->pair) &&
+        (s.phase == MotionPhase::kLiftOff || s.phase == MotionPhase::kApproach))
+      exempt = exempt.With(Contact{s.clearance->pair, s.clearance->placement});
     ValidationInput v;
     v.geometry = &s.geometry;
+    v.collision_exempt = &exempt;
     v.forces = &s.force_stance;
     v.contact_forces = &s.forces;
     v.q = &s.q;

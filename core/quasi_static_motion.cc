@@ -57,6 +57,8 @@ void CheckMotionOptions(const MotionOptions& o, double collision_margin) {
                         std::to_string(collision_margin) + " m) the samples keep");
   CheckPositive(o.max_joint_step, "max_joint_step", 1.0);
   CheckPositive(o.max_body_step, "max_body_step", 1.0);
+  MCSP_THROW_UNLESS(std::isfinite(o.swing_rise) && o.swing_rise >= 0.0 && o.swing_rise <= 2.0,
+                    "motion option swing_rise must be in [0, 2]");
   MCSP_THROW_UNLESS(o.max_samples >= 2 && o.max_samples <= 100000,
                     "motion option max_samples must be in [2, 100000]");
   MCSP_THROW_UNLESS(o.max_bisections >= 0 && o.max_bisections <= 20,
@@ -64,7 +66,8 @@ void CheckMotionOptions(const MotionOptions& o, double collision_margin) {
   CheckPositive(o.joint_speed, "joint_speed", 1e3);
   CheckPositive(o.base_speed, "base_speed", 1e3);
   CheckPositive(o.base_turn, "base_turn", 1e3);
-  for (double w : {o.weights.joint, o.weights.base_position, o.weights.base_orientation}) {
+  for (double w : {o.weights.joint, o.weights.base_position, o.weights.base_orientation,
+                   o.weights.surface_position}) {
     MCSP_THROW_UNLESS(std::isfinite(w) && w >= 0.0 && w <= 1e6,
                       "motion option weights must be in [0, 1e6]");
   }

@@ -107,8 +107,12 @@ struct MotionOptions {
   double clearance = 0.03;       // m a moving contact rises off its surface before it travels
   double max_joint_step = 0.05;  // rad (m for a prismatic joint) between consecutive samples
   double max_body_step = 0.02;   // m any body origin moves between consecutive samples
-  int max_samples = 400;         // per transition, the refinement's bound
-  int max_bisections = 6;        // of one interval between two samples
+  // The transfer carries each moving contact surface along an arc that rises this share of its
+  // length (at least the clearance) above the straight line between its ends: over the terrain
+  // between the two places rather than through it.
+  double swing_rise = 0.25;
+  int max_samples = 400;   // per transition, the refinement's bound
+  int max_bisections = 6;  // of one interval between two samples
   // Timing: each interval lasts as long as the slowest coordinate needs at these speeds (a
   // joint's URDF velocity limit when it has a finite, positive one).
   double joint_speed = 1.0;  // rad/s (m/s), joints without a velocity limit
@@ -121,7 +125,7 @@ struct MotionOptions {
     w.joint = 1.0;
     w.base_position = 100.0;  // 1 cm of root weighs as 0.1 rad of joint
     w.base_orientation = 10.0;
-    w.surface_position = 0.0;
+    w.surface_position = 100.0;  // the moving surface along its arc: 1 cm as 0.1 rad
     w.surface_pull_reach = 0.0;
     return w;
   }

@@ -216,7 +216,8 @@ ValidationReport Validate(const RobotSystem& system, const ValidationInput& in,
 
   rep.min_distance = std::numeric_limits<double>::infinity();
   if (in.collisions) {
-    const CollisionCheck check = in.collisions->Check(q, *in.geometry, in.robots);
+    const Stance& exempt = in.collision_exempt ? *in.collision_exempt : *in.geometry;
+    const CollisionCheck check = in.collisions->Check(q, exempt, in.robots);
     rep.min_distance = check.min_distance;
     if (rep.min_distance == -std::numeric_limits<double>::infinity()) {
       rep.ok = false;

@@ -54,6 +54,9 @@ struct ValidationInput {
   std::vector<int> robots;                       // robots to check; empty means all
   const CollisionChecker* collisions = nullptr;  // null: collisions not checked
   double collision_margin = 0.0;
+  // Contacts whose bodies are exempt from collisions; null: those of geometry. A motion sample
+  // whose contact is lifted off by a clearance exempts that pair too (core/motion_validator.h).
+  const Stance* collision_exempt = nullptr;
 };
 
 struct ValidationReport {

@@ -177,6 +177,7 @@ proto::Plan ToProto(const Scenario& sc, const Plan& plan) {
     po->set_joint_speed(o.joint_speed);
     po->set_base_speed(o.base_speed);
     po->set_base_turn(o.base_turn);
+    po->set_swing_rise(o.swing_rise);
   }
   for (const TransitionMotion& m : plan.motion) {
     proto::TransitionMotion* pm = out.add_motion();
@@ -486,6 +487,7 @@ Plan ParsePlan(const std::string& bytes, const std::string& path, const Scenario
     o.joint_speed = po.joint_speed();
     o.base_speed = po.base_speed();
     o.base_turn = po.base_turn();
+    o.swing_rise = po.swing_rise();
     try {
       CheckMotionOptions(o, 0.0);
     } catch (const InputError& e) {

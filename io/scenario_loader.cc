@@ -747,6 +747,9 @@ class Builder {
     o.joint_speed = bounded("joint_speed", p.joint_speed(), 1e3);
     o.base_speed = bounded("base_speed", p.base_speed(), 1e3);
     o.base_turn = bounded("base_turn", p.base_turn(), 1e3);
+    if (!(p.swing_rise() >= 0.0 && p.swing_rise() <= 2.0))
+      throw site.Error("swing_rise", -1, "must lie in [0, 2], got " + Num(p.swing_rise()));
+    o.swing_rise = p.swing_rise();
     return o;
   }
 

@@ -142,6 +142,17 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
                       "clearance: gap must be within [0, 1] m");
     linked.push_back(Contact{a, h.placement});
   }
+  if (!query.surface_targets.empty()) {
+    MCSP_THROW_UNLESS(query.type == QueryType::kType1,
+                      "surface targets belong to a type 1 query (quasi-static motion)");
+    MCSP_THROW_UNLESS(query.surface_targets.size() <= kMaxSurfaceTargets,
+                      "more than " + std::to_string(kMaxSurfaceTargets) + " surface targets");
+    for (const SurfaceTarget& t : query.surface_targets) {
+      MCSP_THROW_UNLESS(t.surface >= 0 && t.surface < system.num_surfaces(),
+                        "surface target: surface index out of range");
+      MCSP_THROW_UNLESS(t.point_W.allFinite(), "surface target: point is not finite");
+    }
+  }
   auto in_component = [&](int r) { return component.count(r) > 0; };
   auto is_env = [&](int r) { return system.robot(r).kind() == RobotKind::kEnvironment; };
   for (const Contact& c : linked) {
@@ -240,9 +251,10 @@ InverseStanceProblem::InverseStanceProblem(const RobotSystem& system,
     num_rows_ += t->rows();
     blocks_.emplace_back(t->rows(), static_cast<int>(t->columns().size()));
   }
-  cost_ = std::make_unique<PostureCost>(
-      system, layout_, query.goal, query.warm_start, query.weights,
-      query.type == QueryType::kType3 ? query.added : SurfacePair{}, options.force_regularization);
+  cost_ =
+      std::make_unique<PostureCost>(system, layout_, query.goal, query.warm_start, query.weights,
+                                    query.type == QueryType::kType3 ? query.added : SurfacePair{},
+                                    query.surface_targets, options.force_regularization);
 }
 
 InverseStanceProblem::~InverseStanceProblem() = default;

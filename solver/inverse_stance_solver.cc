@@ -39,11 +39,22 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
   // round from the last answer.
   Stance geometry = query.stance;
   if (query.type == QueryType::kType3) geometry = query.stance.With(Contact{query.added, {}});
+  // A pair held at a clearance is near contact: its bodies are exempt from collisions as a
+  // closed contact's are (a grasping hand's shape overlaps the bar it lets go of).
+  // (A malformed pair is left to the problem's checks, which throw InputError.)
+  Stance exempt = geometry;
+  if (const std::optional<ContactClearance>& h = query.clearance) {
+    const int n = system_.num_surfaces();
+    const bool named = h->pair.s1 >= 0 && h->pair.s1 < n && h->pair.s2 >= 0 && h->pair.s2 < n &&
+                       system_.MakePair(h->pair.s1, h->pair.s2) == h->pair;
+    if (named && !geometry.Contains(h->pair))
+      exempt = geometry.With(Contact{h->pair, h->placement});
+  }
   std::vector<CollisionPair> all_pairs;
   ActiveSet active = AllTorqueBounds(system_, query.component);
   std::vector<CollisionPair>& active_pairs = active.collision_pairs;
   if (checker_) {
-    all_pairs = checker_->PairsFor(geometry, query.component);
+    all_pairs = checker_->PairsFor(exempt, query.component);
     const std::vector<CollisionDistance> d =
         checker_->Distances(query.warm_start, all_pairs, options_.collision_activation);
     for (size_t i = 0; i < all_pairs.size(); ++i) {
@@ -106,6 +117,7 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
     in.robots = query.component;
     in.collisions = checker_.get();
     in.collision_margin = options_.collision_margin;
+    if (query.clearance) in.collision_exempt = &exempt;
     const ValidationReport rep = Validate(system_, in, tolerances_);
     if (!rep.ok) {
       result.status = InverseStanceStatus::kInvalid;

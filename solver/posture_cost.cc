@@ -13,7 +13,7 @@ constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
                          const SystemConfiguration& goal, const SystemConfiguration& from,
                          const CostWeights& weights, const SurfacePair& added,
-                         double force_regularization)
+                         const std::vector<SurfaceTarget>& targets, double force_regularization)
     : system_(system), layout_(layout), surface_weight_(weights.surface_position) {
   MCSP_THROW_UNLESS(static_cast<int>(goal.size()) == system.num_robots(),
                     "goal configuration has the wrong number of robots");
@@ -49,6 +49,12 @@ PostureCost::PostureCost(const RobotSystem& system, const NlpLayout& layout,
       const double d = (target - o).norm();
       if (d > limit) target = o + (target - o) * (limit / d);
       surfaces_.emplace_back(s, target);
+    }
+  }
+  if (surface_weight_ > 0) {
+    for (const SurfaceTarget& t : targets) {
+      if (layout.IsFree(system.surface(t.surface).robot))
+        surfaces_.emplace_back(t.surface, t.point_W);
     }
   }
 }

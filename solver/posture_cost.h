@@ -1,13 +1,15 @@
 // The paper's objective (section III-B):
 //   obj(q) = (q - q_goal)^T A (q - q_goal) + |o_s1(q) - o_s1(q_goal)|^2 B1 + (same for s2)
 // with A diagonal (joint, base position and base orientation weights from the scenario), the
-// surface terms for the contact a type 3 query adds, plus a small force regularisation that
+// surface terms for the contact a type 3 query adds (and the query's surface targets, for
+// quasi-static motion), plus a small force regularisation that
 // picks one force distribution among the many that balance the system.
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/inverse_stance_query.h"
 #include "core/scenario.h"
 #include "solver/nlp_point.h"
 
@@ -19,7 +21,7 @@ class PostureCost {
   // measured from). added: the pair of a type 3 query, or s1 = -1.
   PostureCost(const RobotSystem& system, const NlpLayout& layout, const SystemConfiguration& goal,
               const SystemConfiguration& from, const CostWeights& weights, const SurfacePair& added,
-              double force_regularization);
+              const std::vector<SurfaceTarget>& targets, double force_regularization);
   double Value(const NlpPoint& at) const;
   void Gradient(const NlpPoint& at, Eigen::Ref<Eigen::VectorXd> grad) const;
 

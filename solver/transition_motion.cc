@@ -85,6 +85,8 @@ void TransitionMotionBuilder::Fail(InverseStanceStatus status, const std::string
   motion_.samples.clear();
   pending_.clear();
   asks_.clear();
+  retry_queries_.clear();
+  retry_asks_.clear();
   stage_ = Stage::kDone;
 }
 
@@ -103,9 +105,17 @@ void TransitionMotionBuilder::Finish() {
 void TransitionMotionBuilder::Plan() {
   pending_.clear();
   asks_.clear();
+  if (!retry_queries_.empty()) {
+    pending_.swap(retry_queries_);
+    asks_.swap(retry_asks_);
+    retry_queries_.clear();
+    retry_asks_.clear();
+    return;
+  }
   // Each stage either asks something or hands on to the next.
   if (stage_ == Stage::kEnds) PlanEnds();
   if (stage_ == Stage::kTransfer && pending_.empty()) PlanTransfer();
+  if (stage_ == Stage::kMarch && pending_.empty()) PlanMarch();
   if (stage_ == Stage::kRefine && pending_.empty()) PlanRefinement();
 }
 
@@ -119,7 +129,7 @@ void TransitionMotionBuilder::PlanEnds() {
     h.gap = options_.clearance * static_cast<double>(done.size() + 1) / lift_steps_;
     const SystemConfiguration& warm = done.empty() ? step.q : done.back().q;
     pending_.push_back(Projection(warm, step.q, h));
-    asks_.push_back(Ask{phase, h, 0});
+    asks_.push_back(Ask{phase, h, 0, false});
   };
   ask(problem_.lift_off, lift_, problem_.from, MotionPhase::kLiftOff);
   ask(problem_.approach, land_, problem_.to, MotionPhase::kApproach);
@@ -145,14 +155,50 @@ void TransitionMotionBuilder::PlanTransfer() {
                                                    std::to_string(options_.max_samples) + ")");
     return;
   }
-  transfer_round_ = n > 1;
-  for (int k = 1; k < n; ++k) {
-    const SystemConfiguration q =
-        InterpolateConfiguration(system_, qa, qb, static_cast<double>(k) / n);
-    pending_.push_back(Projection(q, q, std::nullopt));
-    asks_.push_back(Ask{MotionPhase::kTransfer, std::nullopt, a});
+  march_a_ = qa;
+  march_b_ = qb;
+  // Each moving contact surface travels from where it is at qa to where it is at qb, over an
+  // arc (world up is against gravity).
+  swings_.clear();
+  for (const std::optional<Contact>* c : {&problem_.lift_off, &problem_.approach}) {
+    if (!*c) continue;
+    const int s = (*c)->pair.s1;  // on r1, never the environment (Definition 1)
+    bool known = false;
+    for (const Swing& w : swings_) known = known || w.surface == s;
+    if (known) continue;
+    Swing w;
+    w.surface = s;
+    w.from = system_.ComputeSurfaceFrameAt(s, qa).o;
+    w.to = system_.ComputeSurfaceFrameAt(s, qb).o;
+    w.rise = std::max(options_.clearance, options_.swing_rise * (w.to - w.from).norm());
+    swings_.push_back(w);
   }
-  stage_ = Stage::kRefine;
+  march_after_ = a;
+  march_k_ = 1;
+  march_n_ = n;
+  stage_ = Stage::kMarch;
+}
+
+void TransitionMotionBuilder::PlanMarch() {
+  if (march_k_ >= march_n_) {
+    stage_ = Stage::kRefine;
+    return;
+  }
+  // Each sample from the one before (collision-free, near), pulled toward its share of the
+  // interpolation: a straight line in joint space can pass through the terrain (a foot stepping
+  // up a slope), and a projection started inside an obstacle fails; started outside, the
+  // collision rows keep the body out while it travels.
+  const SystemConfiguration goal = InterpolateConfiguration(
+      system_, march_a_, march_b_, static_cast<double>(march_k_) / march_n_);
+  const double s = static_cast<double>(march_k_) / march_n_;
+  InverseStanceQuery q = Projection(path_[march_after_].sample.q, goal, std::nullopt);
+  for (const Swing& w : swings_) {
+    const Vector3 up = -kStandardGravity.normalized();
+    q.surface_targets.push_back(
+        SurfaceTarget{w.surface, (1 - s) * w.from + s * w.to + 4 * s * (1 - s) * w.rise * up});
+  }
+  pending_.push_back(std::move(q));
+  asks_.push_back(Ask{MotionPhase::kTransfer, std::nullopt, march_after_, false});
 }
 
 void TransitionMotionBuilder::PlanRefinement() {
@@ -188,9 +234,19 @@ void TransitionMotionBuilder::PlanRefinement() {
       const Contact& c = phase == MotionPhase::kLiftOff ? *problem_.lift_off : *problem_.approach;
       h = ContactClearance{c.pair, c.placement, 0.5 * (Gap(a, phase) + Gap(b, phase))};
     }
-    const SystemConfiguration q = InterpolateConfiguration(system_, a.q, b.q, 0.5);
-    pending_.push_back(Projection(q, q, h));
-    asks_.push_back(Ask{phase, h, k});
+    // From the left neighbour's posture (collision-free, near), pulled to the midpoint.
+    const SystemConfiguration mid = InterpolateConfiguration(system_, a.q, b.q, 0.5);
+    InverseStanceQuery q = Projection(a.q, mid, h);
+    if (phase == MotionPhase::kTransfer) {
+      // Halfway between the neighbours' surfaces, on the way they travel.
+      for (const Swing& w : swings_) {
+        q.surface_targets.push_back(
+            SurfaceTarget{w.surface, 0.5 * (system_.ComputeSurfaceFrameAt(w.surface, a.q).o +
+                                            system_.ComputeSurfaceFrameAt(w.surface, b.q).o)});
+      }
+    }
+    pending_.push_back(std::move(q));
+    asks_.push_back(Ask{phase, h, k, false});
   }
   if (pending_.empty()) Finish();
 }
@@ -217,35 +273,55 @@ void TransitionMotionBuilder::Take(const std::vector<InverseStanceResult>& resul
         (lift ? lift_ : land_).push_back(SampleOf(results[i], a.phase, a.clearance));
       }
       break;
-    case Stage::kRefine:
-      if (transfer_round_) {
-        // The transfer's samples, in order after one index; one that found no posture is
-        // left out, and the refinement halves the longer interval it leaves.
-        transfer_round_ = false;
-        size_t at = asks_.empty() ? 0 : asks_.front().after + 1;
-        for (size_t i = 0; i < results.size(); ++i) {
-          if (!results[i].solved()) continue;
-          path_.insert(path_.begin() + static_cast<std::ptrdiff_t>(at++),
-                       Node{SampleOf(results[i], asks_[i].phase, asks_[i].clearance), 0});
-        }
-        break;
+    case Stage::kMarch:
+      // A sample that found no posture is left out; the refinement halves the longer
+      // interval it leaves.
+      if (results.front().solved()) {
+        path_.insert(path_.begin() + static_cast<std::ptrdiff_t>(march_after_ + 1),
+                     Node{SampleOf(results.front(), MotionPhase::kTransfer, std::nullopt), 0});
+        ++march_after_;
       }
+      ++march_k_;
+      break;
+    case Stage::kRefine:
       for (size_t i = 0; i < results.size(); ++i) {
-        if (!results[i].solved()) {
+        if (!results[i].solved() && asks_[i].retried) {
           std::ostringstream m;
           m << "between samples " << asks_[i].after << " and " << asks_[i].after + 1 << " ("
-            << ToString(asks_[i].phase) << "): " << Describe(results[i]);
+            << ToString(asks_[i].phase) << "), from either side: " << Describe(results[i]);
           Fail(results[i].status, m.str());
           return;
         }
       }
-      // One midpoint per interval, in index order: insert from the back so that the earlier
-      // indices stay valid.
-      for (size_t i = results.size(); i-- > 0;) {
-        const Ask& a = asks_[i];
-        Node& left = path_[a.after];
-        const Node mid{SampleOf(results[i], a.phase, a.clearance), ++left.bisections};
-        path_.insert(path_.begin() + static_cast<std::ptrdiff_t>(a.after + 1), mid);
+      {
+        // One midpoint per interval, in index order: insert from the back so that the earlier
+        // indices stay valid. A midpoint that found no posture from its left neighbour's
+        // posture is asked again, the round after, from its right neighbour's.
+        std::vector<size_t> failed;
+        for (size_t i = results.size(); i-- > 0;) {
+          const Ask& a = asks_[i];
+          if (!results[i].solved()) {
+            failed.push_back(i);
+            continue;
+          }
+          Node& left = path_[a.after];
+          const Node mid{SampleOf(results[i], a.phase, a.clearance), ++left.bisections};
+          path_.insert(path_.begin() + static_cast<std::ptrdiff_t>(a.after + 1), mid);
+        }
+        retry_queries_.clear();
+        retry_asks_.clear();
+        for (auto it = failed.rbegin(); it != failed.rend(); ++it) {
+          const size_t i = *it;
+          size_t before = 0;  // midpoints inserted ahead of this interval
+          for (size_t j = 0; j < i; ++j) before += results[j].solved() ? 1 : 0;
+          Ask a = asks_[i];
+          a.after += before;
+          a.retried = true;
+          InverseStanceQuery q = pending_[i];
+          q.warm_start = path_[a.after + 1].sample.q;
+          retry_queries_.push_back(std::move(q));
+          retry_asks_.push_back(a);
+        }
       }
       break;
     case Stage::kTransfer:

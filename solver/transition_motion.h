@@ -1,13 +1,15 @@
 // The quasi-static motion of one transition (core/quasi_static_motion.h), built by projecting
 // postures onto the transition's stance with type 1 queries: the released contact lifted off
 // along its partner's normal up to the clearance, the added contact's approach the same way
-// backwards from the next step's posture, the way between them interpolated and each sample
-// projected, then every interval longer than the step bounds bisected.
+// backwards from the next step's posture, the way between them marched along sample by sample
+// (each projected from the one before, pulled toward the interpolation), then every interval
+// longer than the step bounds bisected.
 //
 // The builder only says what to solve and takes the answers: whoever holds an Evaluator solves
 // the queries (in-process or over the fleet), and the queries of many transitions can be solved
 // together. Each round's queries are independent of each other, and each depends only on the
-// answers before it, so the motion is the same whoever solved it, in whatever order.
+// answers before it, so the motion is the same whoever solved it, in whatever order; the
+// transitions of a plan are independent, so a round holds one query or more per transition.
 #pragma once
 
 #include <vector>
@@ -33,7 +35,7 @@ class TransitionMotionBuilder {
   const TransitionProblem& problem() const { return problem_; }
 
  private:
-  enum class Stage { kEnds, kTransfer, kRefine, kDone };
+  enum class Stage { kEnds, kTransfer, kMarch, kRefine, kDone };
   // A sample of the path and how often the interval after it has been halved.
   struct Node {
     MotionSample sample;
@@ -42,6 +44,7 @@ class TransitionMotionBuilder {
   void Plan();
   void PlanEnds();
   void PlanTransfer();
+  void PlanMarch();
   void PlanRefinement();
   void Finish();
   void Fail(InverseStanceStatus status, const std::string& message);
@@ -59,15 +62,29 @@ class TransitionMotionBuilder {
   std::vector<MotionSample> lift_;  // from the step `from` up
   std::vector<MotionSample> land_;  // from the step `to` up (the approach, reversed)
   std::vector<Node> path_;          // once the ends are known: from ... to
-  bool transfer_round_ = false;     // pending_ holds the transfer's samples
+  // The transfer, one sample after the other from march_a_ to march_b_ in march_n_ intervals;
+  // the next one (march_k_) goes after path_[march_after_].
+  SystemConfiguration march_a_, march_b_;
+  size_t march_after_ = 0;
+  int march_k_ = 0, march_n_ = 0;
+  // A moving contact surface's way over the transfer.
+  struct Swing {
+    int surface = -1;
+    Vector3 from, to;
+    double rise = 0.0;
+  };
+  std::vector<Swing> swings_;
   // What each pending query is: its phase and clearance, and (refinement) the path index after
   // which it goes.
   struct Ask {
     MotionPhase phase;
     std::optional<ContactClearance> clearance;
     size_t after = 0;
+    bool retried = false;  // asked again from the left neighbour's posture
   };
   std::vector<Ask> asks_;
+  std::vector<InverseStanceQuery> retry_queries_;  // the next round's, if any
+  std::vector<Ask> retry_asks_;
   std::vector<InverseStanceQuery> pending_;
   TransitionMotion motion_;
 };

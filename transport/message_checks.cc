@@ -80,6 +80,10 @@ ShapeCheck CheckQueryShape(const RobotSystem& system, const InverseStanceQuery& 
   for (const SurfacePair& p : query.persistent)
     if (e.fits()) e = CheckPair(system, p, "persistent");
   if (e.fits() && query.clearance) e = CheckPair(system, query.clearance->pair, "clearance");
+  for (const SurfaceTarget& t : query.surface_targets) {
+    if (e.fits() && !(t.surface >= 0 && t.surface < system.num_surfaces()))
+      e = Defect(ShapeStatus::kSurfaceIndex, "surface_targets: surface index out of range");
+  }
   if (!e.fits()) return e;
   if (query.component.empty()) return Defect(ShapeStatus::kEmptyComponent, "component: empty");
   for (int r : query.component)

@@ -227,6 +227,11 @@ void ToWire(const SolveRequestMessage& m, mcsp_wire_SolveRequest* w) {
     const ContactClearance& c = *q.clearance;
     h[0] = {PairToWire(c.pair), c.placement.x, c.placement.y, c.placement.theta, c.gap};
   }
+  mcsp_wire_SurfaceTarget* t = Resize(&w->surface_targets, q.surface_targets.size());
+  for (size_t i = 0; i < q.surface_targets.size(); ++i) {
+    t[i].surface = q.surface_targets[i].surface;
+    for (int k = 0; k < 3; ++k) t[i].point[k] = q.surface_targets[i].point_W[k];
+  }
 }
 
 SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
@@ -261,6 +266,16 @@ SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
         PairFromWire(h.pair),
         {Finite(h.x, "clearance"), Finite(h.y, "clearance"), Finite(h.theta, "clearance")},
         Finite(h.gap, "clearance")};
+  }
+  if (w.surface_targets._length > kMaxSurfaceTargets)
+    throw WireError("surface_targets: " + std::to_string(w.surface_targets._length) +
+                    " given, at most " + std::to_string(kMaxSurfaceTargets));
+  for (uint32_t i = 0; i < w.surface_targets._length; ++i) {
+    const mcsp_wire_SurfaceTarget& t = w.surface_targets._buffer[i];
+    SurfaceTarget target;
+    target.surface = t.surface;
+    for (int k = 0; k < 3; ++k) target.point_W[k] = Finite(t.point[k], "surface_targets");
+    q.surface_targets.push_back(target);
   }
   return m;
 }

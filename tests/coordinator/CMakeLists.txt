@@ -22,3 +22,8 @@ mcsp_add_test(fleet_roster_test SOURCES fleet_roster_test.cc DEPS mcsp_plan_comm
 mcsp_add_test(simulated_fleet_test SOURCES simulated_fleet_test.cc DEPS mcsp_plan_command mcsp::io)
 
 mcsp_add_test(plan_motion_test SOURCES plan_motion_test.cc DEPS mcsp::planner mcsp::io)
+
+add_test(NAME mcsp_motion_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/motion_cli_test.sh $<TARGET_FILE:mcsp-plan>
+                 $<TARGET_FILE:mcsp-motion> $<TARGET_FILE:mcsp-validate> ${PROJECT_SOURCE_DIR})
+set_tests_properties(mcsp_motion_cli PROPERTIES TIMEOUT 300)

@@ -12,11 +12,12 @@ namespace {
 // A field added to the query (or to what it holds) changes these sizes, and this file stops
 // compiling: add the field to QueryFingerprint and a perturbation of it below, then the size
 // here. Without it, two queries differing only in the new field would share one cached answer.
-static_assert(sizeof(InverseStanceQuery) == 264, "a query field QueryFingerprint may not know");
+static_assert(sizeof(InverseStanceQuery) == 288, "a query field QueryFingerprint may not know");
 static_assert(sizeof(CostWeights) == 6 * sizeof(double), "a weight QueryFingerprint may not know");
 static_assert(sizeof(Contact) == sizeof(SurfacePair) + sizeof(Placement), "a contact field");
 static_assert(sizeof(SurfacePair) == 4 * sizeof(int), "a surface pair field");
 static_assert(sizeof(Placement) == 3 * sizeof(double), "a placement field");
+static_assert(sizeof(SurfaceTarget) == sizeof(double) + 3 * sizeof(double), "a target field");
 static_assert(sizeof(ContactClearance) == sizeof(SurfacePair) + sizeof(Placement) + sizeof(double),
               "a clearance field");
 
@@ -78,6 +79,16 @@ TEST(QueryFingerprint, EqualQueriesAgreeAndAnyDifferenceShows) {
   e = d;
   e.clearance->pair = {1, 4, 0, 0};
   EXPECT_NE(QueryFingerprint(d), QueryFingerprint(e));
+  e = d;
+  e.surface_targets = {SurfaceTarget{3, Vector3(0.1, 0.2, 0.3)}};
+  EXPECT_NE(QueryFingerprint(d), QueryFingerprint(e));
+  InverseStanceQuery f = e;
+  EXPECT_EQ(QueryFingerprint(e), QueryFingerprint(f));
+  f.surface_targets[0].point_W.z() = std::nextafter(0.3, 1.0);
+  EXPECT_NE(QueryFingerprint(e), QueryFingerprint(f));
+  f = e;
+  f.surface_targets[0].surface = 4;
+  EXPECT_NE(QueryFingerprint(e), QueryFingerprint(f));
   // Every weight, each alone.
   double CostWeights::*const weights[] = {&CostWeights::joint,
                                           &CostWeights::base_position,

@@ -344,6 +344,8 @@ TEST(InverseStanceProblem, ClearanceRowsMatchFiniteDifferences) {
   const Contact foot = sc.start_stance.contacts()[0];
   q.stance = sc.start_stance.Without(foot.pair);
   q.clearance = ContactClearance{foot.pair, foot.placement, 0.03};
+  // And a target for the lifted foot's surface: its term in the cost gradient.
+  q.surface_targets = {SurfaceTarget{foot.pair.s1, Vector3(0.1, 0.2, 0.3)}};
   InverseStanceProblem p(sc.system, q, SolverOptions(), nullptr, {});
   int contact_terms = 0;
   for (int r = 0; r < p.num_constraints(); ++r) contact_terms += p.RowName(r) == "contact";
@@ -377,6 +379,13 @@ TEST(InverseStanceProblem, RejectsMalformedClearances) {
   EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
   bad = q;
   bad.clearance->pair.s1 = sc.system.num_surfaces();
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad = q;
+  bad.surface_targets = {SurfaceTarget{sc.system.num_surfaces(), Vector3::Zero()}};
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad.surface_targets = {SurfaceTarget{foot.pair.s1, Vector3(0, std::nan(""), 0)}};
+  EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
+  bad.surface_targets.assign(kMaxSurfaceTargets + 1, SurfaceTarget{foot.pair.s1, Vector3::Zero()});
   EXPECT_THROW(InverseStanceProblem(sc.system, bad, SolverOptions(), nullptr, {}), InputError);
   bad = q;
   bad.type = QueryType::kType2;
