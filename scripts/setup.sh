@@ -55,7 +55,7 @@ else
   echo "mcsp setup: all Debian packages present"
 fi
 
-# ---- viewer (viewer/, mcsp-view): Node.js + npm, Debian's Chromium, the page's npm packages ----
+# ---- viewer (viewer/, mcsp-view): Node.js + npm, Debian's Chromium and ffmpeg, npm packages ----
 # Node.js may come from Debian or from NodeSource; NodeSource's nodejs bundles npm and conflicts
 # with Debian's npm package, so npm is asked for only when no npm command is there.
 viewer_missing=()
@@ -68,6 +68,11 @@ if ! command -v npm >/dev/null 2>&1; then viewer_missing+=(npm); fi
 # a browser of its own).
 if ! dpkg-query -W -f='${Status}' chromium 2>/dev/null | grep -q "install ok installed"; then
   viewer_missing+=(chromium)
+fi
+# Debian's ffmpeg for mcsp-view --gif/--mp4: it puts the frames Chromium shoots together.
+if ! command -v ffmpeg >/dev/null 2>&1 &&
+  ! dpkg-query -W -f='${Status}' ffmpeg 2>/dev/null | grep -q "install ok installed"; then
+  viewer_missing+=(ffmpeg)
 fi
 if [ "${#viewer_missing[@]}" -gt 0 ]; then
   echo "mcsp setup: installing ${viewer_missing[*]} for the viewer"

@@ -1,5 +1,6 @@
 # Viewer tests: node test scripts in viewer/test, the browser ones in Debian's headless Chromium
-# (playwright-core). Plans come from the planner in fixtures: biped_flat plans in seconds, whole;
+# (playwright-core). Plans come from the planner in fixtures: biped_flat plans in seconds, whole,
+# and with its motion (mcsp-plan --motion) in some twenty;
 # table_carry and dexterous_ball do not plan yet, and biped_terrain takes half a minute, so their
 # start step alone is viewed (one humanoid on the hill, two with a table, four fingers and a ball).
 if(NOT MCSP_VIEWER_ENABLED)
@@ -22,7 +23,13 @@ add_test(NAME viewer_plan_biped_flat
                  --in-process --quiet --json ${plans}/biped_flat.json)
 set_tests_properties(viewer_plan_biped_flat PROPERTIES
   FIXTURES_SETUP viewer_biped_flat LABELS viewer TIMEOUT 300)
-set(viewed_plans biped_flat)
+# The same plan with the quasi-static motion between its steps, for the playback and videos.
+add_test(NAME viewer_plan_biped_flat_motion
+         COMMAND $<TARGET_FILE:mcsp-plan> ${PROJECT_SOURCE_DIR}/scenarios/biped_flat.pbtxt
+                 --in-process --motion --quiet --json ${plans}/biped_flat_motion.json)
+set_tests_properties(viewer_plan_biped_flat_motion PROPERTIES
+  FIXTURES_SETUP viewer_biped_flat_motion LABELS viewer TIMEOUT 300)
+set(viewed_plans biped_flat biped_flat_motion)
 foreach(scenario biped_terrain table_carry dexterous_ball)
   add_test(NAME viewer_plan_${scenario}_start
            COMMAND $<TARGET_FILE:start_plan_json> ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.pbtxt
@@ -35,6 +42,8 @@ endforeach()
 # Plan checks, hull and step lists: no browser.
 add_test(NAME viewer_unit COMMAND ${MCSP_NODE} --test ${viewer_dir}/test/plan_test.mjs)
 set_tests_properties(viewer_unit PROPERTIES LABELS viewer TIMEOUT 60)
+add_test(NAME viewer_motion_unit COMMAND ${MCSP_NODE} --test ${viewer_dir}/test/motion_test.mjs)
+set_tests_properties(viewer_motion_unit PROPERTIES LABELS viewer TIMEOUT 60)
 
 # Browser tests take the one Chromium lock: two at once on two cores only slow each other.
 foreach(plan ${viewed_plans})
@@ -53,3 +62,15 @@ add_test(NAME viewer_mcsp_view_cli COMMAND ${MCSP_NODE} ${viewer_dir}/test/mcsp_
 set_tests_properties(viewer_mcsp_view_cli PROPERTIES
   ENVIRONMENT "MCSP_PLAN=${plans}/biped_flat.json;MCSP_VIEW=${mcsp_view}"
   FIXTURES_REQUIRED viewer_biped_flat RESOURCE_LOCK chromium LABELS "viewer;browser" TIMEOUT 300)
+
+# The motion: playback on the page, and mcsp-view --gif/--mp4 (their video checks skip, saying
+# so, where ffmpeg is not installed).
+add_test(NAME viewer_motion_page COMMAND ${MCSP_NODE} ${viewer_dir}/test/motion_page_test.mjs)
+set_tests_properties(viewer_motion_page PROPERTIES
+  ENVIRONMENT "MCSP_PLAN=${plans}/biped_flat_motion.json"
+  FIXTURES_REQUIRED viewer_biped_flat_motion RESOURCE_LOCK chromium LABELS "viewer;browser" TIMEOUT 240)
+
+add_test(NAME viewer_mcsp_view_video COMMAND ${MCSP_NODE} ${viewer_dir}/test/mcsp_view_motion_test.mjs)
+set_tests_properties(viewer_mcsp_view_video PROPERTIES
+  ENVIRONMENT "MCSP_PLAN=${plans}/biped_flat_motion.json;MCSP_VIEW=${mcsp_view}"
+  FIXTURES_REQUIRED viewer_biped_flat_motion RESOURCE_LOCK chromium LABELS "viewer;browser" TIMEOUT 300)

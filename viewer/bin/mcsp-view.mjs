@@ -1,18 +1,25 @@
 #!/usr/bin/env node
-// mcsp-view PLAN.json: shows a plan written by `mcsp-plan --json` in the web viewer, or renders
-// its steps to PNG files with headless Chromium. See usage() below.
+// mcsp-view PLAN.json: shows a plan written by `mcsp-plan --json` in the web viewer, renders
+// its steps to PNG files with headless Chromium, or its motion to a GIF or MP4 (with ffmpeg).
+// See usage() below.
 import { spawn } from 'node:child_process';
-import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
+import { frameTimes, hasMotion, motionTimeline } from '../src/motion.js';
 import { parsePlan, parseStepList, PlanError } from '../src/plan.js';
 import { BrowserMissing, chromiumPath, launchChromium, openViewer } from './browser.mjs';
 import { startServer } from './serve.mjs';
+import { FfmpegMissing, ffmpegArgs, ffmpegPath, runFfmpeg } from './video.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const DIST = process.env.MCSP_VIEWER_DIST || join(here, '..', 'dist');
 const DEFAULT_PORT = 8765;
+// A video is at most this many frames: beyond, a typo in --fps or --speed would keep the
+// browser busy for hours and fill the disk with pictures.
+const MAX_FRAMES = 3000;
 
 // Exit codes, as mcsp-plan's where they overlap: 2 is always the user's input.
 const EXIT_RENDER = 1;
@@ -29,6 +36,8 @@ function usage() {
   return `usage: mcsp-view PLAN.json [--open] [--serve PORT]
        mcsp-view PLAN.json --png DIR [--steps all|N,M,...] [--size WxH] [--strip FILE]
                  [--strip-cols N] [--chromium PATH]
+       mcsp-view PLAN.json --gif OUT.gif|--mp4 OUT.mp4 [--fps N] [--speed S] [--size WxH]
+                 [--ffmpeg PATH] [--chromium PATH]
   Shows a plan written by mcsp-plan --json.
   (default)        serve the viewer and the plan on http://127.0.0.1:${DEFAULT_PORT}/ until Ctrl-C
   --serve PORT     serve on this port instead (0: any free port); the address is printed
@@ -38,16 +47,31 @@ function usage() {
   --size WxH       picture size in pixels (default 960x720)
   --strip FILE     also tile the rendered steps into one PNG, left to right, row by row
   --strip-cols N   tiles per row of the strip (default: up to 5, rows balanced)
+  --gif FILE       render the plan's motion (mcsp-plan --motion) to an animated GIF, then exit
+  --mp4 FILE       the same as an H.264 MP4 (both may be given: the frames are shot once)
+  --fps N          video frames per second (default 10, at most 60)
+  --speed S        seconds of motion per second of video (default 1)
+  --ffmpeg PATH    ffmpeg to put the frames together with (default: ffmpeg on PATH)
   --chromium PATH  browser to render with (default $MCSP_CHROMIUM or /usr/bin/chromium)
   -h, --help       this text;  --version  the program's version
-  Exit 0: done; 1: the page could not render the plan; 2: bad input (arguments, missing or
-  broken plan file); 3: no usable Chromium.`;
+  Exit 0: done; 1: the page could not render the plan (or ffmpeg failed); 2: bad input
+  (arguments, missing or broken plan file, no motion for a video); 3: no usable Chromium or
+  no ffmpeg.`;
 }
 
 class InputError extends Error {}
 
 function parseArgs(argv) {
-  const a = { plan: null, open: false, port: null, png: null, steps: undefined, size: '960x720', strip: null };
+  const a = {
+    plan: null, open: false, port: null, png: null, steps: undefined, size: '960x720', strip: null,
+    gif: null, mp4: null, fps: 10, speed: 1,
+  };
+  // A positive number no larger than max, for --fps and --speed.
+  const positive = (s, v, max) => {
+    const x = Number(v);
+    if (!/^\d*\.?\d+$/.test(v) || !(x > 0) || x > max) throw new InputError(`${s} wants a number > 0 and <= ${max}, got '${v}'`);
+    return x;
+  };
   for (let i = 0; i < argv.length; ++i) {
     const s = argv[i];
     const value = () => {
@@ -73,7 +97,12 @@ function parseArgs(argv) {
       const v = value();
       if (!/^[1-9]\d*$/.test(v)) throw new InputError(`--strip-cols wants a count > 0, got '${v}'`);
       a.stripCols = Number(v);
-    } else if (s === '--chromium') a.chromium = value();
+    } else if (s === '--gif') a.gif = value();
+    else if (s === '--mp4') a.mp4 = value();
+    else if (s === '--fps') a.fps = positive(s, value(), 60);
+    else if (s === '--speed') a.speed = positive(s, value(), 100);
+    else if (s === '--ffmpeg') a.ffmpeg = value();
+    else if (s === '--chromium') a.chromium = value();
     else if (s.startsWith('-')) throw new InputError(`unknown option ${s}`);
     else if (a.plan === null) a.plan = s;
     else throw new InputError('one plan at a time');
@@ -89,6 +118,12 @@ function parseArgs(argv) {
     throw new InputError('--steps, --strip and --strip-cols go with --png DIR');
   }
   if (a.png && (a.port !== null || a.open)) throw new InputError('--png renders and exits: no --serve or --open with it');
+  a.video = a.gif !== null || a.mp4 !== null;
+  const videoOnly = argv.some((x) => ['--fps', '--speed', '--ffmpeg'].includes(x));
+  if (!a.video && videoOnly) throw new InputError('--fps, --speed and --ffmpeg go with --gif or --mp4');
+  if (a.video && (a.png || a.port !== null || a.open)) {
+    throw new InputError('--gif and --mp4 render and exit: no --png, --serve or --open with them');
+  }
   return a;
 }
 
@@ -170,6 +205,28 @@ async function tile(browser, pngs, cols, width, height) {
   return Buffer.from(b64, 'base64');
 }
 
+// Opens the page as pictures show it (view and caption only, at --size), after it has drawn the
+// plan; a plan it cannot show or a robot with nothing to draw ends the command.
+async function openForPictures(a, browser, url) {
+  const view = await openViewer(browser, `${url}?plan=plan.json&mode=render`, { width: a.width, height: a.height });
+  if (view.state !== 'ready') {
+    const e = new Error(`the viewer could not show ${a.plan}: ${view.error}`);
+    e.exitCode = EXIT_RENDER;
+    throw e;
+  }
+  const { warnings, emptyRobots } = await view.page.evaluate(() => ({
+    warnings: window.mcspViewer.warnings,
+    emptyRobots: window.mcspViewer.emptyRobots,
+  }));
+  for (const w of warnings) console.error(`mcsp-view: warning: ${w}`);
+  if (emptyRobots.length > 0) {
+    const e = new Error(`nothing to draw of robot ${emptyRobots.map((n) => `'${n}'`).join(', ')}`);
+    e.exitCode = EXIT_RENDER;
+    throw e;
+  }
+  return view;
+}
+
 async function renderPngs(a, plan) {
   let steps;
   try {
@@ -183,25 +240,7 @@ async function renderPngs(a, plan) {
   try {
     browser = await launchChromium(a.chromium);
     mkdirSync(a.png, { recursive: true });
-    const view = await openViewer(browser, `${url}?plan=plan.json&mode=render`, {
-      width: a.width,
-      height: a.height,
-    });
-    if (view.state !== 'ready') {
-      const e = new Error(`the viewer could not show ${a.plan}: ${view.error}`);
-      e.exitCode = EXIT_RENDER;
-      throw e;
-    }
-    const { warnings, emptyRobots } = await view.page.evaluate(() => ({
-      warnings: window.mcspViewer.warnings,
-      emptyRobots: window.mcspViewer.emptyRobots,
-    }));
-    for (const w of warnings) console.error(`mcsp-view: warning: ${w}`);
-    if (emptyRobots.length > 0) {
-      const e = new Error(`nothing to draw of robot ${emptyRobots.map((n) => `'${n}'`).join(', ')}`);
-      e.exitCode = EXIT_RENDER;
-      throw e;
-    }
+    const view = await openForPictures(a, browser, url);
     const pngs = [];
     for (const i of steps) {
       await view.page.evaluate((n) => window.mcspViewer.setStep(n), i);
@@ -225,6 +264,54 @@ async function renderPngs(a, plan) {
   }
 }
 
+// The motion to a GIF and/or MP4: one frame every speed/fps seconds of motion, shot by the page
+// into a temporary directory, which ffmpeg then reads.
+async function renderVideo(a, plan) {
+  if (!hasMotion(plan)) {
+    throw new InputError(
+      `${a.plan} has no motion to animate: write one with mcsp-plan SCENARIO --motion --json PLAN.json ` +
+        '(or mcsp-motion SCENARIO PLAN.pb --json PLAN.json)',
+    );
+  }
+  const { duration } = motionTimeline(plan);
+  const times = frameTimes(duration, a.fps, a.speed);
+  if (times.length > MAX_FRAMES) {
+    throw new InputError(
+      `${times.length} frames for ${duration.toFixed(2)} s of motion at --fps ${a.fps} --speed ${a.speed}: ` +
+        `more than ${MAX_FRAMES}; lower --fps or raise --speed`,
+    );
+  }
+  // What is missing is reported before anything starts.
+  const ffmpeg = ffmpegPath(a.ffmpeg);
+  chromiumPath(a.chromium);
+  const frames = mkdtempSync(join(tmpdir(), 'mcsp-view-frames-'));
+  const { server, url } = await startServer({ distDir: DIST, planPath: resolve(a.plan) });
+  let browser;
+  try {
+    browser = await launchChromium(a.chromium);
+    const view = await openForPictures(a, browser, url);
+    console.log(
+      `mcsp-view: ${times.length} frames of ${duration.toFixed(2)} s of motion at ${a.speed}x, ${a.fps} frames/s`,
+    );
+    for (const [f, t] of times.entries()) {
+      await view.page.evaluate((x) => window.mcspViewer.setTime(x), t);
+      const png = await view.page.screenshot({ type: 'png' });
+      writeFileSync(join(frames, `frame_${String(f).padStart(5, '0')}.png`), png);
+    }
+    for (const [kind, out] of [['gif', a.gif], ['mp4', a.mp4]]) {
+      if (!out) continue;
+      mkdirSync(dirname(resolve(out)), { recursive: true });
+      await runFfmpeg(ffmpeg, ffmpegArgs(frames, a.fps, kind, out));
+      const kb = (statSync(out).size / 1024).toFixed(0);
+      console.log(`mcsp-view: wrote ${out}  (${times.length} frames, ${(times.length / a.fps).toFixed(1)} s, ${kb} KiB)`);
+    }
+  } finally {
+    if (browser) await browser.close();
+    server.close();
+    rmSync(frames, { recursive: true, force: true });
+  }
+}
+
 async function main() {
   let a;
   try {
@@ -232,6 +319,7 @@ async function main() {
     const plan = loadPlan(a.plan);
     checkDist();
     if (a.png) await renderPngs(a, plan);
+    else if (a.video) await renderVideo(a, plan);
     else await serve(a);
   } catch (e) {
     if (e instanceof InputError) {
@@ -239,7 +327,7 @@ async function main() {
       if (!a) console.error("Try 'mcsp-view --help' for more information.");
       process.exit(EXIT_INPUT);
     }
-    if (e instanceof BrowserMissing) {
+    if (e instanceof BrowserMissing || e instanceof FfmpegMissing) {
       console.error(`mcsp-view: ${e.message}`);
       process.exit(EXIT_BROWSER);
     }

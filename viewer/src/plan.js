@@ -73,18 +73,7 @@ export function checkPlan(plan, name = 'plan') {
     const where = `steps[${i}]`;
     if (!st || typeof st !== 'object') bad(`${where}: not an object`);
     if (!Array.isArray(st.contacts)) bad(`${where}: "contacts" is missing`);
-    for (const [robot, joints] of Object.entries(st.configuration ?? {})) {
-      if (!robots.has(robot)) bad(`${where}.configuration: unknown robot '${robot}'`);
-      for (const [joint, v] of Object.entries(joints)) {
-        if (typeof v !== 'number' || !isFinite(v)) {
-          bad(`${where}.configuration.${robot}.${joint}: not a number`);
-        }
-      }
-    }
-    for (const [robot, base] of Object.entries(st.base ?? {})) {
-      if (!robots.has(robot)) bad(`${where}.base: unknown robot '${robot}'`);
-      if (!isPose(base)) bad(`${where}.base.${robot}: not {position, quaternion}`);
-    }
+    checkPosture(st, where, robots, bad);
     for (const [k, c] of [...st.contacts, ...(st.released ?? [])].entries()) {
       const cw = `${where}.contacts[${k}]`;
       if (!robots.has(c.robot1) || !robots.has(c.robot2)) bad(`${cw}: unknown robot`);
@@ -92,20 +81,103 @@ export function checkPlan(plan, name = 'plan') {
         bad(`${cw}: points are not [x, y, z] triples`);
       }
     }
-    for (const [k, f] of (st.forces ?? []).entries()) {
-      const fw = `${where}.forces[${k}]`;
-      if (f.points !== undefined) {
-        if (!Array.isArray(f.points) || !f.points.every((p) => isVec(p.point, 3) && isVec(p.force, 3))) {
-          bad(`${fw}: points need point and force triples`);
-        }
-      } else if (f.wrench !== undefined) {
-        if (!isVec(f.wrench.force, 3)) bad(`${fw}: wrench.force is not a triple`);
-      } else {
-        bad(`${fw}: neither points nor wrench`);
+    checkForces(st.forces, where, bad);
+  });
+  if (plan.motion !== undefined) checkMotion(plan, robots, bad);
+  return plan;
+}
+
+// Joint values and free-flyer poses, as a step and a motion sample have them, and centres of
+// mass when withCom (not for steps: plans written before the motion was drawn went unchecked).
+function checkPosture(st, where, robots, bad, withCom = false) {
+  for (const [robot, joints] of Object.entries(st.configuration ?? {})) {
+    if (!robots.has(robot)) bad(`${where}.configuration: unknown robot '${robot}'`);
+    for (const [joint, v] of Object.entries(joints ?? {})) {
+      if (typeof v !== 'number' || !isFinite(v)) {
+        bad(`${where}.configuration.${robot}.${joint}: not a number`);
       }
     }
+  }
+  for (const [robot, base] of Object.entries(st.base ?? {})) {
+    if (!robots.has(robot)) bad(`${where}.base: unknown robot '${robot}'`);
+    if (!isPose(base)) bad(`${where}.base.${robot}: not {position, quaternion}`);
+  }
+  if (!withCom) return;
+  for (const [robot, com] of Object.entries(st.com ?? {})) {
+    if (!robots.has(robot)) bad(`${where}.com: unknown robot '${robot}'`);
+    if (!isVec(com, 3)) bad(`${where}.com.${robot}: not an [x, y, z] triple`);
+  }
+}
+
+function checkForces(forces, where, bad) {
+  if (forces === undefined) return;
+  if (!Array.isArray(forces)) bad(`${where}.forces: not a list`);
+  for (const [k, f] of forces.entries()) {
+    const fw = `${where}.forces[${k}]`;
+    if (!f || typeof f !== 'object') bad(`${fw}: not an object`);
+    if (f.points !== undefined) {
+      if (!Array.isArray(f.points) || !f.points.every((p) => p && isVec(p.point, 3) && isVec(p.force, 3))) {
+        bad(`${fw}: points need point and force triples`);
+      }
+    } else if (f.wrench !== undefined) {
+      if (!f.wrench || !isVec(f.wrench.force, 3)) bad(`${fw}: wrench.force is not a triple`);
+    } else {
+      bad(`${fw}: neither points nor wrench`);
+    }
+  }
+}
+
+// The phases of a motion sample (core/quasi_static_motion.h): the steps' own postures at both
+// ends, the moving contact rising off its surface, the transfer, and its setting down.
+export const PHASES = ['step', 'lift_off', 'transfer', 'approach'];
+
+// The quasi-static motion between steps (mcsp-plan --motion, mcsp-motion): transitions in step
+// order, each joining a step to the next; sample times run on over the whole plan.
+function checkMotion(plan, robots, bad) {
+  if (!Array.isArray(plan.motion)) bad('"motion" is not a list of transitions');
+  const n = plan.steps.length;
+  let lastFrom = -1;
+  let lastTime = null;
+  plan.motion.forEach((m, i) => {
+    const where = `motion[${i}]`;
+    if (!m || typeof m !== 'object' || Array.isArray(m)) bad(`${where}: not an object`);
+    if (!Number.isInteger(m.from_step) || m.from_step < 0 || m.from_step >= n - 1) {
+      bad(`${where}.from_step: ${JSON.stringify(m.from_step)} is not a step followed by another (steps 0-${n - 1})`);
+    }
+    if (m.to_step !== m.from_step + 1) {
+      bad(`${where}.to_step: ${JSON.stringify(m.to_step)} is not the step after from_step ${m.from_step}`);
+    }
+    if (m.from_step <= lastFrom) {
+      bad(`${where}: transition ${m.from_step}-${m.to_step} after ${lastFrom}-${lastFrom + 1} (one each, in step order)`);
+    }
+    lastFrom = m.from_step;
+    if (typeof m.status !== 'string' || m.status === '') bad(`${where}.status: missing`);
+    if (m.message !== undefined && typeof m.message !== 'string') bad(`${where}.message: not a string`);
+    const samples = m.samples ?? [];
+    if (!Array.isArray(samples)) bad(`${where}.samples: not a list`);
+    // A solved transition begins and ends at the steps' own postures: two samples at least.
+    if (m.status === 'solved' && samples.length < 2) bad(`${where}: solved but with ${samples.length} samples`);
+    samples.forEach((s, k) => {
+      const sw = `${where}.samples[${k}]`;
+      if (!s || typeof s !== 'object') bad(`${sw}: not an object`);
+      if (typeof s.time !== 'number' || !isFinite(s.time)) bad(`${sw}.time: not a number`);
+      if (lastTime === null && s.time < 0) bad(`${sw}.time: ${s.time} s, before the plan's start`);
+      if (lastTime !== null && s.time < lastTime) {
+        bad(`${sw}.time: ${s.time} s is before ${lastTime} s, an earlier sample's (times never decrease)`);
+      }
+      lastTime = s.time;
+      if (!PHASES.includes(s.phase)) bad(`${sw}.phase: unknown phase '${s.phase}' (${PHASES.join(', ')})`);
+      checkPosture(s, sw, robots, bad, true);
+      checkForces(s.forces, sw, bad);
+      const c = s.clearance;
+      if (c !== undefined) {
+        if (!c || typeof c.surface1 !== 'string' || typeof c.surface2 !== 'string') {
+          bad(`${sw}.clearance: needs surface1 and surface2`);
+        }
+        if (typeof c.gap !== 'number' || !isFinite(c.gap)) bad(`${sw}.clearance.gap: not a number`);
+      }
+    });
   });
-  return plan;
 }
 
 // "hrp2/r_sole - ground/top", the way mcsp names a contact in messages.
@@ -130,11 +202,13 @@ export function norm3(v) {
   return Math.hypot(v[0], v[1], v[2]);
 }
 
-// The largest single force arrow over the whole plan, so that every step draws forces to the
-// same scale and steps can be compared by eye.
+// The largest single force arrow over the whole plan and its motion, so that every step and
+// sample draws forces to the same scale and they can be compared by eye.
 export function maxForce(plan) {
   let m = 0;
-  for (const st of plan.steps) for (const f of stepForceVectors(st)) m = Math.max(m, norm3(f.force));
+  const all = [...plan.steps];
+  for (const t of plan.motion ?? []) all.push(...(t.samples ?? []));
+  for (const st of all) for (const f of stepForceVectors(st)) m = Math.max(m, norm3(f.force));
   return m;
 }
 

@@ -1,6 +1,6 @@
 // The three.js side of the viewer: robots from their URDF text (urdf-loader), posed step by
-// step from the plan, the contact surfaces on their bodies, and per-step overlays (contact
-// patches, force arrows, centres of mass over support polygons).
+// step from the plan or sample by sample from its motion, the contact surfaces on their bodies,
+// and overlays (contact patches, force arrows, centres of mass over support polygons).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
@@ -17,6 +17,7 @@ import {
   stepForceVectors,
   supportPolygon,
 } from './plan.js';
+import { transitionContacts } from './motion.js';
 
 // Colours by meaning; the legend in the page uses the same ones (see COLOURS in main.js).
 export const COLOURS = {
@@ -254,8 +255,8 @@ export class PlanScene {
     }
   }
 
-  // Poses every robot at step i: free-flyer bases from the step's base, joints from its
-  // configuration (joints it does not list keep their value, as in the plan file).
+  // Poses every robot as a step (or motion sample) has it: free-flyer bases from its base,
+  // joints from its configuration (joints it does not list keep their value, as in the plan file).
   poseRobots(step) {
     for (const [name, robot] of this.robots) {
       const base = step.base?.[name];
@@ -404,6 +405,33 @@ export class PlanScene {
     this.requestRender();
   }
 
+  // Poses the system between two samples of transition state.transition (motionStateAt in
+  // motion.js) and draws its overlays: the patches of the contacts bearing the forces, faintly
+  // the ones the moving contact is going to, the forces, and the centres of mass over the
+  // support the closed contacts give.
+  showMotion(state) {
+    this.poseRobots(state.posture);
+    this.clearOverlay();
+    const { closed, target } = transitionContacts(this.plan, state.transition, state.forces);
+    const patches = [
+      ...closed.map((c) => [c, 0.6, 20]),
+      ...target.map((c) => [c, 0.2, 17]),
+    ];
+    for (const [c, opacity, order] of patches) {
+      if (!c.points || c.points.length < 3) continue;
+      const patch = polygonMesh(c.points, COLOURS[c.type === 'bilateral' ? 'bilateral' : 'unilateral'], opacity);
+      patch.traverse((o) => (o.renderOrder = order));
+      this.overlay.add(patch);
+    }
+    for (const f of stepForceVectors({ forces: state.forces })) {
+      if (!f.point) continue;
+      const a = this.arrow(f.point, f.force, f.contact.wrench ? COLOURS.wrench : COLOURS.force);
+      if (a) this.overlay.add(a);
+    }
+    this.drawCentresOfMass({ com: state.posture.com, contacts: closed });
+    this.requestRender();
+  }
+
   drawCentresOfMass(step) {
     const size = 0.02 * this.sceneSize + 0.004;
     for (const r of this.plan.robots) {
@@ -456,6 +484,13 @@ export class PlanScene {
     frame.updateMatrixWorld(true);
     const s = this.plan.surfaces.find((x) => `${x.robot}/${x.name}` === qualifiedName);
     return s.polygon.map(([x, y]) => new THREE.Vector3(x, y, 0).applyMatrix4(frame.matrixWorld).toArray());
+  }
+
+  // A robot's root pose as the viewer has placed it, for the tests.
+  robotPose(name) {
+    const robot = this.robots.get(name);
+    if (!robot) return null;
+    return { position: robot.position.toArray(), quaternion: robot.quaternion.toArray() };
   }
 
   render() {
