@@ -53,6 +53,7 @@ std::string QueryFingerprint(const InverseStanceQuery& q) {
     const Placement& p = q.clearance->placement;
     for (double v : {p.x, p.y, p.theta, q.clearance->gap}) Put(&out, v);
   }
+  Put(&out, q.to_convergence);
   Put(&out, q.surface_targets.size());
   for (const SurfaceTarget& t : q.surface_targets) {
     Put(&out, t.surface);

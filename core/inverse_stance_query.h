@@ -53,6 +53,10 @@ struct InverseStanceQuery {
   std::optional<ContactClearance> clearance;
   // Type 1 only: at most kMaxSurfaceTargets surface targets.
   std::vector<SurfaceTarget> surface_targets;
+  // Solve to convergence: without the scenario's stall rule and with at least the default
+  // iteration limit. Quasi-static motion's projections need it: a solve cut short stops near
+  // its warm start, and halving an interval between two samples then never closes it.
+  bool to_convergence = false;
 };
 
 enum class InverseStanceStatus {

@@ -71,7 +71,17 @@ InverseStanceResult InverseStanceSolver::Solve(const InverseStanceQuery& query) 
   profile_ = SolveProfile();
   for (int round = 0;; ++round) {
     InverseStanceProblem problem(system_, round_query, options_, collision_model_.get(), active);
-    const internal::IpoptOutcome out = runner_->Run(&problem);
+    internal::IpoptRunner* runner = runner_.get();
+    if (query.to_convergence) {
+      if (!converging_runner_) {
+        SolverOptions patient = options_;
+        patient.stall_iterations = 0;
+        patient.max_iterations = std::max(patient.max_iterations, SolverOptions().max_iterations);
+        converging_runner_ = std::make_unique<internal::IpoptRunner>(patient);
+      }
+      runner = converging_runner_.get();
+    }
+    const internal::IpoptOutcome out = runner->Run(&problem);
     iterations += out.iterations;
     profile_.ipopt_s += out.algorithm_s;
     profile_.linear_algebra_s += out.linear_algebra_s;

@@ -45,6 +45,8 @@ class InverseStanceSolver {
   ValidationTolerances tolerances_;
   SolveProfile profile_;
   std::unique_ptr<internal::IpoptRunner> runner_;
+  // For queries to_convergence, made on first use.
+  std::unique_ptr<internal::IpoptRunner> converging_runner_;
   std::unique_ptr<CollisionModel> collision_model_;  // null when collisions are ignored
   std::unique_ptr<FclCollisionChecker> checker_;
 };

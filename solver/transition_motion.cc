@@ -46,6 +46,7 @@ InverseStanceQuery TransitionMotionBuilder::Projection(
   q.goal = goal;
   q.weights = options_.weights;
   q.clearance = clearance;
+  q.to_convergence = true;
   return q;
 }
 

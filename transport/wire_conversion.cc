@@ -227,6 +227,7 @@ void ToWire(const SolveRequestMessage& m, mcsp_wire_SolveRequest* w) {
     const ContactClearance& c = *q.clearance;
     h[0] = {PairToWire(c.pair), c.placement.x, c.placement.y, c.placement.theta, c.gap};
   }
+  w->to_convergence = q.to_convergence;
   mcsp_wire_SurfaceTarget* t = Resize(&w->surface_targets, q.surface_targets.size());
   for (size_t i = 0; i < q.surface_targets.size(); ++i) {
     t[i].surface = q.surface_targets[i].surface;
@@ -267,6 +268,7 @@ SolveRequestMessage FromWire(const mcsp_wire_SolveRequest& w) {
         {Finite(h.x, "clearance"), Finite(h.y, "clearance"), Finite(h.theta, "clearance")},
         Finite(h.gap, "clearance")};
   }
+  q.to_convergence = w.to_convergence;
   if (w.surface_targets._length > kMaxSurfaceTargets)
     throw WireError("surface_targets: " + std::to_string(w.surface_targets._length) +
                     " given, at most " + std::to_string(kMaxSurfaceTargets));

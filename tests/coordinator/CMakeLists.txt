@@ -27,3 +27,10 @@ add_test(NAME mcsp_motion_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/motion_cli_test.sh $<TARGET_FILE:mcsp-plan>
                  $<TARGET_FILE:mcsp-motion> $<TARGET_FILE:mcsp-validate> ${PROJECT_SOURCE_DIR})
 set_tests_properties(mcsp_motion_cli PROPERTIES TIMEOUT 300)
+
+# biped_terrain's motion through the fleet and in-process (every transition of the hill walk).
+add_test(NAME mcsp_motion_biped_terrain
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/motion_fleet_test.sh $<TARGET_FILE:mcsp-plan>
+                 $<TARGET_FILE:mcsp-motion> $<TARGET_FILE:mcsp-validate>
+                 ${PROJECT_SOURCE_DIR}/scenarios/biped_terrain.pbtxt)
+set_tests_properties(mcsp_motion_biped_terrain PROPERTIES TIMEOUT 900)

@@ -12,7 +12,7 @@ namespace {
 // A field added to the query (or to what it holds) changes these sizes, and this file stops
 // compiling: add the field to QueryFingerprint and a perturbation of it below, then the size
 // here. Without it, two queries differing only in the new field would share one cached answer.
-static_assert(sizeof(InverseStanceQuery) == 288, "a query field QueryFingerprint may not know");
+static_assert(sizeof(InverseStanceQuery) == 296, "a query field QueryFingerprint may not know");
 static_assert(sizeof(CostWeights) == 6 * sizeof(double), "a weight QueryFingerprint may not know");
 static_assert(sizeof(Contact) == sizeof(SurfacePair) + sizeof(Placement), "a contact field");
 static_assert(sizeof(SurfacePair) == 4 * sizeof(int), "a surface pair field");
@@ -88,6 +88,9 @@ TEST(QueryFingerprint, EqualQueriesAgreeAndAnyDifferenceShows) {
   EXPECT_NE(QueryFingerprint(e), QueryFingerprint(f));
   f = e;
   f.surface_targets[0].surface = 4;
+  EXPECT_NE(QueryFingerprint(e), QueryFingerprint(f));
+  f = e;
+  f.to_convergence = true;
   EXPECT_NE(QueryFingerprint(e), QueryFingerprint(f));
   // Every weight, each alone.
   double CostWeights::*const weights[] = {&CostWeights::joint,

@@ -24,7 +24,7 @@ set_tests_properties(fleet_netns PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME fleet_coupled_table_carry
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupled_fleet_test.sh ${CMAKE_BINARY_DIR}/bin
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(fleet_coupled_table_carry PROPERTIES TIMEOUT 450)
+set_tests_properties(fleet_coupled_table_carry PROPERTIES TIMEOUT 900)
 
 # The fleet under DDS Security (identities from deploy/security/make-security.sh): a secured
 # plan equals the in-process one, strangers and foreign-CA identities are never matched, a

@@ -206,6 +206,7 @@ TEST(WireConversion, RequestRoundTrip) {
   m.query.type = QueryType::kType1;
   m.query.clearance = ContactClearance{{2, 7, 1, 2}, {0.125, -0.25, 0.5}, 0.03};
   m.query.surface_targets = {SurfaceTarget{7, Vector3(0.5, -1.5, 2.25)}};
+  m.query.to_convergence = true;
   const SolveRequestMessage c =
       RoundTrip<SolveRequestMessage, mcsp_wire_SolveRequest>(m, &mcsp_wire_SolveRequest_desc);
   ASSERT_TRUE(c.query.clearance.has_value());
@@ -214,6 +215,8 @@ TEST(WireConversion, RequestRoundTrip) {
   EXPECT_EQ(c.query.clearance->placement.y, -0.25);
   EXPECT_EQ(c.query.clearance->placement.theta, 0.5);
   EXPECT_EQ(c.query.clearance->gap, 0.03);
+  EXPECT_TRUE(c.query.to_convergence);
+  EXPECT_FALSE(b.query.to_convergence);
   ASSERT_EQ(c.query.surface_targets.size(), 1u);
   EXPECT_EQ(c.query.surface_targets[0].surface, 7);
   EXPECT_EQ(c.query.surface_targets[0].point_W, Vector3(0.5, -1.5, 2.25));
