@@ -10,7 +10,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build-asan}"
 tests=(core_test io_test solver_test mcap_test wire_conversion_test fleet_scheduler_test
-       work_admission_test worker_loop_test simulated_fleet_test)
+       work_admission_test worker_loop_test simulated_fleet_test plan_motion_test)
 "$root/scripts/setup.sh" --fuzz
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DMCSP_SANITIZE=address,undefined >/dev/null
