@@ -34,7 +34,7 @@ mcsp_install_library(mcsp_solver solver solver)
 # which only the programs link.
 mcsp_install_library(mcsp_planner planner coordinator
                      EXCLUDE child_process.h dds_evaluator.h fleet_channel.h fleet_roster.h local_fleet.h
-                             plan_command.h query_fingerprint.h simulated_fleet.h)
+                             local_fleet_command.h plan_command.h query_fingerprint.h simulated_fleet.h)
 set_target_properties(mcsp_proto PROPERTIES EXPORT_NAME proto)
 install(TARGETS mcsp_proto EXPORT mcspTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)

@@ -28,7 +28,7 @@ trap 'exit 130' INT TERM
 
 prefix="$tmp/prefix"
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1 || fail "cmake --install"
-for f in bin/mcsp-plan bin/mcsp-coordinator bin/mcsp-agent bin/mcsp-solver bin/mcsp-validate \
+for f in bin/mcsp-plan bin/mcsp-motion bin/mcsp-coordinator bin/mcsp-agent bin/mcsp-solver bin/mcsp-validate \
   bin/mcsp-check bin/mcsp-record bin/mcsp-replay bin/mcsp-surfaces bin/mcsp-fleet \
   include/mcsp/core/robot_model.h include/mcsp/coordinator/stance_planner.h \
   share/mcsp/scenarios/biped_flat.pbtxt share/mcsp/scenarios/models/hrp2like.urdf \
