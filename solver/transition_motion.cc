@@ -159,20 +159,32 @@ void TransitionMotionBuilder::PlanTransfer() {
   march_a_ = qa;
   march_b_ = qb;
   // Each moving contact surface travels from where it is at qa to where it is at qb, over an
-  // arc (world up is against gravity).
+  // arc that rises away from the surfaces it leaves and reaches: along their outward normals
+  // (up off a floor, down from under a bar, out from a ball), world up where those cancel.
   swings_.clear();
-  for (const std::optional<Contact>* c : {&problem_.lift_off, &problem_.approach}) {
+  const std::pair<const std::optional<Contact>*, const SystemConfiguration*> moving[] = {
+      {&problem_.lift_off, &problem_.from.q}, {&problem_.approach, &problem_.to.q}};
+  for (const auto& [c, at] : moving) {
     if (!*c) continue;
     const int s = (*c)->pair.s1;  // on r1, never the environment (Definition 1)
-    bool known = false;
-    for (const Swing& w : swings_) known = known || w.surface == s;
-    if (known) continue;
+    // The partner's outward normal where the contact is (z is inward).
+    const Vector3 away = -system_.ComputeSurfaceFrameAt((*c)->pair.s2, *at).z;
+    Swing* known = nullptr;
+    for (Swing& w : swings_) known = w.surface == s ? &w : known;
+    if (known) {
+      known->up += away;
+      continue;
+    }
     Swing w;
     w.surface = s;
     w.from = system_.ComputeSurfaceFrameAt(s, qa).o;
     w.to = system_.ComputeSurfaceFrameAt(s, qb).o;
     w.rise = std::max(options_.clearance, options_.swing_rise * (w.to - w.from).norm());
+    w.up = away;
     swings_.push_back(w);
+  }
+  for (Swing& w : swings_) {
+    w.up = w.up.norm() > 0.5 ? w.up.normalized() : Vector3(-kStandardGravity.normalized());
   }
   march_after_ = a;
   march_k_ = 1;
@@ -194,9 +206,8 @@ void TransitionMotionBuilder::PlanMarch() {
   const double s = static_cast<double>(march_k_) / march_n_;
   InverseStanceQuery q = Projection(path_[march_after_].sample.q, goal, std::nullopt);
   for (const Swing& w : swings_) {
-    const Vector3 up = -kStandardGravity.normalized();
     q.surface_targets.push_back(
-        SurfaceTarget{w.surface, (1 - s) * w.from + s * w.to + 4 * s * (1 - s) * w.rise * up});
+        SurfaceTarget{w.surface, (1 - s) * w.from + s * w.to + 4 * s * (1 - s) * w.rise * w.up});
   }
   pending_.push_back(std::move(q));
   asks_.push_back(Ask{MotionPhase::kTransfer, std::nullopt, march_after_, false});

@@ -72,6 +72,7 @@ class TransitionMotionBuilder {
     int surface = -1;
     Vector3 from, to;
     double rise = 0.0;
+    Vector3 up = Vector3::Zero();  // the arc's rise: away from the surfaces left and reached
   };
   std::vector<Swing> swings_;
   // What each pending query is: its phase and clearance, and (refinement) the path index after
