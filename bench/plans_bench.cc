@@ -24,6 +24,7 @@
 #include "coordinator/child_process.h"
 #include "coordinator/in_process_evaluator.h"
 #include "coordinator/local_fleet.h"
+#include "coordinator/plan_motion.h"
 #include "coordinator/simulated_fleet.h"
 #include "coordinator/stance_planner.h"
 #include "core/error.h"
@@ -64,6 +65,7 @@ struct BenchOptions {
   double latency_ms = 0.0;            // one way, request and result, in the simulation
   int look_ahead_stances = 0;         // DdsEvaluatorOptions::queued_look_ahead
   int look_ahead_depth = 1;           // DdsEvaluatorOptions::look_ahead_depth
+  bool motion = false;                // also the plan's quasi-static motion (issue 22)
 };
 
 std::string JsonPath(const BenchOptions& o, const mcsp::Scenario& sc) {
@@ -133,6 +135,52 @@ bool SamePlan(const mcsp::Plan& a, const mcsp::Plan& b) {
   return true;
 }
 
+bool SameMotion(const std::vector<mcsp::TransitionMotion>& a,
+                const std::vector<mcsp::TransitionMotion>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].status != b[i].status || a[i].samples.size() != b[i].samples.size()) return false;
+    for (size_t k = 0; k < a[i].samples.size(); ++k)
+      if (a[i].samples[k].q != b[i].samples[k].q) return false;
+  }
+  return true;
+}
+
+// The plan's motion in-process and through each simulated fleet: transitions are independent,
+// so more workers than two should still be busy.
+void SimulateMotion(const BenchOptions& o, const mcsp::Scenario& sc, const mcsp::Plan& plan,
+                    mcsp::SolveRecord* record) {
+  mcsp::RecordedEvaluator serial(record);
+  const std::vector<mcsp::TransitionMotion> base =
+      mcsp::SolvePlanMotion(sc.system, plan, &serial, sc.motion);
+  const double t1 = serial.busy_seconds();
+  int solved = 0, solves = 0;
+  for (const mcsp::TransitionMotion& m : base) {
+    solved += m.solved() ? 1 : 0;
+    solves += m.solves;
+  }
+  const char* row = o.markdown
+                        ? "| %s motion | %s | %d | %d of %zu | %d | %.1f | %.2f× | %.2f | %s |\n"
+                        : "%-15s %-21s %7d %3d/%-3zu %6d %9.1f %7.2fx %6.2f %s\n";
+  std::printf(row, sc.name.c_str(), "in-process", 1, solved, base.size(), solves, t1, 1.0, 1.0,
+              "-");
+  for (int w : o.simulate_workers) {
+    std::vector<mcsp::SimulatedWorker> workers = mcsp::LocalFleetWorkers(sc.system, w);
+    const int processes = static_cast<int>(workers.size());
+    if (processes == 0) continue;
+    mcsp::SimulationOptions sim;
+    sim.latency_s = o.latency_ms / 1000.0;
+    const mcsp::MotionSimulationOutcome out =
+        mcsp::SimulateMotion(sc, plan, sc.motion, std::move(workers), record, sim);
+    const double speedup = out.wall_s > 0 ? t1 / out.wall_s : 0.0;
+    const std::string fleet = std::to_string(processes) + " workers";
+    std::printf(row, sc.name.c_str(), fleet.c_str(), processes, solved, base.size(), solves,
+                out.wall_s, speedup, speedup / processes,
+                SameMotion(base, out.motion) ? "same" : "DIFFERENT");
+    std::fflush(stdout);
+  }
+}
+
 // The in-process search and each simulated fleet, one table per scenario.
 void Simulate(const BenchOptions& o, const mcsp::Scenario& sc) {
   const mcsp::SolverOptions options = mcsp::SolverOptionsFor(sc.options);
@@ -177,6 +225,7 @@ void Simulate(const BenchOptions& o, const mcsp::Scenario& sc) {
                 SamePlan(base, out.plan) ? "same" : "DIFFERENT");
     std::fflush(stdout);
   }
+  if (o.motion && base.status == mcsp::PlanStatus::kSolved) SimulateMotion(o, sc, base, &record);
   std::fprintf(stderr, "%s: %d distinct queries solved, %.1f s of solving\n", sc.name.c_str(),
                record.solved(), record.total_seconds());
 }
@@ -249,7 +298,7 @@ int main(int argc, char** argv) {
       "                        [--planner continuous|discrete] [--time-limit S]\n"
       "                        [--json-dir DIR] [--markdown]\n"
       "                        [--simulate-workers N,N,... [--latency-ms L]\n"
-      "                        [--look-ahead-stances K] [--look-ahead-depth D]]",
+      "                        [--look-ahead-stances K] [--look-ahead-depth D] [--motion]]",
       "  Plans each scenario (default: the paper's five in scenarios/) and prints one\n"
       "  row each beside Table I of Bouyarmane & Kheddar (ICRA 2011).");
   CLI::App& app = cmd.app();
@@ -298,6 +347,9 @@ int main(int argc, char** argv) {
   mcsp::cli::AddReal(app, "--latency-ms", &o.latency_ms, {0.0, 10000.0, false, false, "ms"},
                      "simulated one-way latency of requests and results (default 0)")
       ->type_name("L");
+  app.add_flag("--motion", o.motion,
+               "with --simulate-workers: also the plan's quasi-static motion, in-process and\n"
+               "through each simulated fleet");
   mcsp::cli::AddInteger(app, "--look-ahead-stances", &o.look_ahead_stances, 0, 64,
                         "simulated scheduler: mcsp-plan --look-ahead-stances K (default 0)")
       ->type_name("K");

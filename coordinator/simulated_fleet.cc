@@ -4,6 +4,7 @@
 #include <chrono>
 #include <limits>
 
+#include "coordinator/plan_motion.h"
 #include "coordinator/query_fingerprint.h"
 
 namespace mcsp {
@@ -196,12 +197,12 @@ void SimulatedFleetChannel::Wait(double timeout_s) {
   }
 }
 
-SimulationOutcome SimulatePlan(PlannerKind kind, const Scenario& scenario,
-                               const SolverOptions& solver_options,
-                               std::vector<SimulatedWorker> workers, SolveOracle* record,
-                               const SimulationOptions& simulation, const PlannerRunOptions& run) {
-  const int count = static_cast<int>(workers.size());
-  SimulatedFleetChannel channel(std::move(workers), record, simulation.latency_s);
+namespace {
+
+// The scheduler over the channel's workers, as the simulation runs it.
+std::unique_ptr<DdsEvaluator> SimulatedScheduler(SimulatedFleetChannel* channel, int workers,
+                                                 const RobotSystem& system,
+                                                 const SimulationOptions& simulation) {
   DdsEvaluatorOptions options = simulation.scheduler;
   options.plan_id = "simulated";
   options.stop = nullptr;
@@ -209,15 +210,43 @@ SimulationOutcome SimulatePlan(PlannerKind kind, const Scenario& scenario,
   options.accepted_workers.clear();
   // Simulated workers neither fail nor stall: no request is ever reassigned.
   options.request_timeout_s = 1e9;
-  DdsEvaluator evaluator(&channel, scenario.system, options);
-  if (!evaluator.WaitForWorkers(count, 1.0))
+  auto evaluator = std::make_unique<DdsEvaluator>(channel, system, options);
+  if (!evaluator->WaitForWorkers(workers, 1.0))
     throw std::logic_error("simulated fleet: the scheduler did not see its workers");
+  return evaluator;
+}
+
+}  // namespace
+
+SimulationOutcome SimulatePlan(PlannerKind kind, const Scenario& scenario,
+                               const SolverOptions& solver_options,
+                               std::vector<SimulatedWorker> workers, SolveOracle* record,
+                               const SimulationOptions& simulation, const PlannerRunOptions& run) {
+  const int count = static_cast<int>(workers.size());
+  SimulatedFleetChannel channel(std::move(workers), record, simulation.latency_s);
+  const std::unique_ptr<DdsEvaluator> evaluator =
+      SimulatedScheduler(&channel, count, scenario.system, simulation);
   const double begin = channel.elapsed_s();
   SimulationOutcome out;
-  out.plan = RunStancePlanner(kind, scenario, &evaluator, solver_options, run);
+  out.plan = RunStancePlanner(kind, scenario, evaluator.get(), solver_options, run);
   out.wall_s = channel.elapsed_s() - begin;
   out.busy_s = channel.busy_seconds();
-  out.fleet = evaluator.stats();
+  out.fleet = evaluator->stats();
+  return out;
+}
+
+MotionSimulationOutcome SimulateMotion(const Scenario& scenario, const Plan& plan,
+                                       const MotionOptions& motion,
+                                       std::vector<SimulatedWorker> workers, SolveOracle* record,
+                                       const SimulationOptions& simulation) {
+  const int count = static_cast<int>(workers.size());
+  SimulatedFleetChannel channel(std::move(workers), record, simulation.latency_s);
+  const std::unique_ptr<DdsEvaluator> evaluator =
+      SimulatedScheduler(&channel, count, scenario.system, simulation);
+  const double begin = channel.elapsed_s();
+  MotionSimulationOutcome out;
+  out.motion = SolvePlanMotion(scenario.system, plan, evaluator.get(), motion);
+  out.wall_s = channel.elapsed_s() - begin;
   return out;
 }
 

@@ -147,6 +147,17 @@ struct SimulationOptions {
   DdsEvaluatorOptions scheduler;
 };
 
+// The quasi-static motion of a plan (coordinator/plan_motion.h) through the scheduler over
+// simulated workers: its virtual wall time, and the motion (the same for any worker count).
+struct MotionSimulationOutcome {
+  std::vector<TransitionMotion> motion;
+  double wall_s = 0.0;
+};
+MotionSimulationOutcome SimulateMotion(const Scenario& scenario, const Plan& plan,
+                                       const MotionOptions& motion,
+                                       std::vector<SimulatedWorker> workers, SolveOracle* record,
+                                       const SimulationOptions& simulation);
+
 // Plans the scenario through the scheduler over simulated workers.
 SimulationOutcome SimulatePlan(PlannerKind kind, const Scenario& scenario,
                                const SolverOptions& solver_options,
