@@ -16,8 +16,6 @@
 #include "core/surface_index.h"
 #include "core/validator.h"
 #include "solver/candidate_screen.h"
-#include "solver/collision_model.h"
-#include "solver/fcl_collision_checker.h"
 #include "solver/independent_collision_checker.h"
 
 namespace mcsp {
@@ -287,14 +285,9 @@ Plan BestFirstStancePlanner::Run(const PlannerRunOptions& options) {
 
 ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
                                    double collision_margin) {
-  std::unique_ptr<CollisionModel> model;
-  std::unique_ptr<FclCollisionChecker> pairs;
-  std::unique_ptr<IndependentCollisionChecker> checker;
-  if (collision_margin >= 0.0) {
-    model = std::make_unique<CollisionModel>(system);
-    pairs = std::make_unique<FclCollisionChecker>(system, *model);
-    checker = std::make_unique<IndependentCollisionChecker>(system, *pairs);
-  }
+  std::unique_ptr<PlanCollisionChecker> collisions;
+  if (collision_margin >= 0.0) collisions = std::make_unique<PlanCollisionChecker>(system);
+  const CollisionChecker* checker = collisions ? &collisions->checker() : nullptr;
   ValidationReport all;
   all.min_distance = std::numeric_limits<double>::infinity();
   all.collision_pairs = std::numeric_limits<int>::max();
@@ -311,7 +304,7 @@ ValidationReport ValidatePlanSteps(const RobotSystem& system, const Plan& plan,
     in.forces = &s.force_stance;
     in.contact_forces = &s.forces;
     in.q = &s.q;
-    in.collisions = checker.get();
+    in.collisions = checker;
     in.collision_margin = std::max(0.0, collision_margin);
     const ValidationReport rep = Validate(system, in);
     for (const std::string& f : rep.failures) fail(i, f);

@@ -5,8 +5,6 @@
 #include <memory>
 
 #include "core/error.h"
-#include "solver/collision_model.h"
-#include "solver/fcl_collision_checker.h"
 #include "solver/independent_collision_checker.h"
 #include "solver/transition_motion.h"
 
@@ -62,14 +60,9 @@ std::vector<TransitionMotion> SolvePlanMotion(const RobotSystem& system, const P
 
 MotionValidationReport ValidatePlanMotion(const RobotSystem& system, const Plan& plan,
                                           const MotionOptions& options, double collision_margin) {
-  std::unique_ptr<CollisionModel> model;
-  std::unique_ptr<FclCollisionChecker> pairs;
-  std::unique_ptr<IndependentCollisionChecker> checker;
-  if (collision_margin >= 0.0) {
-    model = std::make_unique<CollisionModel>(system);
-    pairs = std::make_unique<FclCollisionChecker>(system, *model);
-    checker = std::make_unique<IndependentCollisionChecker>(system, *pairs);
-  }
+  std::unique_ptr<PlanCollisionChecker> collisions;
+  if (collision_margin >= 0.0) collisions = std::make_unique<PlanCollisionChecker>(system);
+  const CollisionChecker* checker = collisions ? &collisions->checker() : nullptr;
   MotionValidationReport all;
   all.worst.min_distance = std::numeric_limits<double>::infinity();
   auto fail = [&](const std::string& what) {
@@ -100,7 +93,7 @@ MotionValidationReport ValidatePlanMotion(const RobotSystem& system, const Plan&
     in.transition = &transitions[i];
     in.motion = &m;
     in.options = &options;
-    in.collisions = checker.get();
+    in.collisions = checker;
     in.collision_margin = std::max(0.0, collision_margin);
     const MotionValidationReport r = ValidateMotion(system, in);
     for (const std::string& f : r.failures) fail(name + f);

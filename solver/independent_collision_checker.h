@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/validator.h"
+#include "solver/collision_model.h"
 #include "solver/fcl_collision_checker.h"
 
 namespace mcsp {
@@ -45,6 +46,20 @@ class IndependentCollisionChecker : public CollisionChecker {
   const RobotSystem& system_;
   const FclCollisionChecker& pairs_;
   std::unique_ptr<const Shapes> shapes_;
+};
+
+// The second path with what it stands on (the model whose pair rule it follows), built once
+// per plan by the checks of a plan's steps and of its motion.
+class PlanCollisionChecker {
+ public:
+  explicit PlanCollisionChecker(const RobotSystem& system)
+      : model_(system), pairs_(system, model_), checker_(system, pairs_) {}
+  const CollisionChecker& checker() const { return checker_; }
+
+ private:
+  CollisionModel model_;
+  FclCollisionChecker pairs_;
+  IndependentCollisionChecker checker_;
 };
 
 }  // namespace mcsp

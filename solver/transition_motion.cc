@@ -80,10 +80,7 @@ double TransitionMotionBuilder::Gap(const MotionSample& s, MotionPhase phase) co
   return 0.0;  // the step's own posture, the contact closed
 }
 
-void TransitionMotionBuilder::Fail(InverseStanceStatus status, const std::string& message) {
-  motion_.status = status;
-  motion_.message = message;
-  motion_.samples.clear();
+void TransitionMotionBuilder::Stop() {
   pending_.clear();
   asks_.clear();
   retry_queries_.clear();
@@ -91,16 +88,18 @@ void TransitionMotionBuilder::Fail(InverseStanceStatus status, const std::string
   stage_ = Stage::kDone;
 }
 
+void TransitionMotionBuilder::Fail(InverseStanceStatus status, const std::string& message) {
+  motion_.status = status;
+  motion_.message = message;
+  motion_.samples.clear();
+  Stop();
+}
+
 void TransitionMotionBuilder::Finish() {
+  motion_.status = InverseStanceStatus::kSolved;
   motion_.samples.clear();
   for (const Node& n : path_) motion_.samples.push_back(n.sample);
-  std::vector<TransitionMotion> alone{motion_};
-  AssignTimes(system_, options_, &alone);
-  motion_ = alone.front();
-  motion_.status = InverseStanceStatus::kSolved;
-  pending_.clear();
-  asks_.clear();
-  stage_ = Stage::kDone;
+  Stop();
 }
 
 void TransitionMotionBuilder::Plan() {

@@ -30,9 +30,8 @@ class TransitionMotionBuilder {
   // The answers to pending(), in its order.
   void Take(const std::vector<InverseStanceResult>& results);
   bool done() const { return stage_ == Stage::kDone; }
-  // The motion (times from 0 at its first sample; AssignTimes gives plan times).
+  // The motion, untimed (AssignTimes times the plan's motions together).
   const TransitionMotion& motion() const { return motion_; }
-  const TransitionProblem& problem() const { return problem_; }
 
  private:
   enum class Stage { kEnds, kTransfer, kMarch, kRefine, kDone };
@@ -47,6 +46,7 @@ class TransitionMotionBuilder {
   void PlanMarch();
   void PlanRefinement();
   void Finish();
+  void Stop();  // nothing more to ask
   void Fail(InverseStanceStatus status, const std::string& message);
   InverseStanceQuery Projection(const SystemConfiguration& warm, const SystemConfiguration& goal,
                                 const std::optional<ContactClearance>& clearance) const;
